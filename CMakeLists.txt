@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(sph VERSION 0.1.0 LANGUAGES C CXX)
+
+# Options -------------------------------------------------------------------------------------
+option(SPH_USE_FLOAT "Store and compute particle data in single precision (float)" OFF)
+option(SPH_BUILD_APPS "Build the applications in apps/" ON)
+option(SPH_BUILD_TESTS "Build the Catch2 tests in tests/" ON)
+option(SPH_NATIVE "Compile for the host CPU (-march=native)" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Dependencies (Debian 12 packages, see DESIGN.md) ---------------------------------------------
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+
+# Shared compile settings for every target of this project (not exported).
+add_library(sph_warnings INTERFACE)
+target_compile_options(sph_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(SPH_NATIVE)
+  target_compile_options(sph_warnings INTERFACE -march=native)
+endif()
+
+include(GNUInstallDirs)
+# Installed programs and consumers find the shared libraries without LD_LIBRARY_PATH.
+set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+add_subdirectory(libsph)
+add_subdirectory(coupling)
+if(SPH_BUILD_APPS)
+  pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
+  find_package(CLI11 CONFIG REQUIRED)
+  # The plot scripts need Debian's matplotlib/h5py, served by /usr/bin/python3 (DESIGN.md).
+  find_program(SPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  if(NOT SPH_PYTHON)
+    find_program(SPH_PYTHON NAMES python3)
+  endif()
+  add_subdirectory(apps)
+endif()
+if(SPH_BUILD_TESTS)
+  enable_testing()
+  find_package(Catch2 2 REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+# Install and export: find_package(sph) gives sph::sph and sph::coupling --------------------------
+include(CMakePackageConfigHelpers)
+install(EXPORT sphTargets NAMESPACE sph:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sph)
+configure_package_config_file(cmake/sphConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/sphConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sph)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/sphConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/sphConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/sphConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/sph)

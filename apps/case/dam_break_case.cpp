@@ -1,0 +1,62 @@
+#include "case/dam_break_case.hpp"
+
+#include <sph/boundary/registry.hpp>
+#include <sph/geometry.hpp>
+
+#include <algorithm>
+
+namespace sph::app {
+
+CaseDefinition<2> dam_break_case() {
+  CaseDefinition<2> def;
+  def.name = "dam_break";
+  def.description =
+      "Dam break against a vertical wall (Liu, Shao & Chang 2012, sec. 5.1): pressure at P1, P2 on the "
+      "right wall against Buchner (2002).";
+  def.defaults.dx = 0.01;
+  def.defaults.c0 = 40;
+  def.defaults.end_time = 2.5;
+  def.defaults.snapshot_interval = 0.05;
+  def.defaults.probes = {{"P1", {3.22, 0.16}, {-1.0, 0.0}}, {"P2", {3.22, 0.584}, {-1.0, 0.0}}};
+  def.declare = [](ParameterSet& p) {
+    p.declare_real("tank.length", 3.22, "m", "tank length (inner)", 0.01, 1e3);
+    p.declare_real("tank.height", 1.8, "m", "tank height (inner; the tank is closed)", 0.01, 1e3);
+    p.declare_real("column.length", 1.2, "m", "water column length, against the left wall", 0.001, 1e3);
+    p.declare_real("column.height", 0.6, "m", "water column height H", 0.001, 1e3);
+  };
+  def.build = [](const ParameterSet& p) {
+    Settings<2> s = settings_from<2>(p);
+    const Real L = Real(p.real("tank.length")), Ht = Real(p.real("tank.height"));
+    const Real a = Real(p.real("column.length")), H = Real(p.real("column.height"));
+    if (a > L) throw CaseError("column.length = " + std::to_string(a) + " exceeds tank.length = " + std::to_string(L));
+    if (H > Ht) throw CaseError("column.height = " + std::to_string(H) + " exceeds tank.height = " + std::to_string(Ht));
+    // Fluid that leaves the tank and its walls stops the run.
+    const Real margin = 3 * s.h();
+    s.domain_lo = Vec<2>(-margin, -margin);
+    s.domain_hi = Vec<2>(L + margin, Ht + margin);
+    auto sim = std::make_unique<Simulation<2>>(s);
+    fill_box<2>(sim->particles(), s, Vec<2>(0, 0), Vec<2>(a, H));
+    set_hydrostatic<2>(sim->particles(), s, H);
+    sim->add_boundary("tank", make_boundary_treatment<2>(p.string("boundary")),
+                      box_tank<2>(Vec<2>(0, 0), Vec<2>(L, Ht), 3 * s.h()));
+    return sim;
+  };
+  def.series = [](const ParameterSet& p) {
+    const Real dx = Real(p.real("dx"));
+    TimeSeriesSpec<2> front{"front.csv", {"x_front"}, [dx](const Simulation<2>& sim) {
+                              // Surge front: the largest x of fluid particles within 2 dx of the floor.
+                              const auto& P = sim.particles();
+                              Real x = 0;
+                              for (std::size_t i = 0; i < P.size(); ++i)
+                                if (P.kind[i] == Kind::fluid && P.x[i].y() < 2 * dx) x = std::max(x, P.x[i].x());
+                              return std::vector<double>{double(x)};
+                            }};
+    return std::vector<TimeSeriesSpec<2>>{front};
+  };
+  def.figures = [](const ParameterSet& p, const std::filesystem::path& dir) {
+    run_plot_script("plot_dam_break.py", {dir.string(), std::to_string(p.real("column.height"))});
+  };
+  return def;
+}
+
+}  // namespace sph::app

@@ -1,0 +1,30 @@
+#pragma once
+/// The case keys every SPH case shares (numerics, output, run control), declared once, and their
+/// translation into sph::Settings.
+#include "case/parameters.hpp"
+
+#include <sph/settings.hpp>
+
+namespace sph::app {
+
+/// Case-specific defaults of the shared keys.
+struct SolverDefaults {
+  double dx = 0.01;
+  double c0 = 40;
+  double end_time = 1.0;
+  double snapshot_interval = 0.05;
+  double probe_interval = 5e-4;
+  std::string boundary = "dynamic";
+  std::vector<Probe> probes;
+};
+
+/// Declares: dx, h_over_dx, kernel, eos, rho0, c0, tait_gamma, gravity, viscosity, alpha, kgc,
+/// kgc_min_determinant, density_diffusion, delta, shepard_interval, adaptive_dt, dt, cfl_*,
+/// end_time, boundary, probes, probe_offset and output.*.
+void declare_solver_keys(ParameterSet& params, int dimension, const SolverDefaults& defaults);
+
+/// Settings from the declared keys (domain bounds are left to the case).
+template <int D>
+Settings<D> settings_from(const ParameterSet& params);
+
+}  // namespace sph::app

@@ -1,0 +1,15 @@
+# libsph: weakly compressible SPH, dimension-generic. Knows nothing of coupling or TOML.
+file(GLOB_RECURSE SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(sph SHARED ${SPH_SOURCES})
+add_library(sph::sph ALIAS sph)
+target_compile_features(sph PUBLIC cxx_std_20)
+target_include_directories(sph PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE hdf5::hdf5 $<BUILD_INTERFACE:sph_warnings>)
+if(SPH_USE_FLOAT)
+  target_compile_definitions(sph PUBLIC SPH_USE_FLOAT)
+endif()
+set_target_properties(sph PROPERTIES POSITION_INDEPENDENT_CODE ON)
+install(TARGETS sph EXPORT sphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

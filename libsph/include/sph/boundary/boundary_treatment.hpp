@@ -1,0 +1,68 @@
+#pragma once
+/// The solid boundary treatment (SBT) interface: a strategy the time step calls, one instance per
+/// wall or body. The fluid-fluid equations never branch on the treatment; each treatment owns the
+/// fields of its virtual particles and its own fluid-wall terms (STYLE.md, items 2 and 3).
+///
+/// Order of calls in every stage of a step (see Simulation::evaluate_rates):
+///   1. update_virtual():   set density / pressure / velocity of its virtual particles from the
+///                          fluid (ghost interpolation, mirroring, EOS of dynamic particles);
+///   2. the fluid's continuity and momentum sums, where the treatment's virtual particles whose
+///      kind takes part (in_fluid_sums) act as neighbours with their own rho, p, v, m;
+///   3. add_fluid_forces(): extra forces on fluid particles (repulsive forces, eqs 10, 15);
+///   4. density_rates():    d rho/dt of its own particles when their density evolves (dynamic).
+#include <sph/kernel.hpp>
+#include <sph/neighbour_grid.hpp>
+#include <sph/particles.hpp>
+#include <sph/settings.hpp>
+
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace sph {
+
+/// What a treatment may read and write during one stage.
+template <int D>
+struct StageContext {
+  ParticleSet<D>& particles;
+  const NeighbourGrid<D>& neighbours;
+  const Kernel<D>& kernel;
+  const Settings<D>& settings;
+  std::vector<Vec<D>>& acceleration;  ///< dv/dt of every particle
+  std::vector<Real>& density_rate;    ///< drho/dt of every particle
+  std::span<const std::uint32_t> members;  ///< indices of this boundary's particles (current order)
+  double time;
+};
+
+/// Geometry of a solid (wall or body) in D dimensions: the signed distance to its surface,
+/// positive inside the solid, and the box that contains the part of the solid to be filled.
+template <int D>
+struct SolidGeometry;
+
+template <int D>
+class BoundaryTreatment {
+ public:
+  virtual ~BoundaryTreatment() = default;
+  virtual std::string_view name() const = 0;
+
+  /// Lays this treatment's virtual particles for the solid into `particles`, owned by `body`.
+  virtual void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
+                             std::int32_t body, ParticleSet<D>& particles) const = 0;
+
+  /// Whether virtual particles of kind k are neighbours in the fluid's continuity and momentum
+  /// sums (eqs 5, 6).
+  virtual bool in_fluid_sums(Kind k) const = 0;
+  /// Whether the density of this treatment's particles is integrated in time (from density_rates).
+  virtual bool evolves_density() const { return false; }
+
+  /// Once, after every particle is laid and the fluid has its initial state.
+  virtual void initialize(StageContext<D>& /*ctx*/) {}
+  virtual void update_virtual(StageContext<D>& /*ctx*/) {}
+  virtual void add_fluid_forces(StageContext<D>& /*ctx*/) {}
+  virtual void density_rates(StageContext<D>& /*ctx*/) {}
+  /// Called after the integrator updated densities, e.g. to clamp them.
+  virtual void after_density_update(StageContext<D>& /*ctx*/) {}
+};
+
+}  // namespace sph

@@ -1,0 +1,75 @@
+#pragma once
+/// Geometry helpers: one lattice for the whole case (points at (k + 1/2) dx from the origin, so a
+/// wall on a multiple of dx lies midway between fluid and wall particles), signed distances of
+/// boxes and polygons, fluid filling, and particles laid exactly on a polygon's outline.
+#include <sph/particles.hpp>
+#include <sph/settings.hpp>
+
+#include <functional>
+#include <vector>
+
+namespace sph {
+
+using Polygon = std::vector<Vec<2>>;  ///< closed polygon, vertices in order (either orientation)
+
+/// A solid (wall or body): the signed distance to its surface, positive inside the solid, and the
+/// box in which its particles are laid. `outlines` are the solid's surface as closed 2D polygons
+/// (2D only; used by treatments that put particles exactly on the surface).
+template <int D>
+struct SolidGeometry {
+  std::function<Real(const Vec<D>&)> signed_distance;
+  Vec<D> lo, hi;
+  std::vector<Polygon> outlines;
+};
+
+/// Signed distance to the box [lo, hi]: negative inside.
+template <int D>
+Real box_distance(const Vec<D>& p, const Vec<D>& lo, const Vec<D>& hi);
+
+/// Signed distance to a closed polygon: negative inside.
+Real polygon_distance(const Vec<2>& p, const Polygon& poly);
+bool polygon_contains(const Polygon& poly, const Vec<2>& p);
+
+/// A closed box tank [lo, hi]: the solid is the shell of the given thickness around it.
+template <int D>
+SolidGeometry<D> box_tank(const Vec<D>& lo, const Vec<D>& hi, Real thickness);
+/// A tank whose inside is the polygon: the solid is a shell of the given thickness outside it.
+SolidGeometry<2> polygon_tank(const Polygon& poly, Real thickness);
+/// A solid obstacle or body filling the polygon.
+SolidGeometry<2> polygon_solid(const Polygon& poly);
+
+/// Lattice points (k + 1/2) dx inside [lo, hi] for which keep(point) is true, x fastest.
+template <int D>
+std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, Real dx,
+                                   const std::function<bool(const Vec<D>&)>& keep);
+
+/// Unit normal of the solid's surface near p, pointing out of the solid (into the fluid): minus
+/// the gradient of the signed distance (central differences of step eps).
+template <int D>
+Vec<D> surface_normal(const SolidGeometry<D>& solid, const Vec<D>& p, Real eps);
+
+/// Adds fluid particles on the lattice inside the box [lo, hi] (at rest, density rho0, mass
+/// rho0 dx^D) that lie outside every solid. Returns the number added.
+template <int D>
+std::size_t fill_box(ParticleSet<D>& particles, const Settings<D>& settings, const Vec<D>& lo,
+                     const Vec<D>& hi, const std::vector<const SolidGeometry<D>*>& solids = {});
+/// The same for a polygonal fluid region (2D).
+std::size_t fill_polygon(ParticleSet<2>& particles, const Settings<2>& settings, const Polygon& region,
+                         const std::vector<const SolidGeometry<2>*>& solids = {});
+
+/// Points exactly on the polygon's outline, every vertex included, each edge divided into
+/// ceil(length / spacing) equal parts (so no gap exceeds the spacing, at sharp edges too), with
+/// the unit normal pointing away from the polygon's inside (vertices: the normalised mean of the
+/// two edge normals).
+struct OutlinePoint {
+  Vec<2> x;
+  Vec<2> outward_normal;
+};
+std::vector<OutlinePoint> outline_points(const Polygon& poly, Real spacing);
+
+/// Sets a hydrostatic initial state on the fluid: p = rho0 |g| (surface - height), density from
+/// the EOS, where height is the coordinate along -g.
+template <int D>
+void set_hydrostatic(ParticleSet<D>& particles, const Settings<D>& settings, Real surface_height);
+
+}  // namespace sph

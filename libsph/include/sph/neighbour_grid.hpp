@@ -1,0 +1,51 @@
+#pragma once
+/// Cell-linked-list neighbour search (cell size = search radius), rebuilt every step by a counting
+/// sort, and the resulting compact neighbour list (CSR: for particle i, its neighbours j != i with
+/// |x_i - x_j| < radius, in a fixed order).
+///
+/// The list is built with a static partition of particles over threads, each thread writing its
+/// own block, and the blocks are joined in particle order: the list, and every gather loop over it,
+/// is the same whatever the number of threads.
+#include <sph/real.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class NeighbourGrid {
+ public:
+  /// Permutation that orders particles by cell (new index k takes old index order[k]); apply it
+  /// with ParticleSet::permute for cache locality.
+  std::vector<std::uint32_t> cell_order(const std::vector<Vec<D>>& x, Real radius);
+
+  /// Builds the neighbour list of positions x for the given search radius.
+  void build(const std::vector<Vec<D>>& x, Real radius);
+
+  std::span<const std::uint32_t> neighbours(std::size_t i) const {
+    return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
+  }
+  std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  std::size_t pair_count() const { return indices_.size(); }
+  double mean_neighbours() const { return size() ? double(indices_.size()) / double(size()) : 0.0; }
+  Real radius() const { return radius_; }
+
+ private:
+  void bin(const std::vector<Vec<D>>& x, Real radius);
+  Real radius_ = 0;
+  Vec<D> lo_;
+  Eigen::Matrix<std::int64_t, D, 1> ncell_;
+  std::vector<std::uint32_t> cell_of_;       // cell index per particle
+  std::vector<std::uint32_t> cell_start_;    // CSR over cells
+  std::vector<std::uint32_t> sorted_;        // particles ordered by cell
+  std::vector<std::uint32_t> offsets_, indices_;
+  std::vector<std::vector<std::uint32_t>> block_indices_;
+  std::vector<std::vector<std::uint32_t>> block_counts_;
+};
+
+extern template class NeighbourGrid<2>;
+extern template class NeighbourGrid<3>;
+
+}  // namespace sph

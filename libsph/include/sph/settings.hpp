@@ -1,0 +1,57 @@
+#pragma once
+/// Numerical settings of a simulation: a plain struct (no file format knows about it here; the
+/// apps fill it from the case file).
+#include <sph/eos.hpp>
+#include <sph/kernel.hpp>
+#include <sph/real.hpp>
+
+#include <string_view>
+
+namespace sph {
+
+/// Density diffusion added to the continuity equation.
+enum class DensityDiffusion {
+  none,
+  molteni,    ///< Molteni & Colagrossi (2009): delta h c0 sum psi_ij . grad W_ij V_j
+  fourtakas,  ///< the same with the hydrostatic part of the density difference removed
+              ///< (Fourtakas et al. 2019), so still water is not diffused towards uniform density
+};
+
+std::string_view diffusion_name(DensityDiffusion d);
+DensityDiffusion parse_diffusion(std::string_view name);
+
+template <int D>
+struct Settings {
+  Real dx = Real(0.01);             ///< initial particle spacing [m]
+  Real h_over_dx = Real(1.33);      ///< smoothing length h = h_over_dx * dx
+  KernelType kernel = KernelType::cubic_spline;
+  EquationOfState eos{};            ///< rho0, c0, gamma
+  Vec<D> gravity = Vec<D>::Unit(D - 1) * Real(-9.81);  ///< [m/s^2]
+  Real viscosity = Real(1.0e-3);    ///< dynamic viscosity mu of the fluid [Pa s], Morris term of eq (6)
+  Real alpha = Real(0.08);          ///< Monaghan artificial viscosity, linear term only (paper, sec. 2)
+  bool kernel_gradient_correction = false;
+  /// KGC falls back to the plain gradient where |det| of the uncorrected matrix is below this
+  /// (free surface, sparse neighbourhoods); for a full neighbourhood det is about 1.
+  Real kgc_min_determinant = Real(0.3);
+  DensityDiffusion diffusion = DensityDiffusion::none;
+  Real delta = Real(0.1);           ///< density diffusion coefficient
+  int shepard_interval = 0;         ///< re-initialise fluid density by Shepard every n steps (0 = off)
+  bool adaptive_dt = true;
+  double dt = 1.0e-5;               ///< fixed time step [s] when adaptive_dt is false
+  Real cfl_sound = Real(0.2);       ///< dt <= cfl_sound h / (c0 + |v|max)
+  Real cfl_force = Real(0.25);      ///< dt <= cfl_force sqrt(h / |a|max)
+  Real cfl_viscous = Real(0.125);   ///< dt <= cfl_viscous h^2 / nu
+  int reorder_interval = 1;         ///< reorder particles by cell every n steps
+  /// A fluid particle outside [domain_lo, domain_hi] stops the run.
+  Vec<D> domain_lo = Vec<D>::Constant(-1e30);
+  Vec<D> domain_hi = Vec<D>::Constant(1e30);
+
+  Real h() const { return h_over_dx * dx; }
+  Real particle_volume() const {
+    Real v = 1;
+    for (int d = 0; d < D; ++d) v *= dx;
+    return v;
+  }
+};
+
+}  // namespace sph

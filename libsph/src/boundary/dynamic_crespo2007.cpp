@@ -1,0 +1,80 @@
+#include <sph/boundary/dynamic_crespo2007.hpp>
+#include <sph/geometry.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+template <int D>
+void DynamicBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
+                                       std::int32_t body, ParticleSet<D>& particles) const {
+  // Layers down to the support radius 2h below the surface, so that a fluid particle touching
+  // the wall sees a full kernel support.
+  const Real layers = std::ceil(2 * settings.h() / settings.dx - Real(1e-6));
+  const Real thickness = layers * settings.dx;
+  const Real rho0 = settings.eos.rho0;
+  const Real mass = rho0 * settings.particle_volume();
+  const auto pts = lattice_points<D>(solid.lo, solid.hi, settings.dx, [&](const Vec<D>& p) {
+    const Real d = solid.signed_distance(p);
+    return d > 0 && d <= thickness;
+  });
+  for (const auto& p : pts)
+    particles.add(p, Vec<D>::Zero(), rho0, mass, Kind::dynamic, body,
+                  surface_normal(solid, p, Real(0.01) * settings.dx));
+}
+
+template <int D>
+void DynamicBoundary<D>::initialize(StageContext<D>& ctx) {
+  // Start from the Shepard average of the neighbouring fluid's (hydrostatic) density, so the wall
+  // holds the initial pressure instead of absorbing a start-up shock.
+  auto& P = ctx.particles;
+  for (std::uint32_t b : ctx.members) {
+    Real num = 0, den = 0;
+    for (std::uint32_t j : ctx.neighbours.neighbours(b)) {
+      if (P.kind[j] != Kind::fluid) continue;
+      const Real W = ctx.kernel.W((P.x[b] - P.x[j]).norm());
+      num += P.m[j] * W;
+      den += P.m[j] / P.rho[j] * W;
+    }
+    P.rho[b] = den > 0 ? std::max(num / den, ctx.settings.eos.rho0) : ctx.settings.eos.rho0;
+    P.p[b] = ctx.settings.eos.pressure(P.rho[b]);
+  }
+}
+
+template <int D>
+void DynamicBoundary<D>::update_virtual(StageContext<D>& ctx) {
+  auto& P = ctx.particles;
+  for (std::uint32_t b : ctx.members) P.p[b] = ctx.settings.eos.pressure(P.rho[b]);
+}
+
+template <int D>
+void DynamicBoundary<D>::density_rates(StageContext<D>& ctx) {
+  auto& P = ctx.particles;
+  const auto& members = ctx.members;
+  const std::size_t n = members.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t b = members[k];
+    Real dr = 0;
+    for (std::uint32_t j : ctx.neighbours.neighbours(b)) {
+      if (P.kind[j] != Kind::fluid) continue;
+      const Vec<D> xbj = P.x[b] - P.x[j];
+      dr += P.m[j] * (P.v[b] - P.v[j]).dot(ctx.kernel.F(xbj.norm()) * xbj);  // eq (5)
+    }
+    ctx.density_rate[b] = dr;
+  }
+}
+
+template <int D>
+void DynamicBoundary<D>::after_density_update(StageContext<D>& ctx) {
+  auto& P = ctx.particles;
+  const Real rho0 = ctx.settings.eos.rho0;
+  for (std::uint32_t b : ctx.members)
+    if (P.rho[b] < rho0) P.rho[b] = rho0;
+}
+
+template class DynamicBoundary<2>;
+template class DynamicBoundary<3>;
+
+}  // namespace sph

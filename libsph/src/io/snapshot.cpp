@@ -1,0 +1,170 @@
+#include <sph/io/atomic_file.hpp>
+#include <sph/io/snapshot.hpp>
+
+#include <hdf5.h>
+
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sph::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Owns one HDF5 identifier. close() reports failure (a failed file close can mean lost data);
+// the destructor only cleans up after an exception.
+class Handle {
+ public:
+  using Closer = herr_t (*)(hid_t);
+  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
+  Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
+  Handle(const Handle&) = delete;
+  Handle& operator=(const Handle&) = delete;
+  Handle& operator=(Handle&&) = delete;
+  ~Handle() {
+    if (id_ >= 0) closer_(id_);
+  }
+  hid_t get() const { return id_; }
+  bool valid() const { return id_ >= 0; }
+  bool close() {
+    const herr_t rc = closer_(id_);
+    id_ = -1;
+    return rc >= 0;
+  }
+
+ private:
+  hid_t id_;
+  Closer closer_;
+};
+
+class SnapshotWriter {
+ public:
+  SnapshotWriter(const fs::path& target, hid_t file) : target_(target), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error("write_snapshot " + target_.string() + ": " + what);
+  }
+
+  // cols == 0 writes a 1-D dataset of `rows` values.
+  void dataset(const std::string& name, hid_t file_type, hid_t mem_type, const void* data,
+               hsize_t rows, hsize_t cols = 0) {
+    const hsize_t dims[2] = {rows, cols};
+    Handle space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
+    if (!space.valid()) fail("cannot create dataspace for dataset '" + name + "'");
+    Handle set(H5Dcreate2(file_, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
+                          H5P_DEFAULT),
+               H5Dclose);
+    if (!set.valid()) fail("cannot create dataset '" + name + "'");
+    // HDF5 rejects a null buffer even for zero elements, and there is nothing to write anyway.
+    if (rows * (cols == 0 ? 1 : cols) > 0 &&
+        H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
+      fail("cannot write dataset '" + name + "'");
+    if (!set.close()) fail("cannot close dataset '" + name + "'");
+  }
+
+  void attribute(const std::string& name, hid_t file_type, hid_t mem_type, const void* value) {
+    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
+    if (!space.valid()) fail("cannot create dataspace for attribute '" + name + "'");
+    Handle attr(H5Acreate2(file_, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
+                H5Aclose);
+    if (!attr.valid()) fail("cannot create attribute '" + name + "'");
+    if (H5Awrite(attr.get(), mem_type, value) < 0) fail("cannot write attribute '" + name + "'");
+    if (!attr.close()) fail("cannot close attribute '" + name + "'");
+  }
+
+ private:
+  const fs::path& target_;
+  hid_t file_;
+};
+
+hid_t native_real() { return sizeof(Real) == sizeof(double) ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT; }
+
+// ParaView wants three coordinates per point whatever the dimension.
+template <int D>
+std::vector<double> as_xyz(const std::vector<Vec<D>>& a) {
+  std::vector<double> out(3 * a.size(), 0.0);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (int k = 0; k < D; ++k) out[3 * i + static_cast<std::size_t>(k)] = static_cast<double>(a[i][k]);
+  return out;
+}
+
+const std::set<std::string>& reserved_names() {
+  static const std::set<std::string> names{"position", "velocity", "density", "pressure",
+                                           "mass",     "kind",     "body",    "id"};
+  return names;
+}
+
+template <int D>
+void check_sizes(const ParticleSet<D>& ps) {
+  const std::size_t n = ps.size();
+  const bool same = ps.v.size() == n && ps.rho.size() == n && ps.p.size() == n &&
+                    ps.m.size() == n && ps.kind.size() == n && ps.body.size() == n &&
+                    ps.id.size() == n;
+  if (!same) throw std::invalid_argument("write_snapshot: particle fields differ in length");
+}
+
+void check_extra_fields(const ExtraFields& extra, std::size_t n) {
+  std::set<std::string> seen;
+  for (const auto& [name, values] : extra) {
+    if (name.empty() || name == "." || name.find('/') != std::string::npos)
+      throw std::invalid_argument("write_snapshot: bad extra field name '" + name + "'");
+    if (reserved_names().count(name) || !seen.insert(name).second)
+      throw std::invalid_argument("write_snapshot: duplicate field name '" + name + "'");
+    if (values.size() != n)
+      throw std::invalid_argument("write_snapshot: extra field '" + name + "' has " +
+                                  std::to_string(values.size()) + " values for " +
+                                  std::to_string(n) + " particles");
+  }
+}
+
+}  // namespace
+
+template <int D>
+void write_snapshot(const fs::path& file, const ParticleSet<D>& particles, double time,
+                    long long step, const ExtraFields& extra_fields) {
+  const std::size_t n = particles.size();
+  check_sizes(particles);
+  check_extra_fields(extra_fields, n);
+  // Failures must surface as exceptions, not as HDF5's stack dump on stderr.
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+
+  write_atomically(file, [&](const fs::path& temporary) {
+    Handle h5(H5Fcreate(temporary.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    if (!h5.valid())
+      throw std::runtime_error("write_snapshot " + file.string() + ": cannot create " +
+                               temporary.string());
+    SnapshotWriter w(file, h5.get());
+    const hsize_t rows = n;
+    const std::vector<double> xyz = as_xyz<D>(particles.x);
+    const std::vector<double> uvw = as_xyz<D>(particles.v);
+    w.dataset("position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, xyz.data(), rows, 3);
+    w.dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, uvw.data(), rows, 3);
+    // HDF5 widens float to float64 itself when Real is float.
+    w.dataset("density", H5T_IEEE_F64LE, native_real(), particles.rho.data(), rows);
+    w.dataset("pressure", H5T_IEEE_F64LE, native_real(), particles.p.data(), rows);
+    w.dataset("mass", H5T_IEEE_F64LE, native_real(), particles.m.data(), rows);
+    static_assert(sizeof(Kind) == sizeof(std::uint8_t));
+    w.dataset("kind", H5T_STD_U8LE, H5T_NATIVE_UINT8, particles.kind.data(), rows);
+    w.dataset("body", H5T_STD_I32LE, H5T_NATIVE_INT32, particles.body.data(), rows);
+    w.dataset("id", H5T_STD_U32LE, H5T_NATIVE_UINT32, particles.id.data(), rows);
+    for (const auto& [name, values] : extra_fields)
+      w.dataset(name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, values.data(), rows);
+
+    const long long step_value = step;
+    const int dimension = D;
+    w.attribute("time", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, &time);
+    w.attribute("step", H5T_STD_I64LE, H5T_NATIVE_LLONG, &step_value);
+    w.attribute("dimension", H5T_STD_I32LE, H5T_NATIVE_INT, &dimension);
+    if (!h5.close()) w.fail("cannot close " + temporary.string());
+  });
+}
+
+template void write_snapshot<2>(const fs::path&, const ParticleSet<2>&, double, long long,
+                                const ExtraFields&);
+template void write_snapshot<3>(const fs::path&, const ParticleSet<3>&, double, long long,
+                                const ExtraFields&);
+
+}  // namespace sph::io

@@ -1,0 +1,141 @@
+#include <sph/neighbour_grid.hpp>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace sph {
+
+template <int D>
+void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius) {
+  if (!(radius > 0)) throw std::invalid_argument("neighbour search radius must be positive");
+  radius_ = radius;
+  const std::size_t n = x.size();
+  Vec<D> lo = Vec<D>::Constant(0), hi = Vec<D>::Constant(0);
+  if (n) {
+    lo = x[0];
+    hi = x[0];
+    for (const auto& p : x) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  if (!lo.allFinite() || !hi.allFinite())
+    throw std::runtime_error("neighbour search: a particle position is not finite");
+  lo_ = lo;
+  std::int64_t total = 1;
+  for (int d = 0; d < D; ++d) {
+    ncell_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / radius)) + 1;
+    total *= ncell_[d];
+  }
+  if (total > std::int64_t(1) << 31)
+    throw std::runtime_error("neighbour search: domain spans too many cells (a particle flew away?)");
+  cell_of_.resize(n);
+  cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) {
+    std::int64_t c = 0;
+    for (int d = D - 1; d >= 0; --d) {
+      auto k = static_cast<std::int64_t>((x[i][d] - lo[d]) / radius);
+      k = std::clamp<std::int64_t>(k, 0, ncell_[d] - 1);
+      c = c * ncell_[d] + k;  // x is the fastest index: cells along x are contiguous
+    }
+    cell_of_[i] = static_cast<std::uint32_t>(c);
+    ++cell_start_[c + 1];
+  }
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  sorted_.resize(n);
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+template <int D>
+std::vector<std::uint32_t> NeighbourGrid<D>::cell_order(const std::vector<Vec<D>>& x, Real radius) {
+  bin(x, radius);
+  return sorted_;
+}
+
+template <int D>
+void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
+  bin(x, radius);
+  const std::size_t n = x.size();
+  const Real r2max = radius * radius;
+  const int nthreads = omp_get_max_threads();
+  block_indices_.resize(static_cast<std::size_t>(nthreads));
+  block_counts_.resize(static_cast<std::size_t>(nthreads));
+  offsets_.resize(n + 1);
+  int used = 1;
+
+#pragma omp parallel num_threads(nthreads)
+  {
+    const int t = omp_get_thread_num();
+    const int nt = omp_get_num_threads();
+#pragma omp single
+    used = nt;
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
+    const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    auto& idx = block_indices_[static_cast<std::size_t>(t)];
+    auto& cnt = block_counts_[static_cast<std::size_t>(t)];
+    idx.clear();
+    cnt.assign(end - begin, 0);
+    for (std::size_t i = begin; i < end; ++i) {
+      const Vec<D> xi = x[i];
+      // Cell coordinates of i.
+      std::int64_t c = cell_of_[i];
+      Eigen::Matrix<std::int64_t, D, 1> k;
+      for (int d = 0; d < D; ++d) {
+        k[d] = c % ncell_[d];
+        c /= ncell_[d];
+      }
+      const std::int64_t x_lo = std::max<std::int64_t>(k[0] - 1, 0);
+      const std::int64_t x_hi = std::min<std::int64_t>(k[0] + 1, ncell_[0] - 1);
+      const std::size_t before = idx.size();
+      // Iterate the 3^(D-1) rows of cells; each row of three x-cells is contiguous in sorted_.
+      constexpr int rows = D == 2 ? 3 : 9;
+      for (int r = 0; r < rows; ++r) {
+        std::int64_t cell = 0;
+        bool inside = true;
+        int rr = r;
+        for (int d = D - 1; d >= 1; --d) {
+          const std::int64_t kd = k[d] + (rr % 3) - 1;
+          rr /= 3;
+          if (kd < 0 || kd >= ncell_[d]) {
+            inside = false;
+            break;
+          }
+          cell = cell * ncell_[d] + kd;
+        }
+        if (!inside) continue;
+        const std::int64_t row = cell * ncell_[0];
+        const std::uint32_t jb = cell_start_[row + x_lo];
+        const std::uint32_t je = cell_start_[row + x_hi + 1];
+        for (std::uint32_t s = jb; s < je; ++s) {
+          const std::uint32_t j = sorted_[s];
+          if (j == i) continue;
+          if ((x[j] - xi).squaredNorm() < r2max) idx.push_back(j);
+        }
+      }
+      cnt[i - begin] = static_cast<std::uint32_t>(idx.size() - before);
+    }
+  }
+  offsets_[0] = 0;
+  std::size_t i = 0;
+  for (int t = 0; t < used; ++t)
+    for (std::uint32_t c : block_counts_[static_cast<std::size_t>(t)]) {
+      offsets_[i + 1] = offsets_[i] + c;
+      ++i;
+    }
+  indices_.resize(offsets_[n]);
+#pragma omp parallel for schedule(static) num_threads(used)
+  for (int t = 0; t < used; ++t) {
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(used);
+    std::copy(block_indices_[static_cast<std::size_t>(t)].begin(),
+              block_indices_[static_cast<std::size_t>(t)].end(), indices_.begin() + offsets_[begin]);
+  }
+}
+
+template class NeighbourGrid<2>;
+template class NeighbourGrid<3>;
+
+}  // namespace sph

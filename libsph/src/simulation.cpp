@@ -1,0 +1,317 @@
+#include <sph/fluid_equations.hpp>
+#include <sph/simulation.hpp>
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace sph {
+
+template <int D>
+Simulation<D>::Simulation(const Settings<D>& settings)
+    : settings_(settings), kernel_(settings.kernel, settings.h()) {
+  if (!(settings.dx > 0)) throw std::invalid_argument("dx must be positive");
+  if (!(settings.h_over_dx > 0)) throw std::invalid_argument("h_over_dx must be positive");
+}
+
+template <int D>
+std::int32_t Simulation<D>::add_boundary(const std::string& name,
+                                         std::unique_ptr<BoundaryTreatment<D>> treatment,
+                                         const SolidGeometry<D>& solid) {
+  if (initialized_) throw std::logic_error("add_boundary after initialize");
+  const auto body = static_cast<std::int32_t>(boundaries_.size());
+  treatment->lay_particles(solid, settings_, body, particles_);
+  boundaries_.push_back({name, std::move(treatment), nullptr, {}});
+  return body;
+}
+
+template <int D>
+void Simulation<D>::set_motion(std::int32_t body, std::shared_ptr<BoundaryMotion<D>> motion) {
+  boundaries_.at(static_cast<std::size_t>(body)).motion = std::move(motion);
+}
+
+template <int D>
+StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
+  return StageContext<D>{particles_, grid_, kernel_, settings_, accel_, drho_, b.members, t};
+}
+
+template <int D>
+void Simulation<D>::rebuild_neighbours() {
+  const Real radius = kernel_.support_radius();
+  if (settings_.reorder_interval > 0 && step_ % settings_.reorder_interval == 0)
+    particles_.permute(grid_.cell_order(particles_.x, radius));
+  grid_.build(particles_.x, radius);
+
+  const std::size_t n = particles_.size();
+  in_sums_.resize(n);
+  evolves_rho_.resize(n);
+  for (auto& b : boundaries_) b.members.clear();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Kind k = particles_.kind[i];
+    if (k == Kind::fluid) {
+      in_sums_[i] = 1;
+      evolves_rho_[i] = 1;
+      continue;
+    }
+    auto& b = boundaries_.at(static_cast<std::size_t>(particles_.body[i]));
+    b.members.push_back(static_cast<std::uint32_t>(i));
+    in_sums_[i] = b.treatment->in_fluid_sums(k) ? 1 : 0;
+    evolves_rho_[i] = b.treatment->evolves_density() ? 1 : 0;
+  }
+}
+
+template <int D>
+void Simulation<D>::initialize(bool restarted) {
+  const std::size_t n = particles_.size();
+  accel_.assign(n, Vec<D>::Zero());
+  drho_.assign(n, 0);
+  p_rho2_.assign(n, 0);
+  initialized_ = true;
+  if (restarted) return;
+  rebuild_neighbours();
+  for (std::size_t i = 0; i < n; ++i)
+    if (particles_.kind[i] == Kind::fluid) particles_.p[i] = settings_.eos.pressure(particles_.rho[i]);
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, time_);
+    b.treatment->initialize(ctx);
+  }
+}
+
+template <int D>
+void Simulation<D>::restore(double time, long long step) {
+  time_ = time;
+  step_ = step;
+}
+
+template <int D>
+void Simulation<D>::compute_kgc() {
+  const std::size_t n = particles_.size();
+  kgc_.resize(n);
+  const auto& P = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so the
+    // corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
+    Mat<D> M = Mat<D>::Zero();
+    for (std::uint32_t j : grid_.neighbours(i)) {
+      if (!in_sums_[j]) continue;
+      const Vec<D> xij = P.x[i] - P.x[j];
+      const Real F = kernel_.F(xij.norm());
+      M.noalias() -= (P.m[j] / P.rho[j] * F) * xij * xij.transpose();
+    }
+    const Real det = M.determinant();
+    kgc_[i] = std::abs(det) > settings_.kgc_min_determinant ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
+  }
+}
+
+template <int D>
+void Simulation<D>::fluid_rates() {
+  const std::size_t n = particles_.size();
+  const auto& P = particles_;
+  const Real h = kernel_.h();
+  const PairConstants k{h, Real(0.01) * h * h, settings_.alpha * settings_.eos.c0 * h, settings_.viscosity};
+  const bool kgc = settings_.kernel_gradient_correction;
+  const bool diffusion = settings_.diffusion != DensityDiffusion::none;
+  const bool hydrostatic = settings_.diffusion == DensityDiffusion::fourtakas;
+  const Real delta_h_c0 = settings_.delta * h * settings_.eos.c0;
+  // Hydrostatic density difference rho_j - rho_i of still water: rho0 g . (x_j - x_i) / c0^2.
+  const Vec<D> g_rho_c2 = settings_.gravity * (settings_.eos.rho0 / (settings_.eos.c0 * settings_.eos.c0));
+  const Vec<D> gravity = settings_.gravity;
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    const Vec<D> xi = P.x[i], vi = P.v[i];
+    const Real rhoi = P.rho[i], pri = p_rho2_[i];
+    Vec<D> a = Vec<D>::Zero();
+    Real dr = 0, diff = 0;
+    for (std::uint32_t j : grid_.neighbours(i)) {
+      if (!in_sums_[j]) continue;
+      const Vec<D> xij = xi - P.x[j];
+      const Real r2 = xij.squaredNorm();
+      const Real F = kernel_.F(std::sqrt(r2));
+      const Vec<D> grad = kgc ? Vec<D>(kgc_[i] * (F * xij)) : Vec<D>(F * xij);
+      const Vec<D> vij = vi - P.v[j];
+      const Real mj = P.m[j], rhoj = P.rho[j];
+      dr += mj * vij.dot(grad);  // eq (5)
+      a += pair_acceleration<D>(k, xij, r2, vij, grad, F, rhoi, rhoj, pri, p_rho2_[j], mj);
+      if (diffusion && P.kind[j] == Kind::fluid) {
+        // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad = -F r^2:
+        // the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
+        Real drho = rhoj - rhoi;
+        if (hydrostatic) drho -= g_rho_c2.dot(-xij);
+        diff -= 2 * drho * F * r2 / (r2 + k.eta2) * (mj / rhoj);
+      }
+    }
+    accel_[i] = a + gravity;
+    drho_[i] = dr + delta_h_c0 * diff;
+  }
+}
+
+template <int D>
+void Simulation<D>::evaluate_rates(double t) {
+  const std::size_t n = particles_.size();
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, t);
+    b.treatment->update_virtual(ctx);
+  }
+  auto& P = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+    p_rho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+    if (P.kind[i] != Kind::fluid) {
+      accel_[i].setZero();
+      drho_[i] = 0;
+    }
+  }
+  if (settings_.kernel_gradient_correction) compute_kgc();
+  fluid_rates();
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, t);
+    b.treatment->add_fluid_forces(ctx);
+    if (b.treatment->evolves_density()) b.treatment->density_rates(ctx);
+  }
+}
+
+template <int D>
+double Simulation<D>::stable_dt() const {
+  if (!settings_.adaptive_dt) return settings_.dt;
+  const auto& P = particles_;
+  Real vmax2 = 0, amax2 = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    vmax2 = std::max(vmax2, P.v[i].squaredNorm());
+    amax2 = std::max(amax2, accel_[i].squaredNorm());
+  }
+  const double h = kernel_.h();
+  double dt = settings_.cfl_sound * h / (settings_.eos.c0 + std::sqrt(double(vmax2)));
+  if (amax2 > 0) dt = std::min(dt, settings_.cfl_force * std::sqrt(h / std::sqrt(double(amax2))));
+  const double nu = settings_.viscosity / settings_.eos.rho0;
+  if (nu > 0) dt = std::min(dt, settings_.cfl_viscous * h * h / nu);
+  return dt;
+}
+
+template <int D>
+void Simulation<D>::step() {
+  if (!initialized_) throw std::logic_error("Simulation::step before initialize");
+  auto& P = particles_;
+  rebuild_neighbours();
+  const std::size_t n = P.size();
+  accel_.resize(n);
+  drho_.resize(n);
+  p_rho2_.resize(n);
+
+  // Stage 1: rates at t^n, then the half step to t^n + dt/2.
+  evaluate_rates(time_);
+  const double dt = stable_dt();
+  dt_ = dt;
+  const Real half = Real(0.5 * dt);
+  x0_ = P.x;
+  v0_ = P.v;
+  rho0_ = P.rho;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (evolves_rho_[i]) P.rho[i] = rho0_[i] + half * drho_[i];
+    if (P.kind[i] != Kind::fluid) continue;
+    P.x[i] = x0_[i] + half * v0_[i];
+    P.v[i] = v0_[i] + half * accel_[i];
+  }
+  for (auto& b : boundaries_) {
+    if (b.motion) b.motion->move(P, b.members, time_ + 0.5 * dt);
+    auto ctx = context(b, time_ + 0.5 * dt);
+    b.treatment->after_density_update(ctx);
+  }
+
+  // Stage 2: rates at the midpoint, then the full step from t^n.
+  evaluate_rates(time_ + 0.5 * dt);
+  const Real full = Real(dt);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (evolves_rho_[i]) P.rho[i] = rho0_[i] + full * drho_[i];
+    if (P.kind[i] != Kind::fluid) continue;
+    P.v[i] = v0_[i] + full * accel_[i];
+    P.x[i] = x0_[i] + half * (v0_[i] + P.v[i]);
+  }
+  time_ += dt;
+  ++step_;
+  for (auto& b : boundaries_) {
+    if (b.motion) b.motion->move(P, b.members, time_);
+    auto ctx = context(b, time_);
+    b.treatment->after_density_update(ctx);
+  }
+  if (settings_.shepard_interval > 0 && step_ % settings_.shepard_interval == 0) shepard_filter();
+  // Pressures consistent with the final densities, for probes and snapshots.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+  check_state();
+}
+
+template <int D>
+void Simulation<D>::shepard_filter() {
+  // rho_i = sum_j m_j W_ij / sum_j V_j W_ij over the particle itself and its neighbours in the
+  // sums. Positions moved during the step; the list is still valid to O(|v| dt / h) at the edge
+  // of the support, where W is negligible.
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  std::vector<Real> filtered(n);
+  const Real W0 = kernel_.W(0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    Real num = P.m[i] * W0, den = P.m[i] / P.rho[i] * W0;
+    for (std::uint32_t j : grid_.neighbours(i)) {
+      if (!in_sums_[j]) continue;
+      const Real W = kernel_.W((P.x[i] - P.x[j]).norm());
+      num += P.m[j] * W;
+      den += P.m[j] / P.rho[j] * W;
+    }
+    filtered[i] = num / den;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::fluid) P.rho[i] = filtered[i];
+}
+
+template <int D>
+void Simulation<D>::check_state() {
+  const auto& P = particles_;
+  auto vec = [](const Vec<D>& v) {
+    std::ostringstream s;
+    s << "(";
+    for (int d = 0; d < D; ++d) s << (d ? ", " : "") << v[d];
+    s << ")";
+    return s.str();
+  };
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool fluid = P.kind[i] == Kind::fluid;
+    const bool finite = P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) &&
+                        std::isfinite(P.p[i]);
+    std::ostringstream msg;
+    if (!finite) {
+      msg << "non-finite state of " << kind_name(P.kind[i]) << " particle id " << P.id[i] << " at "
+          << vec(P.x[i]) << ", velocity " << vec(P.v[i]) << ", density " << P.rho[i] << ", at t = "
+          << time_ << " s (step " << step_ << ")";
+      failure_ = msg.str();
+      return;
+    }
+    if (fluid && ((P.x[i].array() < settings_.domain_lo.array()).any() ||
+                  (P.x[i].array() > settings_.domain_hi.array()).any())) {
+      msg << "fluid particle id " << P.id[i] << " left the domain " << vec(settings_.domain_lo) << " - "
+          << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
+          << ", at t = " << time_ << " s (step " << step_ << ")";
+      failure_ = msg.str();
+      return;
+    }
+  }
+}
+
+template class Simulation<2>;
+template class Simulation<3>;
+
+}  // namespace sph

@@ -1,0 +1,22 @@
+include(Catch)
+# Fast unit tests: one executable, every TEST_CASE a ctest entry.
+file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+add_executable(unit_tests main.cpp ${UNIT_SOURCES})
+target_link_libraries(unit_tests PRIVATE sph sph_case coupling Catch2::Catch2 sph_warnings)
+target_compile_definitions(unit_tests PRIVATE SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+
+# Validation tests: physics against data at coarse resolution (minutes, not hours).
+file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
+if(VALIDATION_SOURCES)
+  add_executable(validation_tests main.cpp ${VALIDATION_SOURCES})
+  target_link_libraries(validation_tests PRIVATE sph sph_case coupling Catch2::Catch2 sph_warnings)
+  target_compile_definitions(validation_tests PRIVATE SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
+  catch_discover_tests(validation_tests TEST_PREFIX "validation: " PROPERTIES LABELS validation)
+endif()
+
+# A tiny consumer project built against the installed package (find_package(sph)).
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+          -DMAIN_BINARY_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(package_consumer PROPERTIES LABELS unit)

@@ -1,0 +1,21 @@
+# Installs the main build into a scratch prefix, then configures, builds and runs the consumer
+# project against it. Arguments: SOURCE_DIR, BUILD_DIR, MAIN_BINARY_DIR.
+set(prefix ${BUILD_DIR}/prefix)
+file(REMOVE_RECURSE ${BUILD_DIR})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${MAIN_BINARY_DIR} --prefix ${prefix} RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "install failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} -S ${SOURCE_DIR}/tests/consumer -B ${BUILD_DIR}/build
+                        -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "configuring the consumer failed")
+endif()
+execute_process(COMMAND ${CMAKE_COMMAND} --build ${BUILD_DIR}/build RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "building the consumer failed")
+endif()
+execute_process(COMMAND ${BUILD_DIR}/build/consumer RESULT_VARIABLE rc)
+if(rc)
+  message(FATAL_ERROR "the consumer failed to run")
+endif()

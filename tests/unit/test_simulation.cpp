@@ -1,0 +1,223 @@
+// Whole-step properties of Simulation on small tanks with dynamic boundary particles: mass is
+// conserved exactly, the result does not depend on the number of OpenMP threads (bit for bit),
+// and a fluid particle leaving the domain is reported.
+#include <catch2/catch.hpp>
+
+#include <sph/boundary/registry.hpp>
+#include <sph/geometry.hpp>
+#include <sph/simulation.hpp>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace {
+
+using sph::Real;
+using sph::Simulation;
+using sph::Vec;
+
+struct ThreadCountGuard {
+  int saved = omp_get_max_threads();
+  ~ThreadCountGuard() { omp_set_num_threads(saved); }
+};
+
+template <int D>
+struct Case {
+  Vec<D> tank_hi;   // tank [0, tank_hi]
+  Vec<D> water_hi;  // water [0, water_hi], surface at water_hi[D - 1]
+};
+
+Case<2> small_2d() { return {Vec<2>(Real(0.3), Real(0.2)), Vec<2>(Real(0.2), Real(0.1))}; }
+// 4 x 3 x 3 = 36 fluid particles in a 0.06 x 0.05 x 0.06 tank (about 1300 wall particles).
+Case<3> tiny_3d() { return {Vec<3>(Real(0.06), Real(0.05), Real(0.06)), Vec<3>(Real(0.04), Real(0.03), Real(0.03))}; }
+
+template <int D>
+sph::Settings<D> base_settings() {
+  sph::Settings<D> s;
+  s.dx = Real(0.01);
+  s.eos.c0 = 20;
+  return s;
+}
+
+template <int D>
+std::unique_ptr<Simulation<D>> make_tank(const sph::Settings<D>& s, const Case<D>& c) {
+  auto sim = std::make_unique<Simulation<D>>(s);
+  const Real layers = std::ceil(2 * s.h() / s.dx);
+  const auto tank = sph::box_tank<D>(Vec<D>::Zero(), c.tank_hi, layers * s.dx);
+  sim->add_boundary("tank", sph::make_boundary_treatment<D>("dynamic"), tank);
+  sph::fill_box<D>(sim->particles(), s, Vec<D>::Zero(), c.water_hi, {&tank});
+  sph::set_hydrostatic<D>(sim->particles(), s, c.water_hi[D - 1]);
+  sim->initialize();
+  return sim;
+}
+
+// State indexed by particle id (the particle order is permuted by cell every step).
+template <int D>
+struct State {
+  std::vector<Vec<D>> x, v;
+  std::vector<Real> rho, m;
+  std::vector<sph::Kind> kind;
+};
+
+template <int D>
+State<D> by_id(const sph::ParticleSet<D>& P) {
+  State<D> s;
+  const std::size_t n = P.size();
+  s.x.resize(n);
+  s.v.resize(n);
+  s.rho.resize(n);
+  s.m.resize(n);
+  s.kind.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = P.id[i];
+    REQUIRE(k < n);
+    s.x[k] = P.x[i];
+    s.v[k] = P.v[i];
+    s.rho[k] = P.rho[i];
+    s.m[k] = P.m[i];
+    s.kind[k] = P.kind[i];
+  }
+  return s;
+}
+
+template <int D>
+State<D> run(const sph::Settings<D>& s, const Case<D>& c, int threads, int steps, double* time = nullptr) {
+  ThreadCountGuard guard;
+  omp_set_num_threads(threads);
+  auto sim = make_tank<D>(s, c);
+  for (int k = 0; k < steps; ++k) {
+    sim->step();
+    REQUIRE_FALSE(sim->failure().has_value());
+  }
+  if (time) *time = sim->time();
+  return by_id<D>(sim->particles());
+}
+
+// Number of (particle, component) entries that differ in their bits (== on doubles; NaN differs).
+template <int D>
+std::size_t differences(const State<D>& a, const State<D>& b) {
+  std::size_t diff = 0;
+  REQUIRE(a.x.size() == b.x.size());
+  for (std::size_t k = 0; k < a.x.size(); ++k) {
+    for (int d = 0; d < D; ++d) {
+      diff += a.x[k][d] != b.x[k][d];
+      diff += a.v[k][d] != b.v[k][d];
+    }
+    diff += a.rho[k] != b.rho[k];
+    diff += a.kind[k] != b.kind[k];
+  }
+  return diff;
+}
+
+template <int D>
+void check_thread_independence(const sph::Settings<D>& s, const Case<D>& c, int steps) {
+  double t1 = 0, t2 = 0;
+  const auto one = run<D>(s, c, 1, steps, &t1);
+  const auto two = run<D>(s, c, 2, steps, &t2);
+  CHECK(t1 == t2);  // adaptive dt from identical states is identical
+  CHECK(differences<D>(one, two) == 0);
+  // The run did something: the fluid moved off the lattice and its density changed.
+  const auto start = run<D>(s, c, 1, 0);
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < one.x.size(); ++k)
+    if (one.kind[k] == sph::Kind::fluid && one.x[k] != start.x[k]) ++moved;
+  CHECK(moved > 0);
+  CHECK(differences<D>(one, start) > 0);
+}
+
+}  // namespace
+
+TEST_CASE("simulation: total fluid mass is exactly conserved over 50 steps, walls stay put", "[simulation]") {
+  const auto s = base_settings<2>();
+  auto sim = make_tank<2>(s, small_2d());
+  const auto before = by_id<2>(sim->particles());
+  const std::size_t n = sim->particles().size();
+  const std::size_t n_fluid = sim->particles().count(sph::Kind::fluid);
+  REQUIRE(n_fluid == 200);  // 20 x 10 lattice points of water
+  auto fluid_mass = [](const State<2>& st) {
+    Real m = 0;  // summed in id order, so the sum is the same expression before and after
+    for (std::size_t k = 0; k < st.m.size(); ++k)
+      if (st.kind[k] == sph::Kind::fluid) m += st.m[k];
+    return m;
+  };
+  const Real m0 = fluid_mass(before);
+  for (int k = 0; k < 50; ++k) sim->step();
+  CHECK(sim->step_count() == 50);
+  CHECK(sim->time() > 0);
+  CHECK_FALSE(sim->failure().has_value());
+  REQUIRE(sim->particles().size() == n);
+  CHECK(sim->particles().count(sph::Kind::fluid) == n_fluid);
+  const auto after = by_id<2>(sim->particles());
+  CHECK(fluid_mass(after) == m0);  // masses never change: exact
+  std::size_t changed_mass = 0, moved_wall = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    changed_mass += after.m[k] != before.m[k];
+    if (after.kind[k] != sph::Kind::fluid) moved_wall += after.x[k] != before.x[k];
+  }
+  CHECK(changed_mass == 0);
+  CHECK(moved_wall == 0);  // fixed walls: dynamic particles are never moved
+  // A hydrostatic start in a closed tank stays calm: no fluid particle has left the tank.
+  for (std::size_t k = 0; k < n; ++k)
+    if (after.kind[k] == sph::Kind::fluid) {
+      INFO("fluid id " << k << " at (" << after.x[k].x() << ", " << after.x[k].y() << ")");
+      REQUIRE(after.x[k].x() > 0);
+      REQUIRE(after.x[k].x() < Real(0.3));
+      REQUIRE(after.x[k].y() > 0);
+    }
+}
+
+TEST_CASE("simulation: 1 and 2 threads give bit-identical results in 2D", "[simulation]") {
+  ThreadCountGuard guard;
+  check_thread_independence<2>(base_settings<2>(), small_2d(), 50);
+}
+
+TEST_CASE("simulation: 1 and 2 threads give bit-identical results in 2D with KGC, diffusion, Shepard", "[simulation]") {
+  ThreadCountGuard guard;
+  auto s = base_settings<2>();
+  s.kernel = sph::KernelType::wendland_c2;
+  s.kernel_gradient_correction = true;
+  s.diffusion = sph::DensityDiffusion::fourtakas;
+  s.shepard_interval = 10;
+  s.eos.type = sph::EosType::tait;
+  check_thread_independence<2>(s, small_2d(), 50);
+}
+
+TEST_CASE("simulation: 1 and 2 threads give bit-identical results in 3D", "[simulation]") {
+  ThreadCountGuard guard;
+  check_thread_independence<3>(base_settings<3>(), tiny_3d(), 30);
+}
+
+TEST_CASE("simulation: a fluid particle outside the domain is reported by failure()", "[simulation]") {
+  auto s = base_settings<2>();
+  const Real limit = Real(0.05);  // below the water surface at 0.1
+  s.domain_hi = Vec<2>(Real(1), limit);
+  auto sim = make_tank<2>(s, small_2d());
+  CHECK_FALSE(sim->failure().has_value());  // checked after a step only
+  sim->step();
+  REQUIRE(sim->failure().has_value());
+  const std::string& msg = *sim->failure();
+  INFO(msg);
+  CHECK(msg.find("left the domain") != std::string::npos);
+  const std::string tag = "fluid particle id ";
+  const auto at = msg.find(tag);
+  REQUIRE(at != std::string::npos);
+  // The id named is a fluid particle that really is above the limit.
+  const unsigned long id = std::stoul(msg.substr(at + tag.size()));
+  const auto st = by_id<2>(sim->particles());
+  REQUIRE(id < st.x.size());
+  CHECK(st.kind[id] == sph::Kind::fluid);
+  CHECK(st.x[id].y() > limit);
+  // The same case inside a generous domain reports nothing.
+  auto ok = base_settings<2>();
+  ok.domain_lo = Vec<2>(Real(-0.1), Real(-0.1));
+  ok.domain_hi = Vec<2>(Real(0.4), Real(0.3));
+  auto fine = make_tank<2>(ok, small_2d());
+  fine->step();
+  CHECK_FALSE(fine->failure().has_value());
+}
