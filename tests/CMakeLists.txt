@@ -2,7 +2,7 @@ include(Catch)
 # Fast unit tests: one executable, every TEST_CASE a ctest entry.
 file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests main.cpp ${UNIT_SOURCES})
-target_link_libraries(unit_tests PRIVATE sph sph_case coupling Catch2::Catch2 sph_warnings)
+target_link_libraries(unit_tests PRIVATE sph sph_case coupling hdf5::hdf5 Catch2::Catch2 sph_warnings)
 target_compile_definitions(unit_tests PRIVATE SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
 

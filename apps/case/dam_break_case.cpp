@@ -4,6 +4,7 @@
 #include <sph/geometry.hpp>
 
 #include <algorithm>
+#include <sstream>
 
 namespace sph::app {
 
@@ -28,8 +29,13 @@ CaseDefinition<2> dam_break_case() {
     Settings<2> s = settings_from<2>(p);
     const Real L = Real(p.real("tank.length")), Ht = Real(p.real("tank.height"));
     const Real a = Real(p.real("column.length")), H = Real(p.real("column.height"));
-    if (a > L) throw CaseError("column.length = " + std::to_string(a) + " exceeds tank.length = " + std::to_string(L));
-    if (H > Ht) throw CaseError("column.height = " + std::to_string(H) + " exceeds tank.height = " + std::to_string(Ht));
+    auto text = [](Real v) {
+      std::ostringstream s;
+      s << v;
+      return s.str();
+    };
+    if (a > L) throw CaseError("column.length = " + text(a) + " m exceeds tank.length = " + text(L) + " m");
+    if (H > Ht) throw CaseError("column.height = " + text(H) + " m exceeds tank.height = " + text(Ht) + " m");
     // Fluid that leaves the tank and its walls stops the run.
     const Real margin = 3 * s.h();
     s.domain_lo = Vec<2>(-margin, -margin);

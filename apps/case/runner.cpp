@@ -291,8 +291,12 @@ int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
       if (cli.options.case_file)
         throw CaseError("--restart continues the case stored in '" + (*cli.options.restart / "case.toml").string() +
                         "'; do not give a case file as well");
+      const fs::path dir = *cli.options.restart;
+      if (!fs::exists(dir / "checkpoint.h5") || !fs::exists(dir / "case.toml"))
+        throw CaseError("--restart '" + dir.string() +
+                        "': not the output folder of a run (it needs checkpoint.h5 and case.toml)");
       params = case_parameters(def);
-      params.load_file(*cli.options.restart / "case.toml");
+      params.load_file(dir / "case.toml");
       for (const auto& s : cli.options.sets) params.set_override(s);
     }
     if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);

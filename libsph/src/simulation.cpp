@@ -70,6 +70,7 @@ void Simulation<D>::initialize(bool restarted) {
   accel_.assign(n, Vec<D>::Zero());
   drho_.assign(n, 0);
   p_rho2_.assign(n, 0);
+  volume_.assign(n, 0);
   initialized_ = true;
   if (restarted) return;
   rebuild_neighbours();
@@ -109,48 +110,82 @@ void Simulation<D>::compute_kgc() {
   }
 }
 
-template <int D>
-void Simulation<D>::fluid_rates() {
-  const std::size_t n = particles_.size();
-  const auto& P = particles_;
-  const Real h = kernel_.h();
-  const PairConstants k{h, Real(0.01) * h * h, settings_.alpha * settings_.eos.c0 * h, settings_.viscosity};
-  const bool kgc = settings_.kernel_gradient_correction;
-  const bool diffusion = settings_.diffusion != DensityDiffusion::none;
-  const bool hydrostatic = settings_.diffusion == DensityDiffusion::fourtakas;
-  const Real delta_h_c0 = settings_.delta * h * settings_.eos.c0;
+namespace {
+
+/// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
+/// time, so the pair loop has no branch on them.
+template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
+void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
+                const Settings<D>& settings, const std::vector<std::uint8_t>& in_sums,
+                const std::vector<Real>& p_rho2, const std::vector<Real>& volume,
+                const std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
+  const std::size_t n = P.size();
+  const Real h = kernel.h();
+  const PairConstants k{h, Real(0.01) * h * h, settings.alpha * settings.eos.c0 * h, settings.viscosity};
+  const Real delta_h_c0 = settings.delta * h * settings.eos.c0;
   // Hydrostatic density difference rho_j - rho_i of still water: rho0 g . (x_j - x_i) / c0^2.
-  const Vec<D> g_rho_c2 = settings_.gravity * (settings_.eos.rho0 / (settings_.eos.c0 * settings_.eos.c0));
-  const Vec<D> gravity = settings_.gravity;
+  const Vec<D> g_rho_c2 = settings.gravity * (settings.eos.rho0 / (settings.eos.c0 * settings.eos.c0));
+  const Vec<D> gravity = settings.gravity;
 
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     const Vec<D> xi = P.x[i], vi = P.v[i];
-    const Real rhoi = P.rho[i], pri = p_rho2_[i];
+    const Real rhoi = P.rho[i], pri = p_rho2[i];
     Vec<D> a = Vec<D>::Zero();
     Real dr = 0, diff = 0;
-    for (std::uint32_t j : grid_.neighbours(i)) {
-      if (!in_sums_[j]) continue;
+    for (std::uint32_t j : grid.neighbours(i)) {
+      if (!in_sums[j]) continue;
       const Vec<D> xij = xi - P.x[j];
       const Real r2 = xij.squaredNorm();
-      const Real F = kernel_.F(std::sqrt(r2));
-      const Vec<D> grad = kgc ? Vec<D>(kgc_[i] * (F * xij)) : Vec<D>(F * xij);
+      const Real F = kernel.template F_of<K>(std::sqrt(r2));
+      Vec<D> grad = F * xij;
+      if constexpr (KGC) grad = kgc[i] * grad;
       const Vec<D> vij = vi - P.v[j];
-      const Real mj = P.m[j], rhoj = P.rho[j];
+      const Real mj = P.m[j];
       dr += mj * vij.dot(grad);  // eq (5)
-      a += pair_acceleration<D>(k, xij, r2, vij, grad, F, rhoi, rhoj, pri, p_rho2_[j], mj);
-      if (diffusion && P.kind[j] == Kind::fluid) {
-        // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad = -F r^2:
-        // the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
-        Real drho = rhoj - rhoi;
-        if (hydrostatic) drho -= g_rho_c2.dot(-xij);
-        diff -= 2 * drho * F * r2 / (r2 + k.eta2) * (mj / rhoj);
+      a += pair_acceleration<D>(k, xij, r2, vij, grad, F, rhoi, P.rho[j], pri, p_rho2[j], mj);
+      if constexpr (DIFFUSION) {
+        if (P.kind[j] == Kind::fluid) {
+          // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
+          // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
+          Real d = P.rho[j] - rhoi;
+          if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
+          diff -= 2 * d * F * r2 / (r2 + k.eta2) * volume[j];
+        }
       }
     }
-    accel_[i] = a + gravity;
-    drho_[i] = dr + delta_h_c0 * diff;
+    accel[i] = a + gravity;
+    drho[i] = dr + delta_h_c0 * diff;
   }
+}
+
+template <int D, KernelType K, bool KGC>
+void fluid_sums_diffusion(DensityDiffusion diffusion, auto&&... args) {
+  switch (diffusion) {
+    case DensityDiffusion::none: return fluid_sums<D, K, KGC, false, false>(args...);
+    case DensityDiffusion::molteni: return fluid_sums<D, K, KGC, true, false>(args...);
+    case DensityDiffusion::fourtakas: return fluid_sums<D, K, KGC, true, true>(args...);
+  }
+}
+
+template <int D, KernelType K>
+void fluid_sums_kgc(bool kgc, DensityDiffusion diffusion, auto&&... args) {
+  if (kgc) fluid_sums_diffusion<D, K, true>(diffusion, args...);
+  else fluid_sums_diffusion<D, K, false>(diffusion, args...);
+}
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::fluid_rates() {
+  const bool kgc = settings_.kernel_gradient_correction;
+  if (kernel_.type() == KernelType::wendland_c2)
+    fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
+                                                in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+  else
+    fluid_sums_kgc<D, KernelType::cubic_spline>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
+                                                 in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
 }
 
 template <int D>
@@ -165,6 +200,7 @@ void Simulation<D>::evaluate_rates(double t) {
   for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
     p_rho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+    volume_[i] = P.m[i] / P.rho[i];
     if (P.kind[i] != Kind::fluid) {
       accel_[i].setZero();
       drho_[i] = 0;
@@ -206,6 +242,7 @@ void Simulation<D>::step() {
   accel_.resize(n);
   drho_.resize(n);
   p_rho2_.resize(n);
+  volume_.resize(n);
 
   // Stage 1: rates at t^n, then the half step to t^n + dt/2.
   evaluate_rates(time_);
@@ -281,6 +318,19 @@ void Simulation<D>::shepard_filter() {
 template <int D>
 void Simulation<D>::check_state() {
   const auto& P = particles_;
+  const std::size_t n = P.size();
+  // Scan first (cheap, parallel); build a message only for the first bad particle.
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) &&
+                        std::isfinite(P.p[i]);
+    const bool outside = P.kind[i] == Kind::fluid &&
+                         ((P.x[i].array() < settings_.domain_lo.array()).any() ||
+                          (P.x[i].array() > settings_.domain_hi.array()).any());
+    if (!finite || outside) bad = std::min(bad, i);
+  }
+  if (bad == n) return;
   auto vec = [](const Vec<D>& v) {
     std::ostringstream s;
     s << "(";
@@ -288,27 +338,17 @@ void Simulation<D>::check_state() {
     s << ")";
     return s.str();
   };
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const bool fluid = P.kind[i] == Kind::fluid;
-    const bool finite = P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) &&
-                        std::isfinite(P.p[i]);
-    std::ostringstream msg;
-    if (!finite) {
-      msg << "non-finite state of " << kind_name(P.kind[i]) << " particle id " << P.id[i] << " at "
-          << vec(P.x[i]) << ", velocity " << vec(P.v[i]) << ", density " << P.rho[i] << ", at t = "
-          << time_ << " s (step " << step_ << ")";
-      failure_ = msg.str();
-      return;
-    }
-    if (fluid && ((P.x[i].array() < settings_.domain_lo.array()).any() ||
-                  (P.x[i].array() > settings_.domain_hi.array()).any())) {
-      msg << "fluid particle id " << P.id[i] << " left the domain " << vec(settings_.domain_lo) << " - "
-          << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
-          << ", at t = " << time_ << " s (step " << step_ << ")";
-      failure_ = msg.str();
-      return;
-    }
-  }
+  const std::size_t i = bad;
+  std::ostringstream msg;
+  if (!(P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) && std::isfinite(P.p[i])))
+    msg << "non-finite state of " << kind_name(P.kind[i]) << " particle id " << P.id[i] << " at "
+        << vec(P.x[i]) << ", velocity " << vec(P.v[i]) << ", density " << P.rho[i] << ", at t = " << time_
+        << " s (step " << step_ << ")";
+  else
+    msg << "fluid particle id " << P.id[i] << " left the domain " << vec(settings_.domain_lo) << " - "
+        << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
+        << ", at t = " << time_ << " s (step " << step_ << ")";
+  failure_ = msg.str();
 }
 
 template class Simulation<2>;

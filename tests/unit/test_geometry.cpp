@@ -23,6 +23,8 @@ using sph::Vec;
 constexpr bool real_is_float = std::is_same_v<Real, float>;
 // Values computed from a few exactly representable inputs: rounding only.
 constexpr double geo_tol = real_is_float ? 1e-5 : 1e-12;
+// A product of a few Reals evaluated in another order: a few ulps.
+constexpr double product_tol = real_is_float ? 1e-6 : 1e-12;
 
 bool keep_all2(const Vec<2>&) { return true; }
 
@@ -130,7 +132,7 @@ TEST_CASE("geometry: fill_box adds the lattice as resting fluid, outside solids"
   REQUIRE(P.size() == 7200);
   CHECK(P.count(sph::Kind::fluid) == 7200);
   const Real mass = s.eos.rho0 * s.particle_volume();  // documented: rho0 dx^D
-  CHECK(mass == Approx(s.eos.rho0 * s.dx * s.dx).epsilon(1e-12));  // product order: rounding only
+  CHECK(mass == Approx(s.eos.rho0 * s.dx * s.dx).epsilon(product_tol));  // product order: rounding only
   for (std::size_t i = 0; i < P.size(); ++i) {
     REQUIRE(P.m[i] == mass);
     REQUIRE(P.rho[i] == s.eos.rho0);
@@ -149,7 +151,7 @@ TEST_CASE("geometry: fill_box adds the lattice as resting fluid, outside solids"
   s3.dx = Real(0.01);
   sph::ParticleSet<3> P3;
   CHECK(sph::fill_box<3>(P3, s3, Vec<3>(0, 0, 0), Vec<3>(Real(0.1), Real(0.05), Real(0.03))) == 150);
-  CHECK(P3.m[0] == Approx(s3.eos.rho0 * s3.dx * s3.dx * s3.dx).epsilon(1e-12));  // product order: rounding
+  CHECK(P3.m[0] == Approx(s3.eos.rho0 * s3.dx * s3.dx * s3.dx).epsilon(product_tol));  // product order: rounding
   CHECK(P3.m[0] == s3.eos.rho0 * s3.particle_volume());                               // the same expression
 }
 
@@ -295,7 +297,7 @@ void check_dynamic_shell(const Vec<D>& lo, const Vec<D>& hi) {
     REQUIRE(d > 0);               // never inside the tank
     REQUIRE(d <= thickness);      // within the shell
     REQUIRE(P.body[i] == body);
-    REQUIRE(P.m[i] == Approx(mass).epsilon(1e-12));  // rho0 dx^D, product order differs: rounding
+    REQUIRE(P.m[i] == Approx(mass).epsilon(product_tol));  // rho0 dx^D, product order differs: rounding
     REQUIRE(P.rho[i] == s.eos.rho0);
     REQUIRE(std::abs(P.normal[i].norm() - 1) < 1e-6);  // normalised central difference: rounding
     // The normal points out of the wall, towards the tank: stepping along it lowers the distance.

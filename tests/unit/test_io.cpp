@@ -96,7 +96,8 @@ ParticleSet<D> random_particles(std::size_t n, unsigned seed) {
 
 template <class T>
 bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+  return a.size() == b.size() &&
+         (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
 }
 
 template <int D>
@@ -108,7 +109,8 @@ void check_checkpoint_round_trip() {
   meta.time = 0.1 + 0.2;  // not exactly representable in decimal
   meta.step = 123456789012LL;
   meta.dt = 1.0 / 3.0;
-  meta.scalars = {{"body0.angle", -0.7}, {"controller integral", 1e-300},
+  meta.scalars = {{"body0.angle", -0.7},
+                  {"controller integral", 1e-300},
                   {"not a number", std::numeric_limits<double>::quiet_NaN()}};
   meta.arrays = {{"body0.q", {1.0, 0.0, 0.0, std::nextafter(0.0, 1.0)}}, {"empty", {}}};
   io::write_checkpoint<D>(file, written, meta);
@@ -177,9 +179,13 @@ T read_root_attribute(hid_t file, const char* name, hid_t mem_type) {
 
 }  // namespace
 
-TEST_CASE("io: checkpoint round trip is bit-exact in 2D", "[io]") { check_checkpoint_round_trip<2>(); }
+TEST_CASE("io: checkpoint round trip is bit-exact in 2D", "[io]") {
+  check_checkpoint_round_trip<2>();
+}
 
-TEST_CASE("io: checkpoint round trip is bit-exact in 3D", "[io]") { check_checkpoint_round_trip<3>(); }
+TEST_CASE("io: checkpoint round trip is bit-exact in 3D", "[io]") {
+  check_checkpoint_round_trip<3>();
+}
 
 TEST_CASE("io: checkpoint of an empty particle set round trips", "[io]") {
   TempDir dir;
@@ -238,8 +244,7 @@ TEST_CASE("io: read_checkpoint rejects missing, corrupt and mismatched files", "
     REQUIRE(H5Awrite(attr, H5T_NATIVE_INT, &other) >= 0);
     H5Aclose(attr);
     H5Fclose(f);
-    CHECK_THROWS_WITH(io::read_checkpoint<2>(dir / "real.h5", ps2, meta),
-                      Catch::Contains("Real"));
+    CHECK_THROWS_WITH(io::read_checkpoint<2>(dir / "real.h5", ps2, meta), Catch::Contains("Real"));
   }
 #endif
 }

@@ -119,11 +119,15 @@ void check_gradient_factor(KernelType t) {
   const double h = 0.37;
   const Kernel<D> k(t, Real(h));
   // Central difference step: truncation ~ e^2 W'''/6, rounding ~ eps W / e; e = 1e-5 h makes both
-  // < 1e-8 relative in double for r in [0.01 h, 1.99 h]. In float the best achievable is ~1e-2.
-  const double e = real_is_float ? 1e-2 * h : 1e-5 * h;
+  // < 1e-8 relative in double for r in [0.01 h, 1.99 h]. In float (eps 6e-8) e = 2e-3 h keeps both
+  // near 1e-3 relative at the ends of the range, where W' -> 0.
+  const double e = real_is_float ? 2e-3 * h : 1e-5 * h;
   const double tol = real_is_float ? 2e-2 : 1e-5;
+  // In float stop at 1.9 h: W' ~ (2h - r)^3 for Wendland, so the relative truncation error of the
+  // coarser float step grows as (e / (2h - r))^2 near 2h.
+  const double r_end = real_is_float ? 1.9 * h : 1.99 * h;
   for (int s = 1; s < 2000; ++s) {
-    const double r = 0.01 * h + (1.98 * h) * double(s) / 2000.0;
+    const double r = 0.01 * h + (r_end - 0.01 * h) * double(s) / 2000.0;
     if (std::abs(r - h) < 2 * e) continue;  // piecewise join of the cubic spline: skip the kink in W'''
     const double fd = (double(k.W(Real(r + e))) - double(k.W(Real(r - e)))) / (2 * e);
     const double analytic = double(k.F(Real(r))) * r;

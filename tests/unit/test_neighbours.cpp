@@ -110,7 +110,7 @@ void check_cell_order(std::uint32_t seed) {
   std::sort(sorted.begin(), sorted.end());
   std::vector<std::uint32_t> identity(x.size());
   std::iota(identity.begin(), identity.end(), 0u);
-  CHECK(sorted == identity);
+  CHECK(bool(sorted == identity));
   // Ordered by cell: the lexicographic cell key (slowest axis D-1, fastest x) never decreases.
   Vec<D> lo = x[0];
   for (const auto& p : x) lo = lo.cwiseMin(p);
@@ -141,6 +141,11 @@ void check_cell_order(std::uint32_t seed) {
   CHECK(mismatches == 0);
 }
 
+std::size_t first_difference(const std::vector<std::uint32_t>& a, const std::vector<std::uint32_t>& b) {
+  const auto m = std::mismatch(a.begin(), a.end(), b.begin(), b.end());
+  return static_cast<std::size_t>(m.first - a.begin());
+}
+
 template <int D>
 void check_thread_independence(std::uint32_t seed) {
   ThreadCountGuard guard;
@@ -161,10 +166,13 @@ void check_thread_independence(std::uint32_t seed) {
       lists.push_back(flat);
       offsets.push_back(off);
     }
-    CHECK(lists[1] == lists[0]);
-    CHECK(offsets[1] == offsets[0]);
-    CHECK(lists[2] == lists[0]);
-    CHECK(offsets[2] == offsets[0]);
+    // Compared as bools: Catch would print lists of 1e5 entries on failure.
+    for (std::size_t t : {std::size_t(1), std::size_t(2)}) {
+      INFO((t + 1) << " threads: first difference at entry " << first_difference(lists[t], lists[0]));
+      CHECK(lists[t].size() == lists[0].size());
+      CHECK(bool(lists[t] == lists[0]));
+      CHECK(bool(offsets[t] == offsets[0]));
+    }
     // A grid reused with another thread count (its per-thread blocks resized) gives the same list.
     NeighbourGrid<D> reused;
     omp_set_num_threads(2);
@@ -174,7 +182,7 @@ void check_thread_independence(std::uint32_t seed) {
     std::vector<std::uint32_t> flat;
     for (std::size_t i = 0; i < reused.size(); ++i)
       for (auto j : reused.neighbours(i)) flat.push_back(j);
-    CHECK(flat == lists[0]);
+    CHECK(bool(flat == lists[0]));
   }
 }
 

@@ -190,7 +190,7 @@ TEST_CASE("simulation: 1 and 2 threads give bit-identical results in 2D with KGC
 
 TEST_CASE("simulation: 1 and 2 threads give bit-identical results in 3D", "[simulation]") {
   ThreadCountGuard guard;
-  check_thread_independence<3>(base_settings<3>(), tiny_3d(), 30);
+  check_thread_independence<3>(base_settings<3>(), tiny_3d(), 50);
 }
 
 TEST_CASE("simulation: a fluid particle outside the domain is reported by failure()", "[simulation]") {

@@ -34,30 +34,44 @@ class Kernel {
 
   /// W(r) for r >= 0 (zero beyond 2h).
   Real W(Real r) const {
-    const Real q = r * inv_h_;
-    if (q >= 2) return 0;
-    if (type_ == KernelType::wendland_c2) {
-      const Real s = 1 - Real(0.5) * q;
-      const Real s2 = s * s;
-      return sigma_ * s2 * s2 * (2 * q + 1);
-    }
-    if (q < 1) return sigma_ * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
-    const Real s = 2 - q;
-    return sigma_ * Real(0.25) * s * s * s;
+    return type_ == KernelType::wendland_c2 ? W_of<KernelType::wendland_c2>(r) : W_of<KernelType::cubic_spline>(r);
   }
 
   /// dW/dr divided by r (so grad_i W_ij = F x_ij); finite at r = 0 for both kernels.
   Real F(Real r) const {
+    return type_ == KernelType::wendland_c2 ? F_of<KernelType::wendland_c2>(r) : F_of<KernelType::cubic_spline>(r);
+  }
+
+  /// W for a kernel type known at compile time (hot loops dispatch once, outside the loop).
+  template <KernelType T>
+  Real W_of(Real r) const {
+    const Real q = r * inv_h_;
+    if (q >= 2) return 0;
+    if constexpr (T == KernelType::wendland_c2) {
+      const Real s = 1 - Real(0.5) * q;
+      const Real s2 = s * s;
+      return sigma_ * s2 * s2 * (2 * q + 1);
+    } else {
+      if (q < 1) return sigma_ * (1 - Real(1.5) * q * q + Real(0.75) * q * q * q);
+      const Real s = 2 - q;
+      return sigma_ * Real(0.25) * s * s * s;
+    }
+  }
+
+  /// F for a kernel type known at compile time.
+  template <KernelType T>
+  Real F_of(Real r) const {
     const Real q = r * inv_h_;
     if (q >= 2) return 0;
     const Real c = sigma_ * inv_h_ * inv_h_;
-    if (type_ == KernelType::wendland_c2) {
+    if constexpr (T == KernelType::wendland_c2) {
       const Real s = 1 - Real(0.5) * q;
       return Real(-5) * c * s * s * s;  // dW/dq = -5 q s^3 sigma
+    } else {
+      if (q < 1) return c * (Real(-3) + Real(2.25) * q);
+      const Real s = 2 - q;
+      return q > 0 ? Real(-0.75) * c * s * s / q : 0;
     }
-    if (q < 1) return c * (Real(-3) + Real(2.25) * q);
-    const Real s = 2 - q;
-    return q > 0 ? Real(-0.75) * c * s * s / q : 0;
   }
 
   /// dW/dr.

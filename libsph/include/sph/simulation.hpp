@@ -93,6 +93,7 @@ class Simulation {
   std::vector<std::uint8_t> in_sums_;       // neighbour takes part in the fluid's sums
   std::vector<std::uint8_t> evolves_rho_;   // density integrated in time
   std::vector<Real> p_rho2_;                // p / rho^2
+  std::vector<Real> volume_;                // m / rho
   std::vector<Mat<D>> kgc_;                 // kernel gradient correction matrices L_i
   std::vector<Vec<D>> x0_, v0_;
   std::vector<Real> rho0_;

@@ -62,7 +62,8 @@ void write_atomically(const fs::path& target,
 void write_text_atomically(const fs::path& target, const std::string& text) {
   write_atomically(target, [&](const fs::path& temporary) {
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot create " + temporary.string() + ": " + std::strerror(errno));
+    if (!out)
+      throw std::runtime_error("cannot create " + temporary.string() + ": " + std::strerror(errno));
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.close();
     if (!out) throw std::runtime_error("cannot write " + temporary.string());

@@ -43,7 +43,9 @@ class Handle {
   Closer closer_;
 };
 
-hid_t native_real() { return sizeof(Real) == sizeof(double) ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT; }
+hid_t native_real() {
+  return sizeof(Real) == sizeof(double) ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT;
+}
 hid_t file_real() { return sizeof(Real) == sizeof(double) ? H5T_IEEE_F64LE : H5T_IEEE_F32LE; }
 
 template <int D>
@@ -187,11 +189,10 @@ template <int D>
 void write_checkpoint(const fs::path& file, const ParticleSet<D>& particles,
                       const CheckpointMeta& meta) {
   const std::size_t n = particles.size();
-  const bool same = particles.v.size() == n && particles.rho.size() == n &&
-                    particles.p.size() == n && particles.m.size() == n &&
-                    particles.kind.size() == n && particles.body.size() == n &&
-                    particles.id.size() == n && particles.normal.size() == n &&
-                    particles.x_body.size() == n;
+  const bool same =
+      particles.v.size() == n && particles.rho.size() == n && particles.p.size() == n &&
+      particles.m.size() == n && particles.kind.size() == n && particles.body.size() == n &&
+      particles.id.size() == n && particles.normal.size() == n && particles.x_body.size() == n;
   if (!same) throw std::invalid_argument("write_checkpoint: particle fields differ in length");
   for (const auto& entry : meta.scalars) check_key(entry.first);
   for (const auto& entry : meta.arrays) check_key(entry.first);
@@ -206,8 +207,10 @@ void write_checkpoint(const fs::path& file, const ParticleSet<D>& particles,
     const hsize_t rows = n;
     ctx.write_dataset(root, "x", file_real(), native_real(), raw<D>(particles.x), rows, D);
     ctx.write_dataset(root, "v", file_real(), native_real(), raw<D>(particles.v), rows, D);
-    ctx.write_dataset(root, "normal", file_real(), native_real(), raw<D>(particles.normal), rows, D);
-    ctx.write_dataset(root, "x_body", file_real(), native_real(), raw<D>(particles.x_body), rows, D);
+    ctx.write_dataset(root, "normal", file_real(), native_real(), raw<D>(particles.normal), rows,
+                      D);
+    ctx.write_dataset(root, "x_body", file_real(), native_real(), raw<D>(particles.x_body), rows,
+                      D);
     ctx.write_dataset(root, "rho", file_real(), native_real(), particles.rho.data(), rows);
     ctx.write_dataset(root, "p", file_real(), native_real(), particles.p.data(), rows);
     ctx.write_dataset(root, "m", file_real(), native_real(), particles.m.data(), rows);
@@ -250,7 +253,8 @@ void read_checkpoint(const fs::path& file, ParticleSet<D>& particles, Checkpoint
   if (!h5.valid()) ctx.fail("cannot open (corrupt?)");
   const hid_t root = h5.get();
 
-  if (H5Aexists(root, "checkpoint_version") <= 0) ctx.fail("not a checkpoint (no 'checkpoint_version')");
+  if (H5Aexists(root, "checkpoint_version") <= 0)
+    ctx.fail("not a checkpoint (no 'checkpoint_version')");
   const int version = ctx.read_int(root, "checkpoint_version");
   if (version != checkpoint_version)
     ctx.fail("checkpoint version " + std::to_string(version) + ", this build reads version " +

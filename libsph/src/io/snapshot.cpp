@@ -80,14 +80,17 @@ class SnapshotWriter {
   hid_t file_;
 };
 
-hid_t native_real() { return sizeof(Real) == sizeof(double) ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT; }
+hid_t native_real() {
+  return sizeof(Real) == sizeof(double) ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT;
+}
 
 // ParaView wants three coordinates per point whatever the dimension.
 template <int D>
 std::vector<double> as_xyz(const std::vector<Vec<D>>& a) {
   std::vector<double> out(3 * a.size(), 0.0);
   for (std::size_t i = 0; i < a.size(); ++i)
-    for (int k = 0; k < D; ++k) out[3 * i + static_cast<std::size_t>(k)] = static_cast<double>(a[i][k]);
+    for (int k = 0; k < D; ++k)
+      out[3 * i + static_cast<std::size_t>(k)] = static_cast<double>(a[i][k]);
   return out;
 }
 

@@ -1,0 +1,134 @@
+// The case runner end to end on a coarse dam break: outputs, restart, and bad input.
+#include <catch2/catch.hpp>
+
+#include "case/dam_break_case.hpp"
+
+#include <sph/io/checkpoint.hpp>
+
+#include <omp.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+  auto p = fs::temp_directory_path() / ("sph_runner_" + stamp) / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+int run(std::vector<std::string> args) {
+  args.insert(args.begin(), "dam_break");
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  return app::run_case(app::dam_break_case(), static_cast<int>(args.size()), argv.data());
+}
+
+// A coarse, short dam break: 24 x 12 fluid particles.
+std::vector<std::string> coarse(const fs::path& out, double end_time) {
+  return {"--out", out.string(), "--set", "dx=0.05", "--set", "end_time=" + std::to_string(end_time),
+          "--set", "output.figures=false", "--set", "output.checkpoint_interval=0.05",
+          "--set", "output.snapshot_interval=0.05"};
+}
+
+std::string first_line(const fs::path& file) {
+  std::ifstream in(file);
+  std::string line;
+  std::getline(in, line);
+  return line;
+}
+
+std::map<std::uint32_t, std::size_t> by_id(const ParticleSet<2>& p) {
+  std::map<std::uint32_t, std::size_t> m;
+  for (std::size_t i = 0; i < p.size(); ++i) m[p.id[i]] = i;
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("runner: a dam break writes probes.csv, front.csv, the XDMF series and case.toml", "[runner]") {
+  const auto out = scratch("outputs");
+  REQUIRE(run(coarse(out, 0.1)) == 0);
+  CHECK(first_line(out / "probes.csv") == "t,P1,P2");
+  CHECK(first_line(out / "front.csv") == "t,x_front");
+  CHECK(fs::exists(out / "particles.xdmf"));
+  CHECK(fs::exists(out / "checkpoint.h5"));
+  CHECK(fs::exists(out / "case.toml"));
+  // The effective case reads back: it is the case of a restart.
+  auto params = app::case_parameters(app::dam_break_case());
+  params.load_file(out / "case.toml");
+  CHECK(params.real("dx") == 0.05);
+  // An existing output folder is not overwritten without --overwrite.
+  CHECK(run(coarse(out, 0.1)) == 2);
+  auto again = coarse(out, 0.1);
+  again.push_back("--overwrite");
+  CHECK(run(again) == 0);
+}
+
+TEST_CASE("runner: a run restarted from a checkpoint reaches the same state as one without", "[runner]") {
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto whole = scratch("whole"), split = scratch("split");
+  REQUIRE(run(coarse(whole, 0.2)) == 0);
+  REQUIRE(run(coarse(split, 0.1)) == 0);
+  REQUIRE(run({"--restart", split.string(), "--set", "end_time=0.2"}) == 0);
+  omp_set_num_threads(threads);
+
+  ParticleSet<2> a, b;
+  io::CheckpointMeta ma, mb;
+  io::read_checkpoint<2>(whole / "checkpoint.h5", a, ma);
+  io::read_checkpoint<2>(split / "checkpoint.h5", b, mb);
+  CHECK(ma.step == mb.step);
+  CHECK(ma.time == mb.time);
+  REQUIRE(a.size() == b.size());
+  const auto ia = by_id(a), ib = by_id(b);
+  std::size_t differ = 0;
+  for (const auto& [id, i] : ia) {
+    const std::size_t j = ib.at(id);
+    if (a.x[i] != b.x[j] || a.v[i] != b.v[j] || a.rho[i] != b.rho[j]) ++differ;
+  }
+  CHECK(differ == 0);  // bit for bit
+  // The time series continue without a gap or a repeated row.
+  std::ifstream in(split / "probes.csv");
+  std::string line;
+  std::getline(in, line);
+  double last = -1;
+  bool increasing = true;
+  while (std::getline(in, line)) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    increasing = increasing && t > last;
+    last = t;
+  }
+  CHECK(increasing);
+  CHECK(last >= 0.2);
+}
+
+TEST_CASE("runner: bad input stops before any work with exit code 2", "[runner]") {
+  const auto dir = scratch("bad");
+  fs::create_directories(dir);
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const auto out = (dir / "out").string();
+  CHECK(run({(dir / "missing.toml").string(), "--out", out}) == 2);
+  CHECK(run({write("unknown.toml", "dxx = 0.02\n"), "--out", out}) == 2);
+  CHECK(run({write("type.toml", "dx = \"fine\"\n"), "--out", out}) == 2);
+  CHECK(run({write("range.toml", "dx = -1.0\n"), "--out", out}) == 2);
+  CHECK(run({write("syntax.toml", "dx = = 2\n"), "--out", out}) == 2);
+  CHECK(run({"--out", out, "--set", "kernel=gaussian"}) == 2);
+  CHECK(run({"--out", out, "--set", "column.length=5.0"}) == 2);  // longer than the tank
+  CHECK(run({"--restart", (dir / "nothing").string()}) == 2);
+  CHECK_FALSE(fs::exists(dir / "out" / "probes.csv"));  // nothing was run
+}
