@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
     params.set_override("h_over_dx=1.414");
     params.set_override("density_diffusion=fourtakas");
     params.set_override("boundary=dynamic");
+    params.set_override("kgc=false");
     CommandLine cli("bench", "Times the dam break for --steps steps; last line particle_steps_per_second=<value>.");
     long long steps = 200;
     double dx = 0.01;

@@ -4,7 +4,9 @@ file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests main.cpp ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE sph sph_case coupling hdf5::hdf5 Catch2::Catch2 sph_warnings)
 target_compile_definitions(unit_tests PRIVATE SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit)
+# One OpenMP thread per test: ctest -j2 runs two at once on two cores (tests that compare thread
+# counts set them themselves).
+catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)
 
 # Validation tests: physics against data at coarse resolution (minutes, not hours).
 file(GLOB VALIDATION_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/validation/*.cpp)
@@ -12,7 +14,7 @@ if(VALIDATION_SOURCES)
   add_executable(validation_tests main.cpp ${VALIDATION_SOURCES})
   target_link_libraries(validation_tests PRIVATE sph sph_case coupling Catch2::Catch2 sph_warnings)
   target_compile_definitions(validation_tests PRIVATE SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  catch_discover_tests(validation_tests TEST_PREFIX "validation: " PROPERTIES LABELS validation)
+  catch_discover_tests(validation_tests TEST_PREFIX "validation: " PROPERTIES LABELS validation ENVIRONMENT OMP_NUM_THREADS=1)
 endif()
 
 # A tiny consumer project built against the installed package (find_package(sph)).

@@ -18,6 +18,7 @@ CaseDefinition<2> dam_break_case() {
   def.defaults.c0 = 40;
   def.defaults.end_time = 2.5;
   def.defaults.snapshot_interval = 0.05;
+  def.defaults.lj_strength = 5 * 9.81 * 0.6;  // 5 g H (DESIGN.md)
   def.defaults.probes = {{"P1", {3.22, 0.16}, {-1.0, 0.0}}, {"P2", {3.22, 0.584}, {-1.0, 0.0}}};
   def.declare = [](ParameterSet& p) {
     p.declare_real("tank.length", 3.22, "m", "tank length (inner)", 0.01, 1e3);
@@ -43,7 +44,7 @@ CaseDefinition<2> dam_break_case() {
     auto sim = std::make_unique<Simulation<2>>(s);
     fill_box<2>(sim->particles(), s, Vec<2>(0, 0), Vec<2>(a, H));
     set_hydrostatic<2>(sim->particles(), s, H);
-    sim->add_boundary("tank", make_boundary_treatment<2>(p.string("boundary")),
+    sim->add_boundary("tank", make_boundary_treatment<2>(p.string("boundary"), treatment_options(p)),
                       box_tank<2>(Vec<2>(0, 0), Vec<2>(L, Ht), 3 * s.h()));
     return sim;
   };

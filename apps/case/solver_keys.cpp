@@ -19,8 +19,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_vector("gravity", g, "m/s^2", "gravitational acceleration", static_cast<std::size_t>(dimension));
   p.declare_real("viscosity", 1e-3, "Pa s", "dynamic viscosity of the fluid (Morris term of eq 6)", 0, 1e3);
   p.declare_real("alpha", 0.08, "", "artificial viscosity, linear term (paper section 2: 0.05-0.1)", 0, 10);
-  p.declare_bool("kgc", false, "kernel gradient correction of the pressure and continuity terms");
-  p.declare_real("kgc_min_determinant", 0.3, "",
+  p.declare_bool("kgc", true, "kernel gradient correction of the pressure and continuity terms (the paper uses it)");
+  p.declare_real("kgc_min_determinant", 0.5, "",
                  "KGC falls back to the plain gradient where the correction matrix's determinant is smaller", 0, 1);
   p.declare_choice("density_diffusion", "fourtakas", {"none", "molteni", "fourtakas"},
                    "density diffusion in the continuity equation (delta-SPH; fourtakas removes the hydrostatic part)");
@@ -33,6 +33,12 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_real("cfl_viscous", 0.125, "", "dt <= cfl_viscous h^2 / nu", 1e-3, 1);
   p.declare_real("end_time", d.end_time, "s", "simulated time at which the run stops", 0, 1e6);
   p.declare_choice("boundary", d.boundary, boundary_treatment_names(), "solid boundary treatment of the walls");
+  p.declare_choice("interpolation", "mls", {"shepard", "mls"},
+                   "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
+  p.declare_choice("slip", "no_slip", {"no_slip", "free_slip"},
+                   "coupled_dynamic, generalized_wall: wall condition on the velocity");
+  p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
+                 "repulsive_lj: D of eq (10), of the order of the largest velocity squared", 0, 1e9);
   p.declare_probes("probes", d.probes, "m",
                    "pressure probes: list of { name, at = [x, y], normal = [nx, ny] (optional, into the fluid) }, "
                    "one column of probes.csv each, in this order");
@@ -72,6 +78,14 @@ Settings<D> settings_from(const ParameterSet& p) {
   s.cfl_force = Real(p.real("cfl_force"));
   s.cfl_viscous = Real(p.real("cfl_viscous"));
   return s;
+}
+
+TreatmentOptions treatment_options(const ParameterSet& p) {
+  TreatmentOptions o;
+  o.words["interpolation"] = p.string("interpolation");
+  o.words["slip"] = p.string("slip");
+  o.numbers["lj_strength"] = p.real("lj_strength");
+  return o;
 }
 
 template Settings<2> settings_from<2>(const ParameterSet&);

@@ -3,6 +3,7 @@
 /// translation into sph::Settings.
 #include "case/parameters.hpp"
 
+#include <sph/boundary/registry.hpp>
 #include <sph/settings.hpp>
 
 namespace sph::app {
@@ -14,7 +15,8 @@ struct SolverDefaults {
   double end_time = 1.0;
   double snapshot_interval = 0.05;
   double probe_interval = 5e-4;
-  std::string boundary = "dynamic";
+  std::string boundary = "coupled_dynamic";
+  double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
   std::vector<Probe> probes;
 };
 
@@ -26,5 +28,8 @@ void declare_solver_keys(ParameterSet& params, int dimension, const SolverDefaul
 /// Settings from the declared keys (domain bounds are left to the case).
 template <int D>
 Settings<D> settings_from(const ParameterSet& params);
+
+/// The options of the boundary treatments (interpolation, slip, lj_strength).
+TreatmentOptions treatment_options(const ParameterSet& params);
 
 }  // namespace sph::app

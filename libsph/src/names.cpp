@@ -1,4 +1,5 @@
 // Names of the enumerated settings, as they appear in case files.
+#include <sph/boundary/interpolation.hpp>
 #include <sph/eos.hpp>
 #include <sph/kernel.hpp>
 #include <sph/settings.hpp>
@@ -38,6 +39,13 @@ DensityDiffusion parse_diffusion(std::string_view name) {
   if (name == "fourtakas") return DensityDiffusion::fourtakas;
   throw std::invalid_argument("unknown density diffusion '" + std::string(name) +
                               "' (known: none, molteni, fourtakas)");
+}
+
+std::string_view interpolation_name(Interpolation m) { return m == Interpolation::shepard ? "shepard" : "mls"; }
+Interpolation parse_interpolation(std::string_view name) {
+  if (name == "shepard") return Interpolation::shepard;
+  if (name == "mls") return Interpolation::mls;
+  throw std::invalid_argument("unknown interpolation '" + std::string(name) + "' (known: shepard, mls)");
 }
 
 }  // namespace sph

@@ -17,13 +17,14 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius) {
   if (n) {
     lo = x[0];
     hi = x[0];
+    bool finite = true;
     for (const auto& p : x) {
+      finite = finite && p.allFinite();  // Eigen's min/max would silently drop a NaN
       lo = lo.cwiseMin(p);
       hi = hi.cwiseMax(p);
     }
+    if (!finite) throw std::runtime_error("neighbour search: a particle position is not finite");
   }
-  if (!lo.allFinite() || !hi.allFinite())
-    throw std::runtime_error("neighbour search: a particle position is not finite");
   lo_ = lo;
   std::int64_t total = 1;
   for (int d = 0; d < D; ++d) {

@@ -28,8 +28,11 @@ StillWaterResult still_water(Real dx, Real depth, Real width, Real c0, double en
   s.kernel = KernelType::wendland_c2;
   s.h_over_dx = Real(1.33);
   s.diffusion = DensityDiffusion::fourtakas;
+  // The paper's kernel gradient correction: without it the lattice sum of the Wendland gradient
+  // at h = 1.33 dx is 2% short, and the pressure must rise by as much to carry the weight.
+  s.kernel_gradient_correction = true;
   Vec<D> lo = Vec<D>::Zero(), hi = Vec<D>::Constant(width), water = Vec<D>::Constant(width);
-  hi[D - 1] = 2 * depth;
+  hi[D - 1] = depth + 4 * dx;
   water[D - 1] = depth;
   s.domain_lo = lo - Vec<D>::Constant(1);
   s.domain_hi = hi + Vec<D>::Constant(1);
@@ -81,9 +84,9 @@ TEST_CASE("hydrostatic: 2D still water with dynamic walls, 1 s", "[validation]")
 }
 
 TEST_CASE("hydrostatic: 3D still water with dynamic walls, 1 s", "[validation]") {
-  const auto r = still_water<3>(Real(0.02), Real(0.2), Real(0.2), Real(15), 1.0);
+  const auto r = still_water<3>(Real(0.02), Real(0.12), Real(0.16), Real(12), 1.0);
   INFO("bottom pressure " << r.bottom_pressure << " Pa, hydrostatic " << r.expected << " Pa");
-  // 3% as in 2D, at a coarse 10 particles over the depth so the test runs in CI time.
+  // 3% as in 2D, at a coarse 6 particles over the depth so the test runs in CI time.
   CHECK(std::abs(r.bottom_pressure - r.expected) < 0.03 * r.expected);
   CHECK(r.outside == 0);
   CHECK(r.mass_after == r.mass_before);

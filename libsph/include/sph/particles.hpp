@@ -42,6 +42,9 @@ struct ParticleSet {
   /// Position in the owner's frame at creation (body coordinates for rigid bodies, lab frame for
   /// fixed walls). Treatments and the coupling move virtual particles from it.
   std::vector<Vec<D>> x_body;
+  /// Velocity of the solid itself at a virtual particle (zero for fixed walls, set by the body's
+  /// motion). `v` is what the particle shows the fluid, which a treatment may mirror (eq 20).
+  std::vector<Vec<D>> v_wall;
 
   std::size_t size() const { return x.size(); }
 

@@ -29,10 +29,12 @@ struct Settings {
   Vec<D> gravity = Vec<D>::Unit(D - 1) * Real(-9.81);  ///< [m/s^2]
   Real viscosity = Real(1.0e-3);    ///< dynamic viscosity mu of the fluid [Pa s], Morris term of eq (6)
   Real alpha = Real(0.08);          ///< Monaghan artificial viscosity, linear term only (paper, sec. 2)
-  bool kernel_gradient_correction = false;
+  bool kernel_gradient_correction = true;
   /// KGC falls back to the plain gradient where |det| of the uncorrected matrix is below this
-  /// (free surface, sparse neighbourhoods); for a full neighbourhood det is about 1.
-  Real kgc_min_determinant = Real(0.3);
+  /// (free surface, sparse neighbourhoods); for a full neighbourhood det is about 1. At 0.3 the
+  /// rows just under a free surface are corrected from a one-sided support and still water ends
+  /// 1% (2D) to 12% (3D, 6 particles deep) below hydrostatic; at 0.5 both are within 1%.
+  Real kgc_min_determinant = Real(0.5);
   DensityDiffusion diffusion = DensityDiffusion::none;
   Real delta = Real(0.1);           ///< density diffusion coefficient
   int shepard_interval = 0;         ///< re-initialise fluid density by Shepard every n steps (0 = off)

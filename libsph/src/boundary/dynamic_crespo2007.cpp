@@ -1,5 +1,5 @@
 #include <sph/boundary/dynamic_crespo2007.hpp>
-#include <sph/geometry.hpp>
+#include <sph/boundary/solid_layout.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -11,17 +11,7 @@ void DynamicBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Sett
                                        std::int32_t body, ParticleSet<D>& particles) const {
   // Layers down to the support radius 2h below the surface, so that a fluid particle touching
   // the wall sees a full kernel support.
-  const Real layers = std::ceil(2 * settings.h() / settings.dx - Real(1e-6));
-  const Real thickness = layers * settings.dx;
-  const Real rho0 = settings.eos.rho0;
-  const Real mass = rho0 * settings.particle_volume();
-  const auto pts = lattice_points<D>(solid.lo, solid.hi, settings.dx, [&](const Vec<D>& p) {
-    const Real d = solid.signed_distance(p);
-    return d > 0 && d <= thickness;
-  });
-  for (const auto& p : pts)
-    particles.add(p, Vec<D>::Zero(), rho0, mass, Kind::dynamic, body,
-                  surface_normal(solid, p, Real(0.01) * settings.dx));
+  lay_lattice_layer<D>(solid, settings, 0, support_layers(settings) * settings.dx, Kind::dynamic, body, particles);
 }
 
 template <int D>
@@ -45,7 +35,10 @@ void DynamicBoundary<D>::initialize(StageContext<D>& ctx) {
 template <int D>
 void DynamicBoundary<D>::update_virtual(StageContext<D>& ctx) {
   auto& P = ctx.particles;
-  for (std::uint32_t b : ctx.members) P.p[b] = ctx.settings.eos.pressure(P.rho[b]);
+  for (std::uint32_t b : ctx.members) {
+    P.p[b] = ctx.settings.eos.pressure(P.rho[b]);
+    P.v[b] = P.v_wall[b];
+  }
 }
 
 template <int D>

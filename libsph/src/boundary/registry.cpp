@@ -1,5 +1,8 @@
+#include <sph/boundary/coupled_dynamic_liu2012.hpp>
 #include <sph/boundary/dynamic_crespo2007.hpp>
+#include <sph/boundary/generalized_wall_adami2012.hpp>
 #include <sph/boundary/registry.hpp>
+#include <sph/boundary/repulsive_monaghan1994.hpp>
 
 #include <functional>
 #include <stdexcept>
@@ -8,13 +11,42 @@
 namespace sph {
 
 namespace {
+
+std::string word(const TreatmentOptions& o, const std::string& key, const std::string& fallback) {
+  const auto it = o.words.find(key);
+  return it == o.words.end() ? fallback : it->second;
+}
+double number(const TreatmentOptions& o, const std::string& key, double fallback) {
+  const auto it = o.numbers.find(key);
+  return it == o.numbers.end() ? fallback : it->second;
+}
+bool no_slip(const TreatmentOptions& o) {
+  const auto s = word(o, "slip", "no_slip");
+  if (s != "no_slip" && s != "free_slip")
+    throw std::invalid_argument("unknown slip condition '" + s + "' (known: no_slip, free_slip)");
+  return s == "no_slip";
+}
+
 template <int D>
 using Factory = std::function<std::unique_ptr<BoundaryTreatment<D>>(const TreatmentOptions&)>;
 
 template <int D>
 const std::vector<std::pair<std::string, Factory<D>>>& registry() {
   static const std::vector<std::pair<std::string, Factory<D>>> r = {
+      {"coupled_dynamic",
+       [](const TreatmentOptions& o) -> std::unique_ptr<BoundaryTreatment<D>> {
+         typename CoupledDynamicBoundary<D>::Options c;
+         c.interpolation = parse_interpolation(word(o, "interpolation", "mls"));
+         c.slip = no_slip(o) ? Slip::no_slip : Slip::free_slip;
+         return std::make_unique<CoupledDynamicBoundary<D>>(c);
+       }},
       {"dynamic", [](const TreatmentOptions&) { return std::make_unique<DynamicBoundary<D>>(); }},
+      {"repulsive_lj",
+       [](const TreatmentOptions& o) {
+         return std::make_unique<RepulsiveBoundary<D>>(Real(number(o, "lj_strength", 30.0)));
+       }},
+      {"generalized_wall",
+       [](const TreatmentOptions& o) { return std::make_unique<GeneralizedWallBoundary<D>>(no_slip(o)); }},
   };
   return r;
 }

@@ -192,7 +192,8 @@ void write_checkpoint(const fs::path& file, const ParticleSet<D>& particles,
   const bool same =
       particles.v.size() == n && particles.rho.size() == n && particles.p.size() == n &&
       particles.m.size() == n && particles.kind.size() == n && particles.body.size() == n &&
-      particles.id.size() == n && particles.normal.size() == n && particles.x_body.size() == n;
+      particles.id.size() == n && particles.normal.size() == n && particles.x_body.size() == n &&
+      particles.v_wall.size() == n;
   if (!same) throw std::invalid_argument("write_checkpoint: particle fields differ in length");
   for (const auto& entry : meta.scalars) check_key(entry.first);
   for (const auto& entry : meta.arrays) check_key(entry.first);
@@ -208,6 +209,8 @@ void write_checkpoint(const fs::path& file, const ParticleSet<D>& particles,
     ctx.write_dataset(root, "x", file_real(), native_real(), raw<D>(particles.x), rows, D);
     ctx.write_dataset(root, "v", file_real(), native_real(), raw<D>(particles.v), rows, D);
     ctx.write_dataset(root, "normal", file_real(), native_real(), raw<D>(particles.normal), rows,
+                      D);
+    ctx.write_dataset(root, "v_wall", file_real(), native_real(), raw<D>(particles.v_wall), rows,
                       D);
     ctx.write_dataset(root, "x_body", file_real(), native_real(), raw<D>(particles.x_body), rows,
                       D);
@@ -280,6 +283,7 @@ void read_checkpoint(const fs::path& file, ParticleSet<D>& particles, Checkpoint
   ps.v.resize(count);
   ps.normal.resize(count);
   ps.x_body.resize(count);
+  ps.v_wall.resize(count);
   ps.rho.resize(count);
   ps.p.resize(count);
   ps.m.resize(count);
@@ -290,6 +294,7 @@ void read_checkpoint(const fs::path& file, ParticleSet<D>& particles, Checkpoint
   ctx.read_dataset(root, "v", native_real(), raw<D>(ps.v), n, D);
   ctx.read_dataset(root, "normal", native_real(), raw<D>(ps.normal), n, D);
   ctx.read_dataset(root, "x_body", native_real(), raw<D>(ps.x_body), n, D);
+  ctx.read_dataset(root, "v_wall", native_real(), raw<D>(ps.v_wall), n, D);
   ctx.read_dataset(root, "rho", native_real(), ps.rho.data(), n);
   ctx.read_dataset(root, "p", native_real(), ps.p.data(), n);
   ctx.read_dataset(root, "m", native_real(), ps.m.data(), n);

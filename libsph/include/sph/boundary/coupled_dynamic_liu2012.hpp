@@ -1,0 +1,56 @@
+#pragma once
+/// The coupled dynamic solid boundary treatment of Liu, Shao & Chang (2012), section 4.
+///
+/// Two kinds of virtual particles: one line of repulsive particles on the boundary (spacing dx)
+/// and ghost particles on the lattice inside the solid, as deep as the kernel support, laid once
+/// and never moved relative to the solid. Every stage:
+///   1. repulsive particles take density and velocity from their fluid neighbours,
+///   2. ghosts from their fluid and repulsive neighbours,
+/// by the Shepard filter (eq 21) or MLS (eqs 22-24); pressure follows from the EOS; the velocity
+/// shown to the fluid is the interpolated one mirrored about the wall's own velocity (no slip:
+/// v = 2 v_wall - v_interp, eq 20 for a fixed wall; free slip mirrors the normal part only). A
+/// virtual particle with nothing to interpolate from gets rho0 and the wall velocity. Both kinds
+/// then enter the fluid's continuity and momentum sums, and the repulsive particles push
+/// approaching fluid away with the soft force of eqs (15)-(18).
+///
+/// Placement: the repulsive line is the solid's surface moved `repulsive_depth` (default dx/2)
+/// into the solid, so that it stands one spacing dx from the first row of fluid, which the
+/// lattice puts dx/2 from the surface; ghosts fill depths from repulsive_depth + dx/2 to the
+/// support depth. (On the surface itself the repulsive force at dx/2 would be ~100 g.)
+#include <sph/boundary/boundary_treatment.hpp>
+#include <sph/boundary/interpolation.hpp>
+
+#include <vector>
+
+namespace sph {
+
+enum class Slip { no_slip, free_slip };
+
+template <int D>
+class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
+ public:
+  struct Options {
+    Interpolation interpolation = Interpolation::mls;
+    Slip slip = Slip::no_slip;
+    Real repulsive_depth_dx = Real(0.5);  ///< depth of the repulsive line below the surface [dx]
+  };
+  explicit CoupledDynamicBoundary(const Options& options) : options_(options) {}
+
+  std::string_view name() const override { return "coupled_dynamic"; }
+  void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
+                     ParticleSet<D>& particles) const override;
+  bool in_fluid_sums(Kind k) const override { return k == Kind::repulsive || k == Kind::ghost; }
+  void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
+  void update_virtual(StageContext<D>& ctx) override;
+  void add_fluid_forces(StageContext<D>& ctx) override;
+
+ private:
+  void interpolate_kind(StageContext<D>& ctx, Kind kind);
+  Options options_;
+  std::vector<Vec<D>> v_fluid_;  ///< interpolated (unmirrored) fluid velocity per particle index
+};
+
+extern template class CoupledDynamicBoundary<2>;
+extern template class CoupledDynamicBoundary<3>;
+
+}  // namespace sph

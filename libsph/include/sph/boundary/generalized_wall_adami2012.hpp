@@ -1,0 +1,34 @@
+#pragma once
+/// The generalized wall boundary condition of Adami, Hu & Adams (2012), "A generalized wall
+/// boundary condition for smoothed particle hydrodynamics", J Comput Phys 231:7057.
+///
+/// Dummy particles on the lattice inside the solid, as deep as the kernel support. Every stage a
+/// dummy particle w takes its pressure from the fluid around it, with the hydrostatic and
+/// wall-acceleration term that keeps a wall under still water at the right pressure (their eq 27):
+///   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
+/// its density from the EOS, and for no slip the velocity 2 v_wall - sum_f v_f W_wf / sum_f W_wf
+/// (their eq 22). As in the other treatments the pressure is kept >= 0 so that a wall never pulls
+/// fluid. The wall acceleration a_w is zero for fixed walls (moving walls: the coupling's job).
+#include <sph/boundary/boundary_treatment.hpp>
+
+namespace sph {
+
+template <int D>
+class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
+ public:
+  explicit GeneralizedWallBoundary(bool no_slip) : no_slip_(no_slip) {}
+  std::string_view name() const override { return "generalized_wall"; }
+  void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
+                     ParticleSet<D>& particles) const override;
+  bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
+  void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
+  void update_virtual(StageContext<D>& ctx) override;
+
+ private:
+  bool no_slip_;
+};
+
+extern template class GeneralizedWallBoundary<2>;
+extern template class GeneralizedWallBoundary<3>;
+
+}  // namespace sph

@@ -1,0 +1,28 @@
+#pragma once
+/// How treatments lay their virtual particles in a solid (wall or body), on the case's lattice
+/// (points at (k + 1/2) dx) or on the solid's surface.
+#include <sph/geometry.hpp>
+
+namespace sph {
+
+/// Number of lattice layers that give a fluid particle at the wall a full kernel support:
+/// ceil(2h / dx).
+template <int D>
+int support_layers(const Settings<D>& settings);
+
+/// Adds lattice points of the solid whose depth (signed distance) lies in (min_depth, max_depth],
+/// as particles of the given kind (density rho0, mass rho0 dx^D, at rest, normal from the signed
+/// distance). Returns the number added.
+template <int D>
+std::size_t lay_lattice_layer(const SolidGeometry<D>& solid, const Settings<D>& settings, Real min_depth,
+                              Real max_depth, Kind kind, std::int32_t body, ParticleSet<D>& particles);
+
+/// Adds particles on the solid's surface moved `depth` into the solid, spaced at most dx along
+/// it, every corner included: in 2D on the solid's outlines (miter offset, so straight faces stay
+/// straight and sharp edges stay sharp); in 3D, or without outlines, the lattice layer
+/// (depth - dx/2, depth + dx/2]. Returns the number added.
+template <int D>
+std::size_t lay_surface_line(const SolidGeometry<D>& solid, const Settings<D>& settings, Real depth, Kind kind,
+                             std::int32_t body, ParticleSet<D>& particles);
+
+}  // namespace sph

@@ -1,0 +1,86 @@
+#include <sph/boundary/coupled_dynamic_liu2012.hpp>
+#include <sph/boundary/repulsive_force_liu2012.hpp>
+#include <sph/boundary/solid_layout.hpp>
+
+namespace sph {
+
+template <int D>
+void CoupledDynamicBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
+                                              std::int32_t body, ParticleSet<D>& particles) const {
+  const Real dx = settings.dx;
+  const Real line = options_.repulsive_depth_dx * dx;
+  lay_surface_line<D>(solid, settings, line, Kind::repulsive, body, particles);
+  lay_lattice_layer<D>(solid, settings, line + dx / 2, support_layers(settings) * dx, Kind::ghost, body,
+                       particles);
+}
+
+template <int D>
+void CoupledDynamicBoundary<D>::interpolate_kind(StageContext<D>& ctx, Kind kind) {
+  auto& P = ctx.particles;
+  const auto& members = ctx.members;
+  const std::int32_t body = members.empty() ? -1 : P.body[members[0]];
+  const Real rho0 = ctx.settings.eos.rho0;
+  const bool ghost = kind == Kind::ghost;
+  const std::size_t n = members.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t i = members[k];
+    if (P.kind[i] != kind) continue;
+    // Repulsive particles read the fluid only; ghosts also this body's repulsive particles,
+    // whose fields were interpolated just before (paper, section 4).
+    auto accept = [&](std::uint32_t j) {
+      return P.kind[j] == Kind::fluid || (ghost && P.kind[j] == Kind::repulsive && P.body[j] == body);
+    };
+    auto rho_of = [&](std::uint32_t j) { return P.rho[j]; };
+    auto v_of = [&](std::uint32_t j) { return P.kind[j] == Kind::fluid ? P.v[j] : v_fluid_[j]; };
+    const auto r = interpolate<D>(P, ctx.kernel, P.x[i], ctx.neighbours.neighbours(i), options_.interpolation,
+                                  accept, rho_of, v_of);
+    const Vec<D> vw = P.v_wall[i];
+    if (r.count == 0 || !(r.rho > 0)) {
+      P.rho[i] = rho0;
+      v_fluid_[i] = vw;
+      P.v[i] = vw;
+    } else {
+      // Never below rho0: a wall does not pull fluid towards itself (tension at a wall would
+      // glue splashes to it, the same guard as the dynamic boundary's).
+      P.rho[i] = std::max(r.rho, rho0);
+      v_fluid_[i] = r.v;
+      const Vec<D> u = r.v - vw;
+      if (options_.slip == Slip::no_slip) {
+        P.v[i] = vw - u;  // eq (20) about the wall's velocity
+      } else {
+        const Vec<D>& nrm = P.normal[i];
+        P.v[i] = vw + u - 2 * u.dot(nrm) * nrm;
+      }
+    }
+    P.p[i] = ctx.settings.eos.pressure(P.rho[i]);
+  }
+}
+
+template <int D>
+void CoupledDynamicBoundary<D>::update_virtual(StageContext<D>& ctx) {
+  v_fluid_.resize(ctx.particles.size());
+  interpolate_kind(ctx, Kind::repulsive);
+  interpolate_kind(ctx, Kind::ghost);
+}
+
+template <int D>
+void CoupledDynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
+  // Scattered from the few repulsive particles to their fluid neighbours in member order, one
+  // thread: cheap, and the same sum in the same order whatever the thread count.
+  auto& P = ctx.particles;
+  const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
+  for (std::uint32_t j : ctx.members) {
+    if (P.kind[j] != Kind::repulsive) continue;
+    for (std::uint32_t i : ctx.neighbours.neighbours(j)) {
+      if (P.kind[i] != Kind::fluid) continue;
+      const Vec<D> xij = P.x[i] - P.x[j];
+      ctx.acceleration[i] += liu2012::repulsion_factor(xij.norm(), c0, dd, h) * xij;
+    }
+  }
+}
+
+template class CoupledDynamicBoundary<2>;
+template class CoupledDynamicBoundary<3>;
+
+}  // namespace sph

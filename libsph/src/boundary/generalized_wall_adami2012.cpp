@@ -1,0 +1,52 @@
+#include <sph/boundary/generalized_wall_adami2012.hpp>
+#include <sph/boundary/solid_layout.hpp>
+
+#include <algorithm>
+
+namespace sph {
+
+template <int D>
+void GeneralizedWallBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
+                                               std::int32_t body, ParticleSet<D>& particles) const {
+  lay_lattice_layer<D>(solid, settings, 0, support_layers(settings) * settings.dx, Kind::ghost, body, particles);
+}
+
+template <int D>
+void GeneralizedWallBoundary<D>::update_virtual(StageContext<D>& ctx) {
+  auto& P = ctx.particles;
+  const auto& members = ctx.members;
+  const auto& eos = ctx.settings.eos;
+  const Vec<D> g = ctx.settings.gravity;
+  const std::size_t n = members.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t w = members[k];
+    Real sw = 0, sp = 0;
+    Vec<D> srx = Vec<D>::Zero(), sv = Vec<D>::Zero();
+    for (std::uint32_t f : ctx.neighbours.neighbours(w)) {
+      if (P.kind[f] != Kind::fluid) continue;
+      const Vec<D> xwf = P.x[w] - P.x[f];
+      const Real W = ctx.kernel.W(xwf.norm());
+      sw += W;
+      sp += P.p[f] * W;
+      srx += P.rho[f] * W * xwf;
+      sv += W * P.v[f];
+    }
+    const Vec<D> vw = P.v_wall[w];
+    if (sw <= 0) {
+      P.p[w] = 0;
+      P.rho[w] = eos.rho0;
+      P.v[w] = vw;
+      continue;
+    }
+    const Vec<D> a_wall = Vec<D>::Zero();
+    P.p[w] = std::max(Real(0), (sp + (g - a_wall).dot(srx)) / sw);
+    P.rho[w] = eos.density(P.p[w]);
+    P.v[w] = no_slip_ ? Vec<D>(2 * vw - sv / sw) : vw;
+  }
+}
+
+template class GeneralizedWallBoundary<2>;
+template class GeneralizedWallBoundary<3>;
+
+}  // namespace sph

@@ -1,0 +1,37 @@
+#include <sph/boundary/repulsive_monaghan1994.hpp>
+#include <sph/boundary/solid_layout.hpp>
+
+#include <cmath>
+
+namespace sph {
+
+template <int D>
+void RepulsiveBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
+                                         std::int32_t body, ParticleSet<D>& particles) const {
+  lay_surface_line<D>(solid, settings, settings.dx / 2, Kind::repulsive, body, particles);
+}
+
+template <int D>
+void RepulsiveBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
+  // Scattered from the boundary line to its fluid neighbours, in member order on one thread:
+  // the same sum whatever the thread count.
+  auto& P = ctx.particles;
+  const Real r0 = ctx.settings.dx;
+  for (std::uint32_t j : ctx.members) {
+    for (std::uint32_t i : ctx.neighbours.neighbours(j)) {
+      if (P.kind[i] != Kind::fluid) continue;
+      const Vec<D> xij = P.x[i] - P.x[j];
+      const Real r2 = xij.squaredNorm();
+      if (r2 >= r0 * r0 || r2 <= 0) continue;
+      const Real s2 = r0 * r0 / r2;  // (r0/r)^2
+      const Real s4 = s2 * s2;
+      const Real s12 = s4 * s4 * s4;
+      ctx.acceleration[i] += strength_ * (s12 - s4) / r2 * xij;  // eq (10)
+    }
+  }
+}
+
+template class RepulsiveBoundary<2>;
+template class RepulsiveBoundary<3>;
+
+}  // namespace sph
