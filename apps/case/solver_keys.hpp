@@ -15,7 +15,7 @@ struct SolverDefaults {
   double end_time = 1.0;
   double snapshot_interval = 0.05;
   double probe_interval = 5e-4;
-  std::string boundary = "coupled_dynamic";
+  std::string boundary = "dynamic";
   double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
   std::vector<Probe> probes;
 };

@@ -25,7 +25,7 @@ std::int32_t Simulation<D>::add_boundary(const std::string& name,
   if (initialized_) throw std::logic_error("add_boundary after initialize");
   const auto body = static_cast<std::int32_t>(boundaries_.size());
   treatment->lay_particles(solid, settings_, body, particles_);
-  boundaries_.push_back({name, std::move(treatment), nullptr, {}});
+  boundaries_.push_back({name, std::move(treatment), nullptr, {}, solid});
   return body;
 }
 
@@ -349,6 +349,22 @@ void Simulation<D>::check_state() {
         << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
         << ", at t = " << time_ << " s (step " << step_ << ")";
   failure_ = msg.str();
+}
+
+template <int D>
+std::size_t Simulation<D>::fluid_inside_walls() const {
+  const auto& P = particles_;
+  std::size_t count = 0;
+#pragma omp parallel for schedule(static) reduction(+ : count)
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    for (const auto& b : boundaries_)
+      if (!b.motion && b.solid.signed_distance(P.x[i]) > 0) {
+        ++count;
+        break;
+      }
+  }
+  return count;
 }
 
 template class Simulation<2>;

@@ -32,6 +32,7 @@ struct Boundary {
   std::unique_ptr<BoundaryTreatment<D>> treatment;
   std::shared_ptr<BoundaryMotion<D>> motion;
   std::vector<std::uint32_t> members;
+  SolidGeometry<D> solid;  ///< as laid (lab frame at the start)
 };
 
 template <int D>
@@ -70,6 +71,10 @@ class Simulation {
   /// names the particle, where and when. Checked after each step; the step sets it, the caller
   /// decides to stop.
   const std::optional<std::string>& failure() const { return failure_; }
+
+  /// Fluid particles now inside a fixed wall's solid (signed distance > 0): particles that went
+  /// through a wall surface. Bodies with a motion are skipped (their solid moved).
+  std::size_t fluid_inside_walls() const;
 
  private:
   void rebuild_neighbours();

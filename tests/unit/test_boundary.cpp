@@ -1,0 +1,527 @@
+// Solid boundary treatments (Liu, Shao & Chang 2012 and the alternatives it compares with):
+// - the corrected interpolation of virtual particles (eqs 19-24): Shepard reproduces constants
+//   and MLS linear fields on an irregular neighbour set, also for a ghost point inside a wall
+//   whose support the wall cuts, and MLS falls back to Shepard on a degenerate (collinear) set;
+// - the soft repulsive force of eqs (15)-(18): breakpoints, continuity, monotonicity;
+// - a fluid particle shot at a wall does not cross it, for every treatment;
+// - the 3D particle layout of the coupled dynamic and generalized wall treatments.
+#include <catch2/catch.hpp>
+
+#include <sph/boundary/interpolation.hpp>
+#include <sph/boundary/registry.hpp>
+#include <sph/boundary/repulsive_force_liu2012.hpp>
+#include <sph/geometry.hpp>
+#include <sph/kernel.hpp>
+#include <sph/particles.hpp>
+#include <sph/settings.hpp>
+#include <sph/simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace {
+
+using sph::Interpolation;
+using sph::Kind;
+using sph::Real;
+using sph::Vec;
+
+constexpr bool real_is_float = std::is_same_v<Real, float>;
+
+// ------------------------------------------------------------------------------------------------
+// Interpolation (eqs 19-24)
+// ------------------------------------------------------------------------------------------------
+
+/// Uniform numbers in [0, 1) from mt19937 directly (std::uniform_real_distribution is not the same
+/// on every standard library; the generator is).
+struct Uniform {
+  std::mt19937 gen;
+  explicit Uniform(unsigned seed) : gen(seed) {}
+  double operator()() { return double(gen()) / 4294967296.0; }
+};
+
+/// An irregular cloud for interpolation: lattice points (k + 1/2) dx, k in [-n, n), each jittered
+/// by up to 0.3 dx per coordinate, with a volume V_j varying in [0.6, 1.4] dx^D per particle (so
+/// masses differ). P.rho is filled with nonsense: interpolate must read densities through rho_of.
+template <int D>
+struct Cloud {
+  sph::ParticleSet<D> P;
+  std::vector<Real> volume;
+  std::vector<std::uint32_t> all;  ///< every index: the "neighbour list" handed to interpolate
+};
+
+template <int D>
+Cloud<D> jittered_cloud(Real dx, int n, unsigned seed) {
+  Cloud<D> c;
+  Uniform u(seed);
+  Eigen::Matrix<int, D, 1> k = Eigen::Matrix<int, D, 1>::Constant(-n);
+  while (true) {
+    Vec<D> x;
+    for (int d = 0; d < D; ++d) x[d] = Real((k[d] + 0.5 + 0.6 * (u() - 0.5)) * double(dx));
+    Real V = Real((0.6 + 0.8 * u()) * std::pow(double(dx), D));
+    c.P.add(x, Vec<D>::Zero(), Real(-12345), V, Kind::fluid);  // m set per field below
+    c.volume.push_back(V);
+    c.all.push_back(static_cast<std::uint32_t>(c.all.size()));
+    int d = 0;
+    while (d < D && ++k[d] >= n) {
+      k[d] = -n;
+      ++d;
+    }
+    if (d == D) break;
+  }
+  return c;
+}
+
+/// Field values f_j and masses m_j = f_j V_j, so that sum_j m_j W^new_ij interpolates f.
+template <int D, class Field>
+std::vector<Real> set_field(Cloud<D>& c, Field f) {
+  std::vector<Real> values(c.P.size());
+  for (std::size_t j = 0; j < c.P.size(); ++j) {
+    values[j] = f(c.P.x[j]);
+    c.P.m[j] = values[j] * c.volume[j];
+  }
+  return values;
+}
+
+template <int D>
+Vec<D> point(double a, double b, double c = 0) {
+  Vec<D> x;
+  x[0] = Real(a);
+  x[1] = Real(b);
+  if constexpr (D == 3) x[2] = Real(c);
+  return x;
+}
+
+template <int D>
+void check_shepard_constant() {
+  const Real dx = Real(0.01);
+  const sph::Kernel<D> kernel(sph::KernelType::cubic_spline, Real(1.33) * dx);
+  auto c = jittered_cloud<D>(dx, D == 2 ? 5 : 4, 20120 + D);
+  const Real rho_c = Real(998.2);
+  const auto f = set_field(c, [&](const Vec<D>&) { return rho_c; });
+  const Vec<D> v_c = point<D>(0.7, -1.3, 2.1);
+  auto rho_of = [&](std::uint32_t j) { return f[j]; };
+  auto v_of = [&](std::uint32_t) { return v_c; };
+  auto accept = [](std::uint32_t) { return true; };
+  // Shepard is exact for a constant whatever the neighbours: only rounding of a sum of ~50-150
+  // terms remains (1e-12 double, 1e-5 float, both far above that and far below any real error).
+  const double tol = real_is_float ? 1e-5 : 1e-12;
+  // An interior point, a point near the edge of the cloud (support partly empty), and a point in
+  // the last row: the constant comes out at each.
+  const double edge = (D == 2 ? 5 : 4) * double(dx);
+  for (const Vec<D>& xi : {point<D>(0.0013, -0.0021, 0.0007), point<D>(0.0031, edge - 0.004, -0.0012),
+                          point<D>(-0.0027, edge + 0.006, 0.0019)}) {
+    INFO("D = " << D << ", xi = " << xi.transpose());
+    for (const Interpolation method : {Interpolation::shepard, Interpolation::mls}) {
+      INFO("method " << sph::interpolation_name(method));
+      const auto r = sph::interpolate<D>(c.P, kernel, xi, c.all, method, accept, rho_of, v_of);
+      REQUIRE(r.count > 0);
+      CHECK(std::abs(double(r.rho) / double(rho_c) - 1) < tol);  // see tol above
+      CHECK((r.v - v_c).norm() < tol * v_c.norm());               // see tol above
+    }
+  }
+}
+
+template <int D>
+void check_mls_linear() {
+  const Real dx = Real(0.01);
+  const sph::Kernel<D> kernel(sph::KernelType::cubic_spline, Real(1.33) * dx);
+  auto c = jittered_cloud<D>(dx, D == 2 ? 5 : 4, 1994 + D);
+  // rho = a + b . x: a gradient of 2-10 kg/m^3 per dx (rho stays within 1000 +- 10%), strong
+  // enough for Shepard's first-moment error at a one-sided support to stand out clearly.
+  const Real a = 1000;
+  const Vec<D> b = point<D>(200, -1000, 300);
+  auto exact = [&](const Vec<D>& x) { return a + b.dot(x); };
+  const auto f = set_field(c, exact);
+  // A linear velocity field too: velocity is always the Shepard average, for both methods.
+  auto vel = [](const Vec<D>& x) { return Vec<D>(point<D>(1, 2, 3) + Real(40) * x); };
+  auto rho_of = [&](std::uint32_t j) { return f[j]; };
+  auto v_of = [&](std::uint32_t j) { return vel(c.P.x[j]); };
+  // MLS solves a (D+1)^2 system scaled by h; rounding times its condition number (~1e2-1e3 for
+  // these supports) stays below 1e-10 relative in double; in float ~1e-7 times that, so 2e-4.
+  const double tol_mls = real_is_float ? 2e-4 : 1e-10;
+
+  SECTION("interior point") {
+    auto accept = [](std::uint32_t) { return true; };
+    const Vec<D> xi = point<D>(0.0013, -0.0021, 0.0007);
+    INFO("D = " << D << ", xi = " << xi.transpose());
+    const auto m = sph::interpolate<D>(c.P, kernel, xi, c.all, Interpolation::mls, accept, rho_of, v_of);
+    const auto s = sph::interpolate<D>(c.P, kernel, xi, c.all, Interpolation::shepard, accept, rho_of, v_of);
+    REQUIRE(m.count > 10);
+    const double err_mls = std::abs(double(m.rho) - double(exact(xi))) / double(a);
+    const double err_shep = std::abs(double(s.rho) - double(exact(xi))) / double(a);
+    INFO("relative error MLS " << err_mls << ", Shepard " << err_shep);
+    CHECK(err_mls < tol_mls);  // see tol_mls above
+    // Velocity is Shepard's in both methods: same sums, same order (rounding only).
+    CHECK((m.v - s.v).norm() < (real_is_float ? 1e-5 : 1e-13) * s.v.norm());
+  }
+
+  SECTION("ghost point inside a wall that cuts the support") {
+    // The wall fills y <= 0; fluid neighbours are the points with y > 0 (the rows at
+    // (k + 1/2) dx +- 0.3 dx keep their sign). The ghost points lie dx/4 and dx/2 deep in the
+    // wall, i.e. up to one spacing below the nearest row: the place of the coupled dynamic
+    // treatment's first ghost layer (depth 1.5 dx) below its repulsive line (depth dx/2).
+    // (Deeper, the support holds too few rows: at depth dx the moment matrix's relative
+    // determinant is ~1e-3 in 2D and ~1e-5 in 3D and interpolate falls back to Shepard by design.)
+    const Real y_wall = 0;
+    auto accept = [&](std::uint32_t j) { return c.P.x[j][1] > y_wall; };
+    for (const double depth : {0.25, 0.5}) {
+      const Vec<D> xi = point<D>(0.0013, y_wall - depth * double(dx), -0.0008);
+      INFO("D = " << D << ", ghost at depth " << depth << " dx, xi = " << xi.transpose());
+      const auto m = sph::interpolate<D>(c.P, kernel, xi, c.all, Interpolation::mls, accept, rho_of, v_of);
+      const auto s = sph::interpolate<D>(c.P, kernel, xi, c.all, Interpolation::shepard, accept, rho_of, v_of);
+      REQUIRE(m.count > 3);
+      const double err_mls = std::abs(double(m.rho) - double(exact(xi))) / double(a);
+      const double err_shep = std::abs(double(s.rho) - double(exact(xi))) / double(a);
+      INFO("relative error MLS " << err_mls << ", Shepard " << err_shep);
+      CHECK(err_mls < tol_mls);  // see tol_mls above
+      // Shepard returns the value at the neighbours' weighted centroid, which lies at least
+      // depth + 0.2 dx >= 0.45 dx above the ghost (kept rows start at 0.5 dx - 0.3 dx): |b_y|
+      // 0.45 dx = 4.5e-3 relative, less at most (|b_x| + |b_z|) 0.5 dx = 2.5e-3 from the
+      // centroid's sideways offset. 1.5e-3 is a clear margin, and 1e7 times MLS's tolerance.
+      CHECK(err_shep > 1.5e-3);
+      CHECK((m.v - s.v).norm() < (real_is_float ? 1e-5 : 1e-13) * s.v.norm());  // as above
+    }
+  }
+}
+
+template <int D>
+void check_mls_collinear_fallback() {
+  const Real dx = Real(0.01);
+  const sph::Kernel<D> kernel(sph::KernelType::cubic_spline, Real(1.33) * dx);
+  // Neighbours on one line through (0, 0.004[, -0.003]) along x, jittered along the line only,
+  // with varying volumes; the point itself lies off the line.
+  sph::ParticleSet<D> P;
+  std::vector<Real> volume, f;
+  std::vector<std::uint32_t> all;
+  Uniform u(7 + D);
+  const Vec<D> base = point<D>(0, 0.004, -0.003);
+  const Vec<D> b = point<D>(300, -500, 200);
+  for (int k = -4; k < 4; ++k) {
+    Vec<D> x = base;
+    x[0] = Real((k + 0.5 + 0.6 * (u() - 0.5)) * double(dx));
+    const Real V = Real((0.6 + 0.8 * u()) * std::pow(double(dx), D));
+    const Real value = 1000 + b.dot(x);
+    P.add(x, Vec<D>::Zero(), Real(-1), value * V, Kind::fluid);
+    volume.push_back(V);
+    f.push_back(value);
+    all.push_back(static_cast<std::uint32_t>(all.size()));
+  }
+  auto accept = [](std::uint32_t) { return true; };
+  auto rho_of = [&](std::uint32_t j) { return f[j]; };
+  auto v_of = [&](std::uint32_t j) { return Vec<D>(Real(3) * P.x[j]); };
+  for (const Vec<D>& xi : {point<D>(0.0017, -0.003, 0.002), point<D>(-0.0041, 0.004, -0.003)}) {
+    INFO("D = " << D << ", xi = " << xi.transpose());
+    const auto m = sph::interpolate<D>(P, kernel, xi, all, Interpolation::mls, accept, rho_of, v_of);
+    const auto s = sph::interpolate<D>(P, kernel, xi, all, Interpolation::shepard, accept, rho_of, v_of);
+    REQUIRE(s.count >= 3);
+    REQUIRE(std::isfinite(double(m.rho)));
+    INFO("MLS " << m.rho << ", Shepard " << s.rho);
+    // The fallback runs Shepard's own arithmetic: equal up to rounding (1e-12 double, 1e-6 float);
+    // a solve of the singular moment matrix would give inf, nan or values far off.
+    CHECK(std::abs(double(m.rho) - double(s.rho)) < (real_is_float ? 1e-6 : 1e-12) * double(s.rho));
+    CHECK((m.v - s.v).norm() < (real_is_float ? 1e-5 : 1e-13) * (s.v.norm() + 1));  // as above
+    // And the result is a weighted mean of the neighbours' values, inside their range.
+    const auto [lo, hi] = std::minmax_element(f.begin(), f.end());
+    CHECK(m.rho >= *lo);
+    CHECK(m.rho <= *hi);
+  }
+}
+
+TEST_CASE("boundary: Shepard interpolation reproduces constant density and velocity on an irregular set",
+          "[boundary][interpolation]") {
+  check_shepard_constant<2>();
+  check_shepard_constant<3>();
+}
+
+TEST_CASE("boundary: MLS interpolation reproduces a linear density field, also at a ghost point in a wall (2D)",
+          "[boundary][interpolation]") {
+  check_mls_linear<2>();
+}
+
+TEST_CASE("boundary: MLS interpolation reproduces a linear density field, also at a ghost point in a wall (3D)",
+          "[boundary][interpolation]") {
+  check_mls_linear<3>();
+}
+
+TEST_CASE("boundary: MLS falls back to Shepard on collinear neighbours", "[boundary][interpolation]") {
+  check_mls_collinear_fallback<2>();
+  check_mls_collinear_fallback<3>();
+}
+
+// ------------------------------------------------------------------------------------------------
+// Repulsive force of the coupled dynamic treatment (eqs 15-18)
+// ------------------------------------------------------------------------------------------------
+
+TEST_CASE("boundary: repulsive force functions chi, f and the factor of eqs 15-18", "[boundary][repulsive]") {
+  using sph::liu2012::chi;
+  using sph::liu2012::f;
+  using sph::liu2012::repulsion_factor;
+  const Real dd = Real(0.01), h = Real(1.33) * dd, c = 20;
+  // One-sided probes delta from a breakpoint: with slopes <= 1/(1.5 dd) (chi) and <= 1 (f) the two
+  // sides differ by about 2 delta, far below the 1e-6 asked; a jump would be >= 1e-2. In float,
+  // delta is a few ulps and the bound is 1e-5.
+  const double delta = real_is_float ? 1e-6 : 1e-9;
+  const double cont_tol = real_is_float ? 1e-5 : 1e-6;
+  const double exact_tol = real_is_float ? 1e-6 : 1e-14;  // values at breakpoints: rounding only
+
+  SECTION("chi (eq 16)") {
+    const Real range = Real(1.5) * dd;
+    CHECK(std::abs(double(chi(Real(delta) * dd, dd)) - 1) < cont_tol);  // chi(0+) -> 1
+    CHECK(chi(range, dd) == 0);
+    CHECK(chi(Real(1.5 + delta) * dd, dd) == 0);
+    CHECK(chi(2 * dd, dd) == 0);
+    CHECK(chi(10 * dd, dd) == 0);
+    CHECK(std::abs(double(chi(Real(0.75) * dd, dd)) - 0.5) < exact_tol);  // linear: half way
+    CHECK(std::abs(double(chi(Real(1.5 - delta) * dd, dd))) < cont_tol);  // left limit at 1.5 dd
+    Real prev = chi(Real(delta) * dd, dd);
+    bool monotone = true;
+    for (int k = 1; k <= 1500; ++k) {
+      const Real cur = chi(Real(k) * range / 1500, dd);
+      if (cur > prev) monotone = false;
+      prev = cur;
+    }
+    CHECK(monotone);
+  }
+
+  SECTION("f (eq 18)") {
+    const double two3 = 2.0 / 3.0;
+    CHECK(std::abs(double(f(Real(two3))) - two3) < exact_tol);
+    CHECK(std::abs(double(f(Real(0.5))) - two3) < exact_tol);  // constant branch
+    CHECK(std::abs(double(f(Real(0.8))) - 0.64) < exact_tol);  // 2 eta - 1.5 eta^2
+    CHECK(std::abs(double(f(1)) - 0.5) < exact_tol);
+    CHECK(std::abs(double(f(Real(1.5))) - 0.125) < exact_tol);  // 0.5 (2 - eta)^2
+    CHECK(f(2) == 0);
+    CHECK(f(Real(2.5)) == 0);
+    for (const double bp : {two3, 1.0, 2.0}) {
+      INFO("breakpoint eta = " << bp);
+      const double left = f(Real(bp - delta)), right = f(Real(bp + delta)), at = f(Real(bp));
+      CHECK(std::abs(left - at) < cont_tol);  // see cont_tol above
+      CHECK(std::abs(right - at) < cont_tol);
+    }
+    // Non-increasing on [2/3, 2]; rounding where the slope vanishes (eta -> 2/3+, eta -> 2-) is
+    // a few ulps, far below the 1e-4 steps of a genuine increase between samples.
+    const double ulps = 4 * std::numeric_limits<Real>::epsilon();
+    Real prev = f(Real(two3));
+    double worst_rise = 0;
+    for (int k = 1; k <= 2000; ++k) {
+      const Real cur = f(Real(two3 + (2 - two3) * k / 2000.0));
+      worst_rise = std::max(worst_rise, double(cur) - double(prev));
+      prev = cur;
+    }
+    CHECK(worst_rise <= ulps);
+  }
+
+  SECTION("factor of eq 15") {
+    CHECK(repulsion_factor(0, c, dd, h) == 0);
+    CHECK(repulsion_factor(Real(1.5) * dd, c, dd, h) == 0);
+    CHECK(repulsion_factor(Real(1.6) * dd, c, dd, h) == 0);
+    CHECK(repulsion_factor(3 * dd, c, dd, h) == 0);
+    // Samples cover the three branches of f: eta = r / (0.75 h) <= 2/3 for r <= 0.5 h = 0.665 dd,
+    // <= 1 up to 0.9975 dd, then the quadratic tail up to the chi cut-off at 1.5 dd.
+    for (const double r_dd : {0.05, 0.3, 0.6, 0.7, 0.9, 1.0, 1.2, 1.45, 1.499}) {
+      const Real r = Real(r_dd) * dd;
+      INFO("r = " << r_dd << " dd");
+      const double factor = repulsion_factor(r, c, dd, h);
+      const double expected = double(chi(r, dd)) * double(f(r / (Real(0.75) * h)));
+      CHECK(factor > 0);  // repulsive: the acceleration factor * x_ij points away from the wall
+      // Few operations: relative rounding 1e-13 (double), 1e-5 (float).
+      CHECK(std::abs(factor * double(r) * double(r) / (0.01 * double(c) * double(c)) - expected) <
+            (real_is_float ? 1e-5 : 1e-13) * expected);
+    }
+  }
+}
+
+// ------------------------------------------------------------------------------------------------
+// A particle shot at a wall
+// ------------------------------------------------------------------------------------------------
+
+struct ShotResult {
+  double min_y = std::numeric_limits<double>::max();  // lowest fluid y over every step
+  double min_x = std::numeric_limits<double>::max(), max_x = -std::numeric_limits<double>::max();
+  double max_y = -std::numeric_limits<double>::max();
+  long long steps = 0;
+  std::string failure;
+};
+
+/// A 2D tank [0, 0.3]^2 with the named treatment, and one fluid particle (or a 3 x 3 clump, spacing
+/// dx) centred at (0.15, 5 dx) fired with velocity v, run for 0.05 s; the extreme fluid positions
+/// are taken after every step.
+ShotResult shoot(const std::string& treatment, const sph::TreatmentOptions& options, const Vec<2>& v,
+                 bool clump) {
+  sph::Settings<2> s;
+  s.dx = Real(0.01);
+  s.eos.c0 = 20;
+  sph::Simulation<2> sim(s);
+  const auto tank = sph::box_tank<2>(Vec<2>(0, 0), Vec<2>(Real(0.3), Real(0.3)), 3 * s.h());
+  sim.add_boundary("tank", sph::make_boundary_treatment<2>(treatment, options), tank);
+  const Real rho0 = s.eos.rho0;
+  const int n = clump ? 1 : 0;
+  for (int a = -n; a <= n; ++a)
+    for (int b = -n; b <= n; ++b)
+      sim.particles().add(Vec<2>(Real(0.15) + a * s.dx, 5 * s.dx + b * s.dx), v, rho0, rho0 * s.dx * s.dx,
+                          Kind::fluid);
+  sim.initialize();
+  ShotResult out;
+  auto track = [&] {
+    const auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != Kind::fluid) continue;
+      out.min_y = std::min(out.min_y, double(P.x[i].y()));
+      out.max_y = std::max(out.max_y, double(P.x[i].y()));
+      out.min_x = std::min(out.min_x, double(P.x[i].x()));
+      out.max_x = std::max(out.max_x, double(P.x[i].x()));
+    }
+  };
+  track();
+  while (sim.time() < 0.05) {
+    sim.step();
+    ++out.steps;
+    if (sim.failure()) {
+      out.failure = *sim.failure();
+      break;
+    }
+    track();
+  }
+  return out;
+}
+
+void check_shot(const std::string& treatment, const sph::TreatmentOptions& options) {
+  struct Shot {
+    const char* name;
+    Vec<2> v;
+    bool clump;
+  };
+  for (const Shot& shot : {Shot{"vertical", Vec<2>(0, -3), false}, Shot{"oblique", Vec<2>(2, Real(-2.2)), false},
+                           Shot{"vertical 3x3 clump", Vec<2>(0, -3), true}}) {
+    const ShotResult r = shoot(treatment, options, shot.v, shot.clump);
+    INFO(treatment << ", " << shot.name << " shot: min y = " << r.min_y << " m (" << r.min_y / 0.01
+                   << " dx), x in [" << r.min_x << ", " << r.max_x << "], max y = " << r.max_y << ", "
+                   << r.steps << " steps");
+    CHECK(r.failure.empty());  // finite all the way
+    CAPTURE(r.failure);
+    // The wall surface is y = 0 (the lattice puts fluid at y >= dx/2): a particle at y <= 0 is
+    // inside the solid. No tolerance: any crossing is a failure of the treatment.
+    if (!(r.min_y > 0))
+      FAIL_CHECK("FAIL: treatment " << treatment << " let the fluid through the floor (" << shot.name
+                                    << " shot, min y = " << r.min_y << " m)");
+    CHECK(r.min_y > 0);
+    // Nor through the side walls or the lid (surfaces x = 0, x = 0.3, y = 0.3).
+    CHECK(r.min_x > 0);
+    CHECK(r.max_x < 0.3);
+    CHECK(r.max_y < 0.3);
+    // It did reach the wall's range: the particle came below its start (5 dx, clump 4 dx) by more
+    // than a spacing, so the treatment was exercised.
+    CHECK(r.min_y < (shot.clump ? 3 : 4) * 0.01);
+  }
+}
+
+TEST_CASE("boundary: a fluid particle shot at 3 m/s does not cross the wall", "[boundary][shot]") {
+  SECTION("dynamic") { check_shot("dynamic", {}); }
+  SECTION("coupled_dynamic, mls") { check_shot("coupled_dynamic", {{}, {{"interpolation", "mls"}}}); }
+  SECTION("coupled_dynamic, shepard") { check_shot("coupled_dynamic", {{}, {{"interpolation", "shepard"}}}); }
+  SECTION("repulsive_lj, D = 30 m^2/s^2") { check_shot("repulsive_lj", {{{"lj_strength", 30.0}}, {}}); }
+  SECTION("generalized_wall") { check_shot("generalized_wall", {}); }
+}
+
+// ------------------------------------------------------------------------------------------------
+// 3D layout
+// ------------------------------------------------------------------------------------------------
+
+/// Kinds of the particles laid at a given position (exact lattice coordinates within 1e-3 dx).
+std::vector<Kind> kinds_at(const sph::ParticleSet<3>& P, const Vec<3>& x, Real dx) {
+  std::vector<Kind> out;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if ((P.x[i] - x).norm() < Real(1e-3) * dx) out.push_back(P.kind[i]);
+  return out;
+}
+
+void check_layout_3d(const std::string& treatment) {
+  sph::Settings<3> s;
+  s.dx = Real(0.01);
+  s.eos.c0 = 20;
+  const Real dx = s.dx, L = Real(0.05);
+  const int layers = static_cast<int>(std::ceil(2 * s.h() / dx - Real(1e-6)));  // ceil(2.66) = 3
+  REQUIRE(layers == 3);
+  sph::Simulation<3> sim(s);
+  const auto tank = sph::box_tank<3>(Vec<3>::Zero(), Vec<3>::Constant(L), 3 * s.h());
+  sim.add_boundary("tank", sph::make_boundary_treatment<3>(treatment), tank);
+  const auto& P = sim.particles();
+  INFO(treatment << ": " << P.size() << " particles");
+  REQUIRE(P.size() > 0);
+  const bool coupled = treatment == "coupled_dynamic";
+  std::size_t inside = 0, too_deep = 0, fluid = 0, wrong_kind = 0, bad_normal = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const Vec<3>& x = P.x[i];
+    if (P.kind[i] == Kind::fluid) ++fluid;
+    if ((x.array() > 0).all() && (x.array() < L).all()) ++inside;
+    // Depth into the shell, computed here independently of the library's signed distance.
+    const Vec<3> out = (-x).cwiseMax(x - Vec<3>::Constant(L)).cwiseMax(Real(0));
+    const Real depth = out.norm();
+    if (depth > layers * dx + Real(1e-6)) ++too_deep;
+    // Coupled dynamic: repulsive particles in the first layer (0, dx], ghosts below; generalized
+    // wall: ghosts only.
+    const Kind expected = coupled && depth <= dx ? Kind::repulsive : Kind::ghost;
+    if (P.kind[i] != expected) ++wrong_kind;
+    // Normals point out of the solid into the tank: towards the tank's centre.
+    if (!(P.normal[i].dot(Vec<3>::Constant(L / 2) - x) > 0) || std::abs(P.normal[i].norm() - 1) > Real(1e-3))
+      ++bad_normal;
+  }
+  CHECK(fluid == 0);
+  CHECK(inside == 0);
+  CHECK(too_deep == 0);
+  CHECK(wrong_kind == 0);
+  CHECK(bad_normal == 0);
+  // Under the centre of each face (here: the floor z = 0, the wall x = 0 and the lid z = L), one
+  // particle at each depth dx/2, 3dx/2, 5dx/2 and none at 7dx/2; the first of kind repulsive for
+  // the coupled treatment.
+  const Real mid = Real(0.025);
+  for (int axis = 0; axis < 3; ++axis)
+    for (const bool far_side : {false, true}) {
+      INFO("face " << (far_side ? "+" : "-") << "xyz"[axis]);
+      for (int layer = 0; layer <= layers; ++layer) {
+        Vec<3> x = Vec<3>::Constant(mid);
+        const Real d = (layer + Real(0.5)) * dx;
+        x[axis] = far_side ? L + d : -d;
+        INFO("layer " << layer << " at " << x.transpose());
+        const auto k = kinds_at(P, x, dx);
+        if (layer == layers) {
+          CHECK(k.empty());
+        } else {
+          REQUIRE(k.size() == 1);
+          CHECK(k[0] == (coupled && layer == 0 ? Kind::repulsive : Kind::ghost));
+        }
+      }
+    }
+  if (coupled) {
+    // The repulsive layer is the whole shell of lattice points dx/2 outside the tank: 7^3 - 5^3.
+    CHECK(P.count(Kind::repulsive) == 7 * 7 * 7 - 5 * 5 * 5);
+  }
+
+  // A smoke run: a 3 x 3 x 3 block of still fluid resting on the floor stays finite and inside.
+  sph::fill_box<3>(sim.particles(), s, Vec<3>(Real(0.01), Real(0.01), 0), Vec<3>(Real(0.04), Real(0.04), Real(0.03)),
+                   {&tank});
+  REQUIRE(sim.particles().count(Kind::fluid) == 27);
+  sph::set_hydrostatic<3>(sim.particles(), s, Real(0.03));
+  sim.initialize();
+  for (int k = 0; k < 20 && !sim.failure(); ++k) sim.step();
+  CHECK_FALSE(sim.failure());
+  for (std::size_t i = 0; i < sim.particles().size(); ++i)
+    if (sim.particles().kind[i] == Kind::fluid) {
+      const Vec<3>& x = sim.particles().x[i];
+      CHECK(((x.array() > 0).all() && (x.array() < L).all()));
+    }
+}
+
+TEST_CASE("boundary: 3D layout of coupled_dynamic and generalized_wall in a box tank", "[boundary][layout]") {
+  SECTION("coupled_dynamic") { check_layout_3d("coupled_dynamic"); }
+  SECTION("generalized_wall") { check_layout_3d("generalized_wall"); }
+}
+
+}  // namespace
