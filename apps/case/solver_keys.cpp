@@ -19,6 +19,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_vector("gravity", g, "m/s^2", "gravitational acceleration", static_cast<std::size_t>(dimension));
   p.declare_real("viscosity", 1e-3, "Pa s", "dynamic viscosity of the fluid (Morris term of eq 6)", 0, 1e3);
   p.declare_real("alpha", 0.08, "", "artificial viscosity, linear term (paper section 2: 0.05-0.1)", 0, 10);
+  p.declare_bool("wall_artificial_viscosity", true,
+                 "artificial viscosity also between fluid and wall particles (with no-slip walls it acts as friction)");
   p.declare_bool("kgc", true, "kernel gradient correction of the pressure and continuity terms (the paper uses it)");
   p.declare_real("kgc_min_determinant", 0.5, "",
                  "KGC falls back to the plain gradient where the correction matrix's determinant is smaller", 0, 1);
@@ -67,6 +69,7 @@ Settings<D> settings_from(const ParameterSet& p) {
   for (int k = 0; k < D; ++k) s.gravity[k] = Real(g[static_cast<std::size_t>(k)]);
   s.viscosity = Real(p.real("viscosity"));
   s.alpha = Real(p.real("alpha"));
+  s.wall_artificial_viscosity = p.boolean("wall_artificial_viscosity");
   s.kernel_gradient_correction = p.boolean("kgc");
   s.kgc_min_determinant = Real(p.real("kgc_min_determinant"));
   s.diffusion = parse_diffusion(p.string("density_diffusion"));

@@ -122,6 +122,10 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
   const std::size_t n = P.size();
   const Real h = kernel.h();
   const PairConstants k{h, Real(0.01) * h * h, settings.alpha * settings.eos.c0 * h, settings.viscosity};
+  // Artificial viscosity regularises the fluid; between fluid and virtual particles it acts as a
+  // wall friction of viscosity ~ alpha c0 h / 8, unless the walls are told to take it.
+  PairConstants k_wall = k;
+  if (!settings.wall_artificial_viscosity) k_wall.alpha_c0_h = 0;
   const Real delta_h_c0 = settings.delta * h * settings.eos.c0;
   // Hydrostatic density difference rho_j - rho_i of still water: rho0 g . (x_j - x_i) / c0^2.
   const Vec<D> g_rho_c2 = settings.gravity * (settings.eos.rho0 / (settings.eos.c0 * settings.eos.c0));
@@ -144,9 +148,10 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       const Vec<D> vij = vi - P.v[j];
       const Real mj = P.m[j];
       dr += mj * vij.dot(grad);  // eq (5)
-      a += pair_acceleration<D>(k, xij, r2, vij, grad, F, rhoi, P.rho[j], pri, p_rho2[j], mj);
+      const bool fluid_j = P.kind[j] == Kind::fluid;
+      a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j], pri, p_rho2[j], mj);
       if constexpr (DIFFUSION) {
-        if (P.kind[j] == Kind::fluid) {
+        if (fluid_j) {
           // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
           // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
           Real d = P.rho[j] - rhoi;

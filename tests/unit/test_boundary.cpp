@@ -16,6 +16,8 @@
 #include <sph/settings.hpp>
 #include <sph/simulation.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -112,8 +114,8 @@ void check_shepard_constant() {
   // Shepard is exact for a constant whatever the neighbours: only rounding of a sum of ~50-150
   // terms remains (1e-12 double, 1e-5 float, both far above that and far below any real error).
   const double tol = real_is_float ? 1e-5 : 1e-12;
-  // An interior point, a point near the edge of the cloud (support partly empty), and a point in
-  // the last row: the constant comes out at each.
+  // An interior point, a point in the outer row of the cloud (support partly empty), and a point
+  // outside it, 1.1 dx beyond the outer row (one-sided support): the constant comes out at each.
   const double edge = (D == 2 ? 5 : 4) * double(dx);
   for (const Vec<D>& xi : {point<D>(0.0013, -0.0021, 0.0007), point<D>(0.0031, edge - 0.004, -0.0012),
                           point<D>(-0.0027, edge + 0.006, 0.0019)}) {
@@ -143,8 +145,9 @@ void check_mls_linear() {
   auto vel = [](const Vec<D>& x) { return Vec<D>(point<D>(1, 2, 3) + Real(40) * x); };
   auto rho_of = [&](std::uint32_t j) { return f[j]; };
   auto v_of = [&](std::uint32_t j) { return vel(c.P.x[j]); };
-  // MLS solves a (D+1)^2 system scaled by h; rounding times its condition number (~1e2-1e3 for
-  // these supports) stays below 1e-10 relative in double; in float ~1e-7 times that, so 2e-4.
+  // MLS solves a (D+1)^2 system scaled by h: only rounding amplified by its condition number
+  // remains (measured <= 5e-15 relative in double); 1e-10 leaves room for other compilers and
+  // is 1e7 below Shepard's error at the ghost points. In float, eps 6e-8 times the same: 2e-4.
   const double tol_mls = real_is_float ? 2e-4 : 1e-10;
 
   SECTION("interior point") {
@@ -167,8 +170,9 @@ void check_mls_linear() {
     // (k + 1/2) dx +- 0.3 dx keep their sign). The ghost points lie dx/4 and dx/2 deep in the
     // wall, i.e. up to one spacing below the nearest row: the place of the coupled dynamic
     // treatment's first ghost layer (depth 1.5 dx) below its repulsive line (depth dx/2).
-    // (Deeper, the support holds too few rows: at depth dx the moment matrix's relative
-    // determinant is ~1e-3 in 2D and ~1e-5 in 3D and interpolate falls back to Shepard by design.)
+    // (Deeper, the support holds too few rows: at depth dx the moment matrix's determinant
+    // relative to (sum V W)^(D+1) is 1e-4..1e-3 in 2D and 1e-5..3e-4 in 3D, regular or jittered
+    // lattice, under interpolate's 1e-3 threshold, and it falls back to Shepard.)
     const Real y_wall = 0;
     auto accept = [&](std::uint32_t j) { return c.P.x[j][1] > y_wall; };
     for (const double depth : {0.25, 0.5}) {
@@ -306,7 +310,8 @@ TEST_CASE("boundary: repulsive force functions chi, f and the factor of eqs 15-1
       CHECK(std::abs(right - at) < cont_tol);
     }
     // Non-increasing on [2/3, 2]; rounding where the slope vanishes (eta -> 2/3+, eta -> 2-) is
-    // a few ulps, far below the 1e-4 steps of a genuine increase between samples.
+    // a few ulps, far below the ~1e-4 that a genuine rise of slope O(1) gives between samples
+    // 6.7e-4 apart.
     const double ulps = 4 * std::numeric_limits<Real>::epsilon();
     Real prev = f(Real(two3));
     double worst_rise = 0;
@@ -341,6 +346,15 @@ TEST_CASE("boundary: repulsive force functions chi, f and the factor of eqs 15-1
 // ------------------------------------------------------------------------------------------------
 // A particle shot at a wall
 // ------------------------------------------------------------------------------------------------
+
+/// The simulations below hold one to a few hundred particles: one OpenMP thread (as under ctest).
+/// With more threads than free cores every parallel loop waits for a time slice and the shot
+/// test took 10-35 s instead of 0.3 s on a shared two-core machine.
+struct OneThread {
+  int saved = omp_get_max_threads();
+  OneThread() { omp_set_num_threads(1); }
+  ~OneThread() { omp_set_num_threads(saved); }
+};
 
 struct ShotResult {
   double min_y = std::numeric_limits<double>::max();  // lowest fluid y over every step
@@ -423,6 +437,7 @@ void check_shot(const std::string& treatment, const sph::TreatmentOptions& optio
 }
 
 TEST_CASE("boundary: a fluid particle shot at 3 m/s does not cross the wall", "[boundary][shot]") {
+  const OneThread one_thread;
   SECTION("dynamic") { check_shot("dynamic", {}); }
   SECTION("coupled_dynamic, mls") { check_shot("coupled_dynamic", {{}, {{"interpolation", "mls"}}}); }
   SECTION("coupled_dynamic, shepard") { check_shot("coupled_dynamic", {{}, {{"interpolation", "shepard"}}}); }
@@ -478,9 +493,9 @@ void check_layout_3d(const std::string& treatment) {
   CHECK(too_deep == 0);
   CHECK(wrong_kind == 0);
   CHECK(bad_normal == 0);
-  // Under the centre of each face (here: the floor z = 0, the wall x = 0 and the lid z = L), one
-  // particle at each depth dx/2, 3dx/2, 5dx/2 and none at 7dx/2; the first of kind repulsive for
-  // the coupled treatment.
+  // Outside the centre of each of the six faces, one particle at each depth dx/2, 3dx/2, 5dx/2
+  // (the support, ceil(2h/dx) = 3 layers) and none at 7dx/2; the first of kind repulsive for the
+  // coupled treatment.
   const Real mid = Real(0.025);
   for (int axis = 0; axis < 3; ++axis)
     for (const bool far_side : {false, true}) {
@@ -520,6 +535,7 @@ void check_layout_3d(const std::string& treatment) {
 }
 
 TEST_CASE("boundary: 3D layout of coupled_dynamic and generalized_wall in a box tank", "[boundary][layout]") {
+  const OneThread one_thread;
   SECTION("coupled_dynamic") { check_layout_3d("coupled_dynamic"); }
   SECTION("generalized_wall") { check_layout_3d("generalized_wall"); }
 }

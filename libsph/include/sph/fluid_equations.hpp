@@ -9,7 +9,7 @@ namespace sph {
 struct PairConstants {
   Real h;          ///< smoothing length
   Real eta2;       ///< 0.01 h^2, keeps 1/r^2 finite (eq 6)
-  Real alpha_c0_h; ///< alpha c0 h of the artificial viscosity
+  Real alpha_c0_h; ///< alpha c0 h of the artificial viscosity (0 switches it off for a pair)
   Real mu;         ///< dynamic viscosity of the fluid [Pa s]
 };
 

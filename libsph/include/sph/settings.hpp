@@ -29,6 +29,10 @@ struct Settings {
   Vec<D> gravity = Vec<D>::Unit(D - 1) * Real(-9.81);  ///< [m/s^2]
   Real viscosity = Real(1.0e-3);    ///< dynamic viscosity mu of the fluid [Pa s], Morris term of eq (6)
   Real alpha = Real(0.08);          ///< Monaghan artificial viscosity, linear term only (paper, sec. 2)
+  /// Whether the artificial viscosity also acts between fluid and virtual (wall) particles. With
+  /// mirrored (no-slip) wall velocities it is a wall friction of kinematic viscosity about
+  /// alpha c0 h / 8 (0.01 m^2/s in the dam break at dx = 0.02 m, 10^4 times water's).
+  bool wall_artificial_viscosity = true;
   bool kernel_gradient_correction = true;
   /// KGC falls back to the plain gradient where |det| of the uncorrected matrix is below this
   /// (free surface, sparse neighbourhoods); for a full neighbourhood det is about 1. At 0.3 the

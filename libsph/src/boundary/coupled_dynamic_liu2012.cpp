@@ -69,13 +69,16 @@ void CoupledDynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
   // Scattered from the few repulsive particles to their fluid neighbours in member order, one
   // thread: cheap, and the same sum in the same order whatever the thread count.
   auto& P = ctx.particles;
+  if (options_.repulsion_scale == 0) return;
   const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
+  const Real scale = options_.repulsion_scale;
   for (std::uint32_t j : ctx.members) {
     if (P.kind[j] != Kind::repulsive) continue;
     for (std::uint32_t i : ctx.neighbours.neighbours(j)) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xij = P.x[i] - P.x[j];
-      ctx.acceleration[i] += liu2012::repulsion_factor(xij.norm(), c0, dd, h) * xij;
+      if (options_.approaching_only && (P.v[i] - P.v_wall[j]).dot(xij) >= 0) continue;
+      ctx.acceleration[i] += scale * liu2012::repulsion_factor(xij.norm(), c0, dd, h) * xij;
     }
   }
 }

@@ -33,6 +33,11 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     Interpolation interpolation = Interpolation::mls;
     Slip slip = Slip::no_slip;
     Real repulsive_depth_dx = Real(0.5);  ///< depth of the repulsive line below the surface [dx]
+    Real repulsion_scale = 1;             ///< factor on eq (15) (1 = the paper; 0 switches it off)
+    /// Apply eq (15) only to fluid particles approaching the repulsive particle ((v_i - v_wall) .
+    /// x_ij < 0), the paper's words for it ("a repulsive force on fluid particles approaching solid
+    /// boundaries"), so fluid at rest against a wall feels none.
+    bool approaching_only = true;
   };
   explicit CoupledDynamicBoundary(const Options& options) : options_(options) {}
 
