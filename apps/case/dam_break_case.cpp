@@ -62,6 +62,14 @@ CaseDefinition<2> dam_break_case() {
   };
   def.figures = [](const ParameterSet& p, const std::filesystem::path& dir) {
     run_plot_script("plot_dam_break.py", {dir.string(), std::to_string(p.real("column.height"))});
+    // The paper's Figure 9: pressure fields at 0.3, 0.8, 1.4, 1.6, 1.8 and 2.2 s (those reached).
+    std::vector<std::string> args{dir.string(), (dir / "fields.png").string()};
+    for (double t : {0.3, 0.8, 1.4, 1.6, 1.8, 2.2})
+      if (t <= p.real("end_time") + 1e-9) args.push_back(std::to_string(t));
+    if (args.size() == 2) return;
+    args.insert(args.end(), {"--pmax", std::to_string(1000 * 9.81 * p.real("column.height")), "--title",
+                             "dam break: pressure [Pa], boundary " + p.string("boundary")});
+    run_plot_script("plot_fields.py", args);
   };
   return def;
 }

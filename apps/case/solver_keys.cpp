@@ -39,6 +39,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
   p.declare_choice("slip", "no_slip", {"no_slip", "free_slip"},
                    "coupled_dynamic, generalized_wall: wall condition on the velocity");
+  p.declare_choice("repulsion", "always", {"always", "approaching"},
+                   "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour, or only on approaching ones");
   p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
                  "repulsive_lj: D of eq (10), of the order of the largest velocity squared", 0, 1e9);
   p.declare_probes("probes", d.probes, "m",
@@ -88,6 +90,7 @@ TreatmentOptions treatment_options(const ParameterSet& p) {
   o.words["interpolation"] = p.string("interpolation");
   o.words["slip"] = p.string("slip");
   o.numbers["lj_strength"] = p.real("lj_strength");
+  o.words["repulsion"] = p.string("repulsion");
   return o;
 }
 

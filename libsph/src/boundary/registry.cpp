@@ -40,7 +40,7 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
          c.slip = no_slip(o) ? Slip::no_slip : Slip::free_slip;
          c.repulsion_scale = Real(number(o, "repulsion_scale", 1.0));
          c.repulsive_depth_dx = Real(number(o, "repulsive_depth", 0.5));
-         c.approaching_only = word(o, "repulsion", "approaching") == "approaching";
+         c.approaching_only = word(o, "repulsion", "always") == "approaching";
          return std::make_unique<CoupledDynamicBoundary<D>>(c);
        }},
       {"dynamic", [](const TreatmentOptions&) { return std::make_unique<DynamicBoundary<D>>(); }},

@@ -35,9 +35,10 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     Real repulsive_depth_dx = Real(0.5);  ///< depth of the repulsive line below the surface [dx]
     Real repulsion_scale = 1;             ///< factor on eq (15) (1 = the paper; 0 switches it off)
     /// Apply eq (15) only to fluid particles approaching the repulsive particle ((v_i - v_wall) .
-    /// x_ij < 0), the paper's words for it ("a repulsive force on fluid particles approaching solid
-    /// boundaries"), so fluid at rest against a wall feels none.
-    bool approaching_only = true;
+    /// x_ij < 0), one reading of the paper's words ("a repulsive force on fluid particles
+    /// approaching solid boundaries"). Off by default: it brings still water's bottom pressure from
+    /// -11% to -2% (0.6 m x 0.3 m pool, dx = 0.02 m) but let one particle into the wall in 2 s.
+    bool approaching_only = false;
   };
   explicit CoupledDynamicBoundary(const Options& options) : options_(options) {}
 
