@@ -41,6 +41,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "coupled_dynamic, generalized_wall: wall condition on the velocity");
   p.declare_choice("repulsion", "always", {"always", "approaching"},
                    "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour, or only on approaching ones");
+  p.declare_real("repulsion_scale", 1, "", "coupled_dynamic: factor on the soft repulsive force (1 = the paper, 0 = off)",
+                 0, 100);
   p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
                  "repulsive_lj: D of eq (10), of the order of the largest velocity squared", 0, 1e9);
   p.declare_probes("probes", d.probes, "m",
@@ -91,6 +93,7 @@ TreatmentOptions treatment_options(const ParameterSet& p) {
   o.words["slip"] = p.string("slip");
   o.numbers["lj_strength"] = p.real("lj_strength");
   o.words["repulsion"] = p.string("repulsion");
+  o.numbers["repulsion_scale"] = p.real("repulsion_scale");
   return o;
 }
 
