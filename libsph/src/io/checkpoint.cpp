@@ -3,6 +3,8 @@
 
 #include <hdf5.h>
 
+#include "hdf5_handle.hpp"
+
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -17,31 +19,7 @@ namespace {
 // Bumped whenever the layout changes, so an old file fails loudly instead of loading wrongly.
 constexpr int checkpoint_version = 1;
 
-// Owns one HDF5 identifier. close() reports failure (a failed file close can mean lost data);
-// the destructor only cleans up after an exception.
-class Handle {
- public:
-  using Closer = herr_t (*)(hid_t);
-  Handle(hid_t id, Closer closer) : id_(id), closer_(closer) {}
-  Handle(Handle&& other) noexcept : id_(other.id_), closer_(other.closer_) { other.id_ = -1; }
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  Handle& operator=(Handle&&) = delete;
-  ~Handle() {
-    if (id_ >= 0) closer_(id_);
-  }
-  hid_t get() const { return id_; }
-  bool valid() const { return id_ >= 0; }
-  bool close() {
-    const herr_t rc = closer_(id_);
-    id_ = -1;
-    return rc >= 0;
-  }
-
- private:
-  hid_t id_;
-  Closer closer_;
-};
+using detail::Handle;
 
 hid_t native_real() {
   return sizeof(Real) == sizeof(double) ? H5T_NATIVE_DOUBLE : H5T_NATIVE_FLOAT;
