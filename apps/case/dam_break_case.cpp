@@ -58,7 +58,10 @@ CaseDefinition<2> dam_break_case() {
                                 if (P.kind[i] == Kind::fluid && P.x[i].y() < 2 * dx) x = std::max(x, P.x[i].x());
                               return std::vector<double>{double(x)};
                             }};
-    return std::vector<TimeSeriesSpec<2>>{front};
+    TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls"}, [](const Simulation<2>& sim) {
+                              return std::vector<double>{double(sim.fluid_inside_walls())};
+                            }};
+    return std::vector<TimeSeriesSpec<2>>{front, walls};
   };
   def.figures = [](const ParameterSet& p, const std::filesystem::path& dir) {
     run_plot_script("plot_dam_break.py", {dir.string(), std::to_string(p.real("column.height"))});

@@ -176,6 +176,13 @@ class Run {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     std::fprintf(stderr, "\n[%s] done: t = %.4f s, %lld steps in %.1f s wall (%.0f steps/s)\n", def_.name.c_str(),
                  sim_->time(), sim_->step_count() - step0, wall, double(sim_->step_count() - step0) / wall);
+    // What the comparison tables quote: the cost of this run (of this leg, after a restart).
+    std::ostringstream summary;
+    summary << "particles = " << sim_->particles().size() << "\nfluid_particles = "
+            << sim_->particles().count(Kind::fluid) << "\nsteps = " << sim_->step_count() - step0
+            << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
+            << "\nrestarted = " << (opt_.restart ? "true" : "false") << "\n";
+    io::write_text_atomically(dir_ / "summary.toml", summary.str());
     if (def_.figures && params_.boolean("output.figures")) def_.figures(params_, dir_);
     return 0;
   }

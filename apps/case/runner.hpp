@@ -10,6 +10,7 @@
 ///   DIR/particles.xdmf      the snapshot series for ParaView
 ///   DIR/snapshots/*.h5      one HDF5 file per snapshot
 ///   DIR/checkpoint.h5       the latest checkpoint
+///   DIR/summary.toml        particles, steps and wall seconds of the run
 /// Exit codes: 0 done, 1 unexpected error, 2 bad input, 3 the simulation failed (message says why).
 #include "case/command_line.hpp"
 #include "case/parameters.hpp"

@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""Compare dam_break runs (one per boundary treatment) against Buchner (2002) and Marrone (2011).
+
+usage: compare_treatments.py PREFIX LABEL=RUN_DIR [LABEL=RUN_DIR ...] [--H 0.6]
+Writes PREFIX_P1.png and PREFIX_P2.png (p* against t* for every run, the experiment and Marrone's
+delta-SPH at H/dx = 320) and prints a markdown table row per run:
+  first P1 peak p* and its t* (maximum over t* in [2, 3.5], the first impact),
+  mean P1 p* over t* in [3.5, 5.5],
+  RMS of P1 p* minus the experiment over the experiment's points with t* in [2.5, 6] (the run
+  interpolated linearly at those times),
+  wall crossings (most fluid particles inside a wall at any sample, walls.csv),
+  P1 noise: RMS of p* minus its running mean over a window of 0.25 in t*, over t* in [3.5, 5.5],
+  particles and wall seconds (summary.toml).
+"""
+import bisect
+import csv
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+G, RHO = 9.81, 1000.0
+DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "experiments")
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    return {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(rows[0])}
+
+
+def interp(ts, ys, t):
+    k = bisect.bisect_left(ts, t)
+    if k <= 0 or k >= len(ts):
+        return None
+    w = (t - ts[k - 1]) / (ts[k] - ts[k - 1])
+    return ys[k - 1] + w * (ys[k] - ys[k - 1])
+
+
+def summary(run):
+    out = {}
+    path = os.path.join(run, "summary.toml")
+    if os.path.exists(path):
+        for line in open(path):
+            if "=" in line:
+                k, v = line.split("=", 1)
+                out[k.strip()] = v.strip()
+    return out
+
+
+def metrics(run, H):
+    p = read_csv(os.path.join(run, "probes.csv"))
+    ts = [t * math.sqrt(G / H) for t in p["t"]]
+    ps = [x / (RHO * G * H) for x in p["P1"]]
+    first = [(y, t) for y, t in zip(ps, ts) if 2.0 <= t <= 3.5]
+    peak, t_peak = max(first) if first else (float("nan"), float("nan"))
+    win = [y for y, t in zip(ps, ts) if 3.5 <= t <= 5.5]
+    mean = sum(win) / len(win) if win else float("nan")
+    e = read_csv(os.path.join(DATA, "damb_buchner2002_exp_P1_trixiparticles.csv"))
+    errs = []
+    for te, pe in zip(e["time"], e["P1"]):
+        if 2.5 <= te <= 6.0:
+            y = interp(ts, ps, te)
+            if y is not None:
+                errs.append((y - pe) ** 2)
+    rms = math.sqrt(sum(errs) / len(errs)) if errs else float("nan")
+    noise_sq = []
+    for i, (t, y) in enumerate(zip(ts, ps)):
+        if 3.5 <= t <= 5.5:
+            near = [yy for tt, yy in zip(ts, ps) if abs(tt - t) <= 0.125]
+            noise_sq.append((y - sum(near) / len(near)) ** 2)
+    noise = math.sqrt(sum(noise_sq) / len(noise_sq)) if noise_sq else float("nan")
+    walls = os.path.join(run, "walls.csv")
+    crossings = int(max(read_csv(walls)["inside_walls"])) if os.path.exists(walls) else -1
+    return peak, t_peak, mean, rms, crossings, noise
+
+
+def main():
+    args = sys.argv[1:]
+    H = 0.6
+    if "--H" in args:
+        k = args.index("--H")
+        H = float(args[k + 1])
+        del args[k : k + 2]
+    prefix, runs = args[0], [a.split("=", 1) for a in args[1:]]
+    print("| treatment | first P1 peak p* (t*) | mean P1 p*, t* 3.5-5.5 | RMS error vs experiment, t* 2.5-6 "
+          "| wall crossings | P1 noise | particles | wall time [s] |")
+    print("|---|---|---|---|---|---|---|---|")
+    for label, run in runs:
+        peak, tp, mean, rms, cross, noise = metrics(run, H)
+        s = summary(run)
+        print(f"| {label} | {peak:.2f} ({tp:.2f}) | {mean:.3f} | {rms:.3f} | {cross} | {noise:.3f} "
+              f"| {s.get('particles', '?')} | {float(s.get('wall_seconds', 'nan')):.0f} |")
+    for probe in ("P1", "P2"):
+        fig, ax = plt.subplots(figsize=(9, 4.2))
+        exp = read_csv(os.path.join(DATA, f"damb_buchner2002_exp_{probe}_trixiparticles.csv"))
+        ax.plot(exp["time"], exp[probe], "ko", ms=3, label="Buchner 2002 (experiment)", zorder=5)
+        ref = read_csv(os.path.join(DATA, f"damb_marrone2011_dsph_{probe}_trixiparticles.csv"))
+        ax.plot(ref["time"], ref["h320"], "k--", lw=1, label="Marrone 2011 delta-SPH, H/dx = 320")
+        for label, run in runs:
+            p = read_csv(os.path.join(run, "probes.csv"))
+            ax.plot([t * math.sqrt(G / H) for t in p["t"]], [x / (RHO * G * H) for x in p[probe]], lw=0.9,
+                    label=label)
+        ax.set_xlim(1.5, 8)
+        ax.set_ylim(-0.5, 2.0)
+        ax.set_xlabel("t (g/H)^1/2")
+        ax.set_ylabel("p / (rho g H)")
+        ax.set_title(f"dam break, probe {probe}")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, ncol=2)
+        fig.tight_layout()
+        fig.savefig(f"{prefix}_{probe}.png", dpi=120)
+        plt.close(fig)
+
+
+if __name__ == "__main__":
+    main()
