@@ -13,7 +13,6 @@ delta-SPH at H/dx = 320) and prints a markdown table row per run:
   particles and wall seconds (summary.toml).
 """
 import bisect
-import csv
 import math
 import os
 import sys
@@ -23,14 +22,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-G, RHO = 9.81, 1000.0
-DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "experiments")
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    return {h: [float(r[i]) for r in rows[1:]] for i, h in enumerate(rows[0])}
+from sph_data import DATA, G, RHO, read_csv  # noqa: E402
 
 
 def interp(ts, ys, t):

@@ -5,7 +5,6 @@ usage: plot_dam_break.py OUT_DIR [H]
 Writes OUT_DIR/P1.png, OUT_DIR/P2.png, ... (one per probe column of probes.csv), with
 t* = t sqrt(g/H) and p* = p / (rho g H), and OUT_DIR/front.png when front.csv exists.
 """
-import csv
 import os
 import sys
 
@@ -14,19 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-G, RHO = 9.81, 1000.0
-DATA = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "data", "experiments")
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
-    header, body = rows[0], rows[1:]
-    cols = {h: [] for h in header}
-    for r in body:
-        for h, v in zip(header, r):
-            cols[h].append(float(v))
-    return cols
+from sph_data import DATA, G, RHO, read_csv  # noqa: E402
 
 
 def main():
