@@ -19,8 +19,10 @@ std::size_t lay_lattice_layer(const SolidGeometry<D>& solid, const Settings<D>& 
 
 /// Adds particles on the solid's surface moved `depth` into the solid, spaced at most dx along
 /// it, every corner included: in 2D on the solid's outlines (miter offset, so straight faces stay
-/// straight and sharp edges stay sharp); in 3D, or without outlines, the lattice layer
-/// (depth - dx/2, depth + dx/2]. Returns the number added.
+/// straight and sharp edges stay sharp; at an acute corner of the solid, whose miter point lies
+/// far from the corner, a spur of particles along the bisector reaches to `depth` from the
+/// corner); in 3D, or without outlines, the lattice layer (depth - dx/2, depth + dx/2]. Returns
+/// the number added.
 template <int D>
 std::size_t lay_surface_line(const SolidGeometry<D>& solid, const Settings<D>& settings, Real depth, Kind kind,
                              std::int32_t body, ParticleSet<D>& particles);
