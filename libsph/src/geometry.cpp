@@ -81,6 +81,22 @@ SolidGeometry<2> polygon_solid(const Polygon& poly) {
   return s;
 }
 
+SolidGeometry<2> circle_solid(const Vec<2>& centre, Real radius, Real spacing) {
+  SolidGeometry<2> s;
+  s.signed_distance = [centre, radius](const Vec<2>& p) { return radius - (p - centre).norm(); };
+  s.lo = centre - Vec<2>::Constant(radius);
+  s.hi = centre + Vec<2>::Constant(radius);
+  const double pi = std::acos(-1.0);
+  const int n = std::max(16, static_cast<int>(std::lround(2 * pi * double(radius) / double(spacing))));
+  Polygon outline(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) {
+    const double a = 2 * pi * k / n;
+    outline[static_cast<std::size_t>(k)] = centre + radius * Vec<2>(Real(std::cos(a)), Real(std::sin(a)));
+  }
+  s.outlines.push_back(std::move(outline));
+  return s;
+}
+
 template <int D>
 std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, Real dx,
                                    const std::function<bool(const Vec<D>&)>& keep) {

@@ -25,18 +25,82 @@ std::int32_t Simulation<D>::add_boundary(const std::string& name,
   if (initialized_) throw std::logic_error("add_boundary after initialize");
   const auto body = static_cast<std::int32_t>(boundaries_.size());
   treatment->lay_particles(solid, settings_, body, particles_);
-  boundaries_.push_back({name, std::move(treatment), nullptr, {}, solid});
+  Boundary<D> b;
+  b.name = name;
+  b.treatment = std::move(treatment);
+  b.solid = solid;
+  boundaries_.push_back(std::move(b));
   return body;
 }
 
 template <int D>
-void Simulation<D>::set_motion(std::int32_t body, std::shared_ptr<BoundaryMotion<D>> motion) {
-  boundaries_.at(static_cast<std::size_t>(body)).motion = std::move(motion);
+std::int32_t Simulation<D>::add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
+                                     const SolidGeometry<D>& solid, const RigidPose<D>& pose) {
+  const std::size_t first = particles_.size();
+  const std::int32_t body = add_boundary(name, std::move(treatment), solid);
+  auto& b = boundaries_.back();
+  b.rigid = true;
+  b.initial_pose = pose;
+  b.pose = pose;
+  auto& P = particles_;
+  for (std::size_t i = first; i < P.size(); ++i) {
+    P.x_body[i] = pose.to_body(P.x[i]);
+    P.v_wall[i] = pose.velocity_at(P.x[i]);
+    P.v[i] = P.v_wall[i];
+  }
+  return body;
+}
+
+template <int D>
+void Simulation<D>::place_body(std::int32_t body, const RigidPose<D>& pose) {
+  auto& b = boundaries_.at(static_cast<std::size_t>(body));
+  if (!b.rigid) throw std::logic_error("place_body: boundary '" + b.name + "' is not a rigid body");
+  // Normals turn with the body: n_new = R_new R_old^T n_old (renormalised against round-off).
+  const Mat<D> turn = pose.rotation * b.pose.rotation.transpose();
+  auto& P = particles_;
+  auto place = [&](std::size_t i) {
+    P.x[i] = pose.to_lab(P.x_body[i]);
+    P.v_wall[i] = pose.velocity_at(P.x[i]);
+    const Vec<D> n = turn * P.normal[i];
+    const Real len = n.norm();
+    P.normal[i] = len > 0 ? Vec<D>(n / len) : n;
+  };
+  // Before the first neighbour search the member lists are not built yet.
+  if (initialized_) {
+    for (std::uint32_t i : b.members) place(i);
+  } else {
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] != Kind::fluid && P.body[i] == body) place(i);
+  }
+  b.pose = pose;
+}
+
+template <int D>
+void Simulation<D>::restore_body(std::int32_t body, const RigidPose<D>& initial, const RigidPose<D>& pose) {
+  auto& b = boundaries_.at(static_cast<std::size_t>(body));
+  if (!b.rigid) throw std::logic_error("restore_body: boundary '" + b.name + "' is not a rigid body");
+  b.initial_pose = initial;
+  b.pose = pose;
+}
+
+template <int D>
+const RigidLoad<D>& Simulation<D>::load(std::int32_t body) const {
+  return boundaries_.at(static_cast<std::size_t>(body)).load;
+}
+
+template <int D>
+void Simulation<D>::add_driver(std::shared_ptr<BodyDriver<D>> driver) {
+  drivers_.push_back(std::move(driver));
+}
+
+template <int D>
+void Simulation<D>::advance_drivers(double t0, double dt, bool final) {
+  for (auto& d : drivers_) d->advance(*this, t0, dt, final);
 }
 
 template <int D>
 StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
-  return StageContext<D>{particles_, grid_, kernel_, settings_, accel_, drho_, b.members, t};
+  return StageContext<D>{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, t};
 }
 
 template <int D>
@@ -71,8 +135,12 @@ void Simulation<D>::initialize(bool restarted) {
   drho_.assign(n, 0);
   p_rho2_.assign(n, 0);
   volume_.assign(n, 0);
+  wall_force_.assign(n, Vec<D>::Zero());
   initialized_ = true;
-  if (restarted) return;
+  if (restarted) {
+    for (auto& d : drivers_) d->restored(*this);
+    return;
+  }
   rebuild_neighbours();
   for (std::size_t i = 0; i < n; ++i)
     if (particles_.kind[i] == Kind::fluid) particles_.p[i] = settings_.eos.pressure(particles_.rho[i]);
@@ -112,6 +180,22 @@ void Simulation<D>::compute_kgc() {
 
 namespace {
 
+/// Constants of the pair terms between fluid particles, and between a fluid and a virtual
+/// particle (artificial viscosity with the wall only if the settings say so).
+template <int D>
+PairConstants fluid_pair_constants(const Settings<D>& settings, const Kernel<D>& kernel) {
+  const Real h = kernel.h();
+  return PairConstants{h, Real(0.01) * h * h, settings.alpha * settings.eos.c0 * h, settings.viscosity};
+}
+template <int D>
+PairConstants wall_pair_constants(const Settings<D>& settings, const Kernel<D>& kernel) {
+  // Artificial viscosity regularises the fluid; between fluid and virtual particles it acts as a
+  // wall friction of viscosity ~ alpha c0 h / 8, unless the walls are told to take it.
+  PairConstants k = fluid_pair_constants(settings, kernel);
+  if (!settings.wall_artificial_viscosity) k.alpha_c0_h = 0;
+  return k;
+}
+
 /// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
 /// time, so the pair loop has no branch on them.
 template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
@@ -121,11 +205,8 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
                 const std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
   const std::size_t n = P.size();
   const Real h = kernel.h();
-  const PairConstants k{h, Real(0.01) * h * h, settings.alpha * settings.eos.c0 * h, settings.viscosity};
-  // Artificial viscosity regularises the fluid; between fluid and virtual particles it acts as a
-  // wall friction of viscosity ~ alpha c0 h / 8, unless the walls are told to take it.
-  PairConstants k_wall = k;
-  if (!settings.wall_artificial_viscosity) k_wall.alpha_c0_h = 0;
+  const PairConstants k = fluid_pair_constants(settings, kernel);
+  const PairConstants k_wall = wall_pair_constants(settings, kernel);
   const Real delta_h_c0 = settings.delta * h * settings.eos.c0;
   // Hydrostatic density difference rho_j - rho_i of still water: rho0 g . (x_j - x_i) / c0^2.
   const Vec<D> g_rho_c2 = settings.gravity * (settings.eos.rho0 / (settings.eos.c0 * settings.eos.c0));
@@ -210,13 +291,55 @@ void Simulation<D>::evaluate_rates(double t) {
       accel_[i].setZero();
       drho_[i] = 0;
     }
+    wall_force_[i].setZero();
   }
   if (settings_.kernel_gradient_correction) compute_kgc();
   fluid_rates();
   for (auto& b : boundaries_) {
+    if (b.rigid) body_reactions(b);
     auto ctx = context(b, t);
     b.treatment->add_fluid_forces(ctx);
     if (b.treatment->evolves_density()) b.treatment->density_rates(ctx);
+    if (!b.rigid) continue;
+    // The body's load: the sum of its particles' forces, the torque about its centre (eq 28 of
+    // the paper sums the same forces over the body's boundary particles).
+    RigidLoad<D> load;
+    for (std::uint32_t j : b.members) {
+      load.force += wall_force_[j];
+      load.torque += moment_of<D>(P.x[j] - b.pose.centre, wall_force_[j]);
+    }
+    b.load = load;
+  }
+}
+
+template <int D>
+void Simulation<D>::body_reactions(Boundary<D>& b) {
+  // The force of the fluid on each virtual particle j of the body: minus what j adds to its
+  // fluid neighbours' momentum in the fluid's sums, m_i a_ij, evaluated with the same pair terms
+  // (and the same corrected gradient) as fluid_sums. Each j gathers over its own neighbours, so
+  // the sum is thread-count independent.
+  const auto& P = particles_;
+  const PairConstants k_wall = wall_pair_constants(settings_, kernel_);
+  const bool kgc = settings_.kernel_gradient_correction;
+  const auto& members = b.members;
+  const std::size_t n = members.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::uint32_t j = members[q];
+    if (!in_sums_[j]) continue;
+    Vec<D> f = Vec<D>::Zero();
+    for (std::uint32_t i : grid_.neighbours(j)) {
+      if (P.kind[i] != Kind::fluid) continue;
+      const Vec<D> xij = P.x[i] - P.x[j];
+      const Real r2 = xij.squaredNorm();
+      const Real F = kernel_.F(std::sqrt(r2));
+      Vec<D> grad = F * xij;
+      if (kgc) grad = kgc_[i] * grad;
+      const Vec<D> vij = P.v[i] - P.v[j];
+      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j], p_rho2_[i],
+                                          p_rho2_[j], P.m[j]);
+    }
+    wall_force_[j] += f;
   }
 }
 
@@ -248,6 +371,7 @@ void Simulation<D>::step() {
   drho_.resize(n);
   p_rho2_.resize(n);
   volume_.resize(n);
+  wall_force_.resize(n);
 
   // Stage 1: rates at t^n, then the half step to t^n + dt/2.
   evaluate_rates(time_);
@@ -264,8 +388,8 @@ void Simulation<D>::step() {
     P.x[i] = x0_[i] + half * v0_[i];
     P.v[i] = v0_[i] + half * accel_[i];
   }
+  advance_drivers(time_, dt, false);
   for (auto& b : boundaries_) {
-    if (b.motion) b.motion->move(P, b.members, time_ + 0.5 * dt);
     auto ctx = context(b, time_ + 0.5 * dt);
     b.treatment->after_density_update(ctx);
   }
@@ -280,10 +404,10 @@ void Simulation<D>::step() {
     P.v[i] = v0_[i] + full * accel_[i];
     P.x[i] = x0_[i] + half * (v0_[i] + P.v[i]);
   }
+  advance_drivers(time_, dt, true);
   time_ += dt;
   ++step_;
   for (auto& b : boundaries_) {
-    if (b.motion) b.motion->move(P, b.members, time_);
     auto ctx = context(b, time_);
     b.treatment->after_density_update(ctx);
   }
@@ -363,11 +487,14 @@ std::size_t Simulation<D>::fluid_inside_walls() const {
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::fluid) continue;
-    for (const auto& b : boundaries_)
-      if (!b.motion && b.solid.signed_distance(P.x[i]) > 0) {
+    for (const auto& b : boundaries_) {
+      // A body's solid as laid, at its initial pose: bring the point there.
+      const Vec<D> x = b.rigid ? b.initial_pose.to_lab(b.pose.to_body(P.x[i])) : P.x[i];
+      if (b.solid.signed_distance(x) > 0) {
         ++count;
         break;
       }
+    }
   }
   return count;
 }

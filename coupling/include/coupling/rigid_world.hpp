@@ -1,11 +1,20 @@
 #pragma once
 /// RigidWorld: owns a Bullet btDiscreteDynamicsWorld (Dbvt broadphase, sequential impulse solver)
 /// whose gravity is the SPH case's. The per-step exchange with libsph (forces to Bullet, poses back
-/// to the virtual particles) is built on top of it; see DESIGN.md "Rigid bodies through Bullet".
+/// to the virtual particles) is CoupledBodies (coupled_bodies.hpp); see DESIGN.md "Rigid bodies
+/// through Bullet".
+///
+/// In 2D a body is its outline extruded over a unit depth along z (|z| <= 0.5 m), so its mass and
+/// inertia are per metre of depth, like the fluid's 2D particle masses.
+#include <array>
 #include <memory>
+#include <optional>
+#include <vector>
 
+class btCollisionShape;
 class btDiscreteDynamicsWorld;
 class btRigidBody;
+class btTransform;
 
 namespace coupling {
 
@@ -17,9 +26,19 @@ class RigidWorld {
   RigidWorld(const RigidWorld&) = delete;
   RigidWorld& operator=(const RigidWorld&) = delete;
 
-  /// Adds a body (the world does not take ownership). In 2D its motion is restricted to the plane:
-  /// linear factor (1,1,0), angular factor (0,0,1). Bodies never sleep.
+  /// Adds a body the caller owns (it must outlive the world). In 2D its motion is restricted to
+  /// the plane: linear factor (1,1,0), angular factor (0,0,1). Bodies never sleep.
   void add(btRigidBody& body);
+
+  /// Creates, adds and owns a body of the given shape: mass > 0 a dynamic body (inertia from the
+  /// shape, or the principal moments `inertia` about the centre of mass when given), mass 0 a
+  /// kinematic one (moved by its prescribed motion, pushes others).
+  btRigidBody& create_body(std::unique_ptr<btCollisionShape> shape, double mass, const btTransform& start,
+                           std::optional<std::array<double, 3>> inertia = std::nullopt);
+
+  /// A static box [lo, hi] (a tank wall) that bodies touch through Bullet's contact. In 2D z
+  /// spans the unit depth.
+  void add_static_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi);
 
   /// Advances exactly one step of dt seconds (stepSimulation(dt, 0): no substeps, no
   /// interpolation). Forces must be applied before every call: Bullet clears them.

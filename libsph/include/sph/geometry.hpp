@@ -38,6 +38,11 @@ SolidGeometry<2> polygon_tank(const Polygon& poly, Real thickness);
 /// A solid obstacle or body filling the polygon.
 SolidGeometry<2> polygon_solid(const Polygon& poly);
 
+/// A solid disc (a cylinder in 2D) of the given centre and radius: exact signed distance, and an
+/// outline polygon of about one vertex per `spacing` of circumference (at least 16) for the
+/// treatments that lay particles on the surface.
+SolidGeometry<2> circle_solid(const Vec<2>& centre, Real radius, Real spacing);
+
 /// Lattice points (k + 1/2) dx inside [lo, hi] for which keep(point) is true, x fastest.
 template <int D>
 std::vector<Vec<D>> lattice_points(const Vec<D>& lo, const Vec<D>& hi, Real dx,

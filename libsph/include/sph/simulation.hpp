@@ -7,6 +7,7 @@
 #include <sph/kernel.hpp>
 #include <sph/neighbour_grid.hpp>
 #include <sph/particles.hpp>
+#include <sph/rigid_motion.hpp>
 #include <sph/settings.hpp>
 
 #include <memory>
@@ -16,23 +17,35 @@
 
 namespace sph {
 
-/// Moves the virtual particles of one boundary (wall or body) to their state at `time`: sets x and
-/// v of its members. Prescribed motion and the rigid-body coupling implement it.
 template <int D>
-class BoundaryMotion {
+class Simulation;
+
+/// Moves rigid bodies between the stages of a step: a rigid-body solver (coupling::CoupledBodies)
+/// or a prescribed motion. Simulation::step calls advance() after each stage's positions were
+/// updated: with final = false once the particles are at t0 + dt/2 (the loads are those of the
+/// stage at t0), with final = true once they are at t0 + dt (the loads are those of the midpoint
+/// stage). The driver places its bodies (Simulation::place_body) at that time.
+template <int D>
+class BodyDriver {
  public:
-  virtual ~BoundaryMotion() = default;
-  virtual void move(ParticleSet<D>& particles, std::span<const std::uint32_t> members, double time) = 0;
+  virtual ~BodyDriver() = default;
+  virtual void advance(Simulation<D>& sim, double t0, double dt, bool final) = 0;
+  /// Called by initialize(true) after a restart restored the bodies' poses (restore_body).
+  virtual void restored(Simulation<D>& /*sim*/) {}
 };
 
-/// One wall or body: its name, treatment, optional motion and (each step) its members.
+/// One wall or body: its name, treatment, the solid as laid and (each step) its members.
+/// A rigid boundary (added by add_body) also has a pose, moved by a driver, and the fluid's load on
+/// it, evaluated at every stage.
 template <int D>
 struct Boundary {
   std::string name;
   std::unique_ptr<BoundaryTreatment<D>> treatment;
-  std::shared_ptr<BoundaryMotion<D>> motion;
   std::vector<std::uint32_t> members;
-  SolidGeometry<D> solid;  ///< as laid (lab frame at the start)
+  SolidGeometry<D> solid;  ///< as laid (lab frame, at the initial pose for a body)
+  bool rigid = false;
+  RigidPose<D> initial_pose, pose;
+  RigidLoad<D> load;  ///< the fluid's force and torque about pose.centre at the last stage
 };
 
 template <int D>
@@ -51,7 +64,22 @@ class Simulation {
   /// Adds a wall or body whose particles the treatment lays now; returns its body index.
   std::int32_t add_boundary(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
                             const SolidGeometry<D>& solid);
-  void set_motion(std::int32_t body, std::shared_ptr<BoundaryMotion<D>> motion);
+  /// Adds a rigid body whose particles the treatment lays now from `solid` (lab frame, the body at
+  /// `pose`); its particles keep their body coordinates, and the fluid's load on it is evaluated
+  /// at every stage. Returns its body index.
+  std::int32_t add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
+                        const SolidGeometry<D>& solid, const RigidPose<D>& pose);
+  /// Moves a body's virtual particles rigidly to `pose` (position, normal, wall velocity).
+  void place_body(std::int32_t body, const RigidPose<D>& pose);
+  /// After reading a checkpoint: a body's pose as laid and its pose now (particles not moved).
+  void restore_body(std::int32_t body, const RigidPose<D>& initial, const RigidPose<D>& pose);
+  /// The fluid's load on a body at the last evaluated stage.
+  const RigidLoad<D>& load(std::int32_t body) const;
+  /// Adds something that moves bodies between stages (called in the order added).
+  void add_driver(std::shared_ptr<BodyDriver<D>> driver);
+  /// Force on every virtual particle of a rigid body from the fluid at the last stage (zero
+  /// elsewhere), indexed like the particles.
+  const std::vector<Vec<D>>& wall_force() const { return wall_force_; }
 
   /// Prepares the first step (neighbours, pressures, treatments' initial state). Call once after
   /// the particles are laid, or with restarted = true after the particles were read from a
@@ -72,8 +100,8 @@ class Simulation {
   /// decides to stop.
   const std::optional<std::string>& failure() const { return failure_; }
 
-  /// Fluid particles now inside a fixed wall's solid (signed distance > 0): particles that went
-  /// through a wall surface. Bodies with a motion are skipped (their solid moved).
+  /// Fluid particles now inside a wall's or body's solid (signed distance > 0, a body's solid
+  /// carried along with its pose): particles that went through a solid surface.
   std::size_t fluid_inside_walls() const;
 
  private:
@@ -85,6 +113,8 @@ class Simulation {
   void shepard_filter();
   void check_state();
   StageContext<D> context(Boundary<D>& b, double t);
+  void body_reactions(Boundary<D>& b);
+  void advance_drivers(double t0, double dt, bool final);
 
   Settings<D> settings_;
   Kernel<D> kernel_;
@@ -100,6 +130,8 @@ class Simulation {
   std::vector<Real> p_rho2_;                // p / rho^2
   std::vector<Real> volume_;                // m / rho
   std::vector<Mat<D>> kgc_;                 // kernel gradient correction matrices L_i
+  std::vector<Vec<D>> wall_force_;          // fluid's force on each virtual particle of a body
+  std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<Real> rho0_;
 

@@ -78,7 +78,9 @@ void CoupledDynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xij = P.x[i] - P.x[j];
       if (options_.approaching_only && (P.v[i] - P.v_wall[j]).dot(xij) >= 0) continue;
-      ctx.acceleration[i] += scale * liu2012::repulsion_factor(xij.norm(), c0, dd, h) * xij;
+      const Vec<D> a = scale * liu2012::repulsion_factor(xij.norm(), c0, dd, h) * xij;
+      ctx.acceleration[i] += a;
+      ctx.wall_force[j] -= P.m[i] * a;  // the reaction on the body
     }
   }
 }

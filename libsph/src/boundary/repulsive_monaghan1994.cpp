@@ -26,7 +26,9 @@ void RepulsiveBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
       const Real s2 = r0 * r0 / r2;  // (r0/r)^2
       const Real s4 = s2 * s2;
       const Real s12 = s4 * s4 * s4;
-      ctx.acceleration[i] += strength_ * (s12 - s4) / r2 * xij;  // eq (10)
+      const Vec<D> a = strength_ * (s12 - s4) / r2 * xij;  // eq (10)
+      ctx.acceleration[i] += a;
+      ctx.wall_force[j] -= P.m[i] * a;  // the reaction on the body
     }
   }
 }

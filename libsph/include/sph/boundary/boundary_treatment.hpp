@@ -31,6 +31,10 @@ struct StageContext {
   const Settings<D>& settings;
   std::vector<Vec<D>>& acceleration;  ///< dv/dt of every particle
   std::vector<Real>& density_rate;    ///< drho/dt of every particle
+  /// Force the fluid puts on each virtual particle: a treatment that adds forces on the fluid
+  /// (add_fluid_forces) subtracts m_i a from its own particle's entry, so a body's load is the
+  /// exact reaction.
+  std::vector<Vec<D>>& wall_force;
   std::span<const std::uint32_t> members;  ///< indices of this boundary's particles (current order)
   double time;
 };

@@ -1,0 +1,87 @@
+#pragma once
+/// CoupledBodies: the two-way coupling of Bullet rigid bodies with a libsph simulation
+/// (DESIGN.md, "Rigid bodies through Bullet"; Liu, Shao & Chang 2012, section 5.3).
+///
+/// Each coupled body is a btRigidBody plus its virtual particles in the simulation, laid by any
+/// boundary treatment and held in body coordinates. At every stage of the SPH step the fluid's
+/// load on a body is the exact reaction of what its particles exert on the fluid
+/// (Simulation::load). The driver then
+///   - after the half stage, predicts each body at t0 + dt/2 from its state at t0 and the load of
+///     the first stage (constant acceleration), without touching Bullet;
+///   - after the full stage, applies the midpoint load (applyCentralForce/applyTorque), advances
+///     the world by exactly dt (stepSimulation(dt, 0): contacts with walls and other bodies are
+///     resolved there) and reads the new centre-of-mass transform and velocities;
+/// and moves the body's particles: x_k = x_c + R r_k, v_k = v_c + omega x (x_k - x_c).
+/// Kinematic bodies follow a prescribed motion and push the others through Bullet's contacts.
+///
+/// Usage (2D):
+///   auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+///   btRigidBody& box = world->create_body(coupling::polygon_shape(outline), mass, start);
+///   auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
+///   bodies->attach(sim, box, "box", sph::make_boundary_treatment<2>("coupled_dynamic"), solid);
+/// attach() registers the driver with the simulation the first time, so create it with
+/// std::make_shared.
+#include <coupling/rigid_world.hpp>
+
+#include <sph/boundary/boundary_treatment.hpp>
+#include <sph/geometry.hpp>
+#include <sph/rigid_motion.hpp>
+#include <sph/simulation.hpp>
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+class btRigidBody;
+
+namespace coupling {
+
+/// Pose and velocities of a Bullet body's centre of mass, in libsph's terms (x-y plane in 2D).
+template <int D>
+sph::RigidPose<D> pose_of(const btRigidBody& body);
+
+/// Sets a Bullet body's centre-of-mass transform and velocities from a pose.
+template <int D>
+void set_pose(btRigidBody& body, const sph::RigidPose<D>& pose);
+
+template <int D>
+class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared_from_this<CoupledBodies<D>> {
+ public:
+  /// A prescribed motion: the pose (with its velocities) at time t.
+  using Motion = std::function<sph::RigidPose<D>(double t)>;
+
+  explicit CoupledBodies(std::shared_ptr<RigidWorld> world);
+
+  /// Couples `body` to the simulation. `solid` is the body's solid in the lab frame with the body
+  /// where it is now (its centre-of-mass transform; velocities as set on the btRigidBody). The
+  /// body is added to the world if it is not in it yet. With `motion` the body is kinematic and
+  /// follows it from the simulation's current time (its btRigidBody should be kinematic too,
+  /// mass 0). Returns the body's boundary index in the simulation.
+  std::int32_t attach(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name,
+                      std::unique_ptr<sph::BoundaryTreatment<D>> treatment, const sph::SolidGeometry<D>& solid,
+                      Motion motion = {});
+
+  void advance(sph::Simulation<D>& sim, double t0, double dt, bool final) override;
+  /// After a restart: sets every Bullet body from the pose the simulation restored.
+  void restored(sph::Simulation<D>& sim) override;
+
+  struct Coupled {
+    btRigidBody* body;
+    std::int32_t boundary;  ///< index in Simulation::boundaries()
+    std::string name;
+    Motion motion;  ///< empty for a dynamic body
+  };
+  const std::vector<Coupled>& bodies() const { return bodies_; }
+  RigidWorld& world() { return *world_; }
+
+ private:
+  std::shared_ptr<RigidWorld> world_;
+  std::vector<Coupled> bodies_;
+  bool registered_ = false;
+};
+
+extern template class CoupledBodies<2>;
+extern template class CoupledBodies<3>;
+
+}  // namespace coupling

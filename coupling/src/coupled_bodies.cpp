@@ -1,0 +1,149 @@
+#include <coupling/coupled_bodies.hpp>
+
+#include <BulletDynamics/Dynamics/btRigidBody.h>
+#include <LinearMath/btTransformUtil.h>
+
+#include <stdexcept>
+
+namespace coupling {
+
+namespace {
+
+template <int D>
+btVector3 to_bt(const sph::Vec<D>& v) {
+  if constexpr (D == 2) return btVector3(v.x(), v.y(), 0);
+  else return btVector3(v.x(), v.y(), v.z());
+}
+
+template <int D>
+btVector3 angular_to_bt(const sph::AngularVec<D>& w) {
+  if constexpr (D == 2) return btVector3(0, 0, w[0]);
+  else return btVector3(w[0], w[1], w[2]);
+}
+
+template <int D>
+sph::Vec<D> from_bt(const btVector3& v) {
+  sph::Vec<D> out;
+  for (int d = 0; d < D; ++d) out[d] = sph::Real(v[d]);
+  return out;
+}
+
+template <int D>
+sph::AngularVec<D> angular_from_bt(const btVector3& w) {
+  if constexpr (D == 2) return sph::AngularVec<2>(sph::Real(w.z()));
+  else return sph::AngularVec<3>(sph::Real(w.x()), sph::Real(w.y()), sph::Real(w.z()));
+}
+
+template <int D>
+sph::RigidPose<D> pose_from(const btTransform& T, const btVector3& v, const btVector3& w) {
+  sph::RigidPose<D> pose;
+  pose.centre = from_bt<D>(T.getOrigin());
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) pose.rotation(r, c) = sph::Real(T.getBasis()[r][c]);
+  pose.velocity = from_bt<D>(v);
+  pose.omega = angular_from_bt<D>(w);
+  return pose;
+}
+
+}  // namespace
+
+template <int D>
+sph::RigidPose<D> pose_of(const btRigidBody& body) {
+  return pose_from<D>(body.getCenterOfMassTransform(), body.getLinearVelocity(), body.getAngularVelocity());
+}
+
+template <int D>
+void set_pose(btRigidBody& body, const sph::RigidPose<D>& pose) {
+  btTransform T;
+  T.setIdentity();
+  T.setOrigin(to_bt<D>(pose.centre));
+  btMatrix3x3 basis = btMatrix3x3::getIdentity();
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) basis[r][c] = pose.rotation(r, c);
+  T.setBasis(basis);
+  body.setCenterOfMassTransform(T);
+  body.setLinearVelocity(to_bt<D>(pose.velocity));
+  body.setAngularVelocity(angular_to_bt<D>(pose.omega));
+}
+
+template <int D>
+CoupledBodies<D>::CoupledBodies(std::shared_ptr<RigidWorld> world) : world_(std::move(world)) {
+  if (!world_) throw std::invalid_argument("CoupledBodies: no world");
+  if (world_->dimension() != D) throw std::invalid_argument("CoupledBodies: the world's dimension differs");
+}
+
+template <int D>
+std::int32_t CoupledBodies<D>::attach(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name,
+                                      std::unique_ptr<sph::BoundaryTreatment<D>> treatment,
+                                      const sph::SolidGeometry<D>& solid, Motion motion) {
+  if (!body.isInWorld()) world_->add(body);
+  if (motion) set_pose<D>(body, motion(sim.time()));
+  const std::int32_t index = sim.add_body(name, std::move(treatment), solid, pose_of<D>(body));
+  bodies_.push_back({&body, index, name, std::move(motion)});
+  if (!registered_) {
+    sim.add_driver(this->shared_from_this());
+    registered_ = true;
+  }
+  return index;
+}
+
+template <int D>
+void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bool final) {
+  if (!final) {
+    // Midpoint prediction at t0 + dt/2 under the first stage's load, Bullet left untouched.
+    for (const auto& c : bodies_) {
+      if (c.motion) {
+        sim.place_body(c.boundary, c.motion(t0 + dt / 2));
+        continue;
+      }
+      btRigidBody& b = *c.body;
+      const auto& load = sim.load(c.boundary);
+      const btVector3 a = (to_bt<D>(load.force) * b.getInvMass() + b.getGravity()) * b.getLinearFactor();
+      const btVector3 alpha = (b.getInvInertiaTensorWorld() * angular_to_bt<D>(load.torque)) * b.getAngularFactor();
+      const double half = dt / 2;
+      btTransform predicted;
+      // Position under constant acceleration: x + (v + a dt/4) dt/2.
+      btTransformUtil::integrateTransform(b.getCenterOfMassTransform(), b.getLinearVelocity() + a * (half / 2),
+                                          b.getAngularVelocity() + alpha * (half / 2), half, predicted);
+      sim.place_body(c.boundary, pose_from<D>(predicted, b.getLinearVelocity() + a * half,
+                                              b.getAngularVelocity() + alpha * half));
+    }
+    return;
+  }
+  for (const auto& c : bodies_) {
+    btRigidBody& b = *c.body;
+    if (c.motion) {
+      // Kinematic: Bullet reads the new transform and derives the velocity it pushes with.
+      sph::RigidPose<D> target = c.motion(t0 + dt);
+      btTransform T;
+      T.setIdentity();
+      T.setOrigin(to_bt<D>(target.centre));
+      btMatrix3x3 basis = btMatrix3x3::getIdentity();
+      for (int r = 0; r < D; ++r)
+        for (int q = 0; q < D; ++q) basis[r][q] = target.rotation(r, q);
+      T.setBasis(basis);
+      b.setWorldTransform(T);
+      continue;
+    }
+    const auto& load = sim.load(c.boundary);
+    b.applyCentralForce(to_bt<D>(load.force));
+    b.applyTorque(angular_to_bt<D>(load.torque));
+  }
+  world_->step(dt);
+  for (const auto& c : bodies_)
+    sim.place_body(c.boundary, c.motion ? c.motion(t0 + dt) : pose_of<D>(*c.body));
+}
+
+template <int D>
+void CoupledBodies<D>::restored(sph::Simulation<D>& sim) {
+  for (const auto& c : bodies_) set_pose<D>(*c.body, sim.boundaries().at(static_cast<std::size_t>(c.boundary)).pose);
+}
+
+template sph::RigidPose<2> pose_of<2>(const btRigidBody&);
+template sph::RigidPose<3> pose_of<3>(const btRigidBody&);
+template void set_pose<2>(btRigidBody&, const sph::RigidPose<2>&);
+template void set_pose<3>(btRigidBody&, const sph::RigidPose<3>&);
+template class CoupledBodies<2>;
+template class CoupledBodies<3>;
+
+}  // namespace coupling

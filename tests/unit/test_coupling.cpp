@@ -1,0 +1,208 @@
+// Two-way coupling with Bullet (coupling::CoupledBodies): a body alone falls as g t^2 / 2, the
+// fluid's load on bodies is the exact reaction of what their particles exert on the fluid, and in
+// 2D a body never leaves the x-y plane nor turns about x or y.
+#include <catch2/catch.hpp>
+
+#include <coupling/coupled_bodies.hpp>
+#include <coupling/rigid_world.hpp>
+#include <coupling/shapes.hpp>
+
+#include <btBulletDynamicsCommon.h>
+
+#include <sph/boundary/registry.hpp>
+#include <sph/geometry.hpp>
+#include <sph/simulation.hpp>
+
+#include <cmath>
+#include <memory>
+#include <string>
+
+namespace {
+
+using sph::Real;
+using sph::Simulation;
+using sph::Vec;
+
+sph::Settings<2> settings_2d() {
+  sph::Settings<2> s;
+  s.dx = Real(0.01);
+  s.eos.c0 = 20;
+  return s;
+}
+
+btTransform at(double x, double y, double angle = 0) {
+  btTransform T;
+  T.setIdentity();
+  T.setOrigin(btVector3(x, y, 0));
+  T.setRotation(btQuaternion(btVector3(0, 0, 1), angle));
+  return T;
+}
+
+}  // namespace
+
+TEST_CASE("a coupled body alone falls as g t^2 / 2 and carries its particles", "[coupling]") {
+  auto s = settings_2d();
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  Simulation<2> sim(s);
+  auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+  const double r = 0.05;
+  btRigidBody& body = world->create_body(coupling::circle_shape(r), 1000 * M_PI * r * r, at(0.5, 1.0));
+  auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
+  const auto index = bodies->attach(sim, body, "disc", sph::make_boundary_treatment<2>("coupled_dynamic"),
+                                    sph::circle_solid(Vec<2>(0.5, 1.0), Real(r), s.dx));
+  sim.initialize();
+  const auto& P = sim.particles();
+  REQUIRE(P.size() > 0);
+  // A particle's offset from the centre, by id, before and after.
+  const std::uint32_t probe_id = P.id[0];
+  const Vec<2> offset0 = P.x[0] - Vec<2>(0.5, 1.0);
+  const int steps = 1000;
+  for (int k = 0; k < steps; ++k) sim.step();
+  const double t = sim.time();
+  REQUIRE(t == Approx(steps * s.dt));
+  const auto pose = coupling::pose_of<2>(body);
+  // Bullet's semi-implicit Euler: y_n = y0 - g dt^2 n (n + 1) / 2 = y0 - g t^2 / 2 - g t dt / 2.
+  // The bound g t dt is that first-order error with a factor 2 to spare.
+  const double exact = 1.0 - 9.81 * t * t / 2;
+  CHECK(std::abs(pose.centre.y() - exact) < 9.81 * t * s.dt);
+  CHECK(pose.velocity.y() == Approx(-9.81 * t).epsilon(1e-9));
+  CHECK(pose.centre.x() == 0.5);
+  CHECK(sim.boundaries()[index].pose.centre.y() == pose.centre.y());
+  // The particle moved rigidly with the body, and its wall velocity is the body's.
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.id[i] != probe_id) continue;
+    CHECK((P.x[i] - pose.centre - offset0).norm() < 1e-12);
+    CHECK((P.v_wall[i] - pose.velocity).norm() < 1e-12);
+  }
+}
+
+namespace {
+
+// Water in a box tank whose walls are a rigid body held still (no driver moves it), with a
+// floating disc and a box dropped into it: every virtual particle belongs to a body whose load
+// the simulation evaluates.
+struct FluidWithBodies {
+  std::unique_ptr<Simulation<2>> sim;
+  std::shared_ptr<coupling::RigidWorld> world;
+  std::shared_ptr<coupling::CoupledBodies<2>> bodies;
+  btRigidBody* disc = nullptr;
+  btRigidBody* box = nullptr;
+  std::int32_t tank = -1;
+};
+
+// With driven = false the disc and the box are bodies that no driver moves (held still).
+FluidWithBodies fluid_with_bodies(const std::string& treatment, bool kgc, bool driven = true) {
+  auto s = settings_2d();
+  s.kernel_gradient_correction = kgc;
+  FluidWithBodies f;
+  f.sim = std::make_unique<Simulation<2>>(s);
+  const Real layers = std::ceil(2 * s.h() / s.dx);
+  const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(0.4, 0.3), layers * s.dx);
+  f.tank = f.sim->add_body("tank", sph::make_boundary_treatment<2>(treatment), tank, sph::RigidPose<2>{});
+  f.world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+  f.bodies = std::make_shared<coupling::CoupledBodies<2>>(f.world);
+  const double r = 0.04;
+  f.disc = &f.world->create_body(coupling::circle_shape(r), 500 * M_PI * r * r, at(0.12, 0.16));
+  f.disc->setLinearVelocity(btVector3(0.3, -1.0, 0));
+  const auto disc_solid = sph::circle_solid(Vec<2>(0.12, 0.16), Real(r), s.dx);
+  if (driven) f.bodies->attach(*f.sim, *f.disc, "disc", sph::make_boundary_treatment<2>(treatment), disc_solid);
+  else f.sim->add_body("disc", sph::make_boundary_treatment<2>(treatment), disc_solid, coupling::pose_of<2>(*f.disc));
+  // A box tilted by 0.3 rad, off-centre in the water so the fluid turns it.
+  const sph::Polygon square{Vec<2>(-0.03, -0.03), Vec<2>(0.03, -0.03), Vec<2>(0.03, 0.03), Vec<2>(-0.03, 0.03)};
+  f.box = &f.world->create_body(coupling::polygon_shape(square), 800 * 0.06 * 0.06, at(0.28, 0.12, 0.3));
+  f.box->setAngularVelocity(btVector3(0, 0, 2.0));
+  sph::Polygon placed;
+  const Eigen::Matrix2d R = sph::rotation_2d(0.3).cast<double>();
+  for (const auto& v : square) placed.push_back((Vec<2>(0.28, 0.12) + (R * v.cast<double>()).cast<Real>()));
+  const auto box_solid = sph::polygon_solid(placed);
+  if (driven) f.bodies->attach(*f.sim, *f.box, "box", sph::make_boundary_treatment<2>(treatment), box_solid);
+  else f.sim->add_body("box", sph::make_boundary_treatment<2>(treatment), box_solid, coupling::pose_of<2>(*f.box));
+  sph::fill_box<2>(f.sim->particles(), s, Vec<2>::Zero(), Vec<2>(0.4, 0.2), {&tank, &disc_solid, &box_solid});
+  sph::set_hydrostatic<2>(f.sim->particles(), s, Real(0.2));
+  f.sim->initialize();
+  return f;
+}
+
+}  // namespace
+
+TEST_CASE("the loads on the bodies are the exact reaction of what their particles exert on the fluid",
+          "[coupling]") {
+  // Without the kernel gradient correction every fluid-fluid pair term of eq (6) is antisymmetric,
+  // so the fluid's momentum changes only through the walls and bodies: sum_i m_i (a_i - g) over
+  // the fluid plus the loads on all bodies (the tank included) must vanish to round-off.
+  for (const std::string treatment : {"coupled_dynamic", "dynamic", "generalized_wall", "repulsive_lj"}) {
+    CAPTURE(treatment);
+    auto f = fluid_with_bodies(treatment, false);
+    for (int k = 0; k < 20; ++k) f.sim->step();  // the bodies move, the fluid hits them
+    const auto& P = f.sim->particles();
+    const auto& a = f.sim->acceleration();
+    const Vec<2> g = f.sim->settings().gravity;
+    Vec<2> fluid = Vec<2>::Zero();
+    double scale = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] != sph::Kind::fluid) continue;
+      fluid += P.m[i] * (a[i] - g);
+      scale += P.m[i] * (a[i] - g).norm();
+    }
+    Vec<2> loads = Vec<2>::Zero();
+    for (std::int32_t b = 0; b < 3; ++b) loads += f.sim->load(b).force;
+    REQUIRE(scale > 0);
+    CHECK(f.sim->load(1).force.norm() > 1e-3 * scale / 100);  // the disc does feel the fluid
+    CHECK((fluid + loads).norm() < 1e-11 * scale);
+  }
+}
+
+TEST_CASE("the load and its torque are the sums of the body's particle forces", "[coupling]") {
+  // Bodies held still, so that the particles are where the last stage saw them.
+  auto f = fluid_with_bodies("coupled_dynamic", true, false);
+  for (int k = 0; k < 10; ++k) f.sim->step();
+  const auto& P = f.sim->particles();
+  const auto& wf = f.sim->wall_force();
+  for (std::int32_t b : {1, 2}) {
+    const auto& B = f.sim->boundaries()[static_cast<std::size_t>(b)];
+    Vec<2> force = Vec<2>::Zero();
+    Real torque = 0;
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      if (P.kind[i] == sph::Kind::fluid || P.body[i] != b) continue;
+      force += wf[i];
+      const Vec<2> r = P.x[i] - B.pose.centre;
+      torque += r.x() * wf[i].y() - r.y() * wf[i].x();
+    }
+    CHECK((force - B.load.force).norm() <= 1e-12 * (force.norm() + 1));
+    CHECK(std::abs(torque - B.load.torque[0]) <= 1e-12 * (std::abs(torque) + 1));
+  }
+}
+
+TEST_CASE("in 2D a coupled body stays in the x-y plane and turns about z only", "[coupling]") {
+  auto f = fluid_with_bodies("coupled_dynamic", true);
+  for (int k = 0; k < 40; ++k) f.sim->step();
+  for (btRigidBody* b : {f.disc, f.box}) {
+    const btTransform& T = b->getCenterOfMassTransform();
+    CHECK(T.getOrigin().z() == 0.0);
+    CHECK(b->getLinearVelocity().z() == 0.0);
+    CHECK(b->getAngularVelocity().x() == 0.0);
+    CHECK(b->getAngularVelocity().y() == 0.0);
+    const btMatrix3x3& R = T.getBasis();
+    CHECK(R[0][2] == 0.0);
+    CHECK(R[1][2] == 0.0);
+    CHECK(R[2][0] == 0.0);
+    CHECK(R[2][1] == 0.0);
+    CHECK(R[2][2] == 1.0);
+  }
+  // The box did turn and move (the test would be empty otherwise).
+  const auto box = coupling::pose_of<2>(*f.box);
+  CHECK(std::abs(std::atan2(box.rotation(1, 0), box.rotation(0, 0)) - 0.3) > 1e-3);
+}
+
+TEST_CASE("polygon mass properties", "[coupling]") {
+  // A 0.2 x 0.1 rectangle with a corner at (1, 1): centroid (1.1, 1.05), J = A (a^2 + b^2) / 12.
+  const sph::Polygon rect{Vec<2>(1, 1), Vec<2>(1.2, 1), Vec<2>(1.2, 1.1), Vec<2>(1, 1.1)};
+  const auto m = coupling::polygon_mass(rect);
+  CHECK(m.area == Approx(0.02));
+  CHECK(m.centroid.x() == Approx(1.1));
+  CHECK(m.centroid.y() == Approx(1.05));
+  CHECK(m.polar_moment == Approx(0.02 * (0.04 + 0.01) / 12));
+  const sph::Polygon l_shape{Vec<2>(0, 0), Vec<2>(2, 0), Vec<2>(2, 1), Vec<2>(1, 1), Vec<2>(1, 2), Vec<2>(0, 2)};
+  CHECK_THROWS_AS(coupling::polygon_shape(l_shape), std::invalid_argument);
+}
