@@ -7,8 +7,8 @@ target_compile_definitions(sph_case PUBLIC
   SPH_PYTHON="${SPH_PYTHON}"
   SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(app dam_break still_water bench)
+foreach(app dam_break dam_break_obstacle still_water bench)
   add_executable(${app} ${app}.cpp)
   target_link_libraries(${app} PRIVATE sph_case sph_warnings)
 endforeach()
-install(TARGETS dam_break still_water bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS dam_break dam_break_obstacle still_water bench RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -52,7 +52,7 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                  "a probe with a normal reads the pressure this far inside the fluid from its wall point", 0, 10);
   p.declare_real("output.snapshot_interval", d.snapshot_interval, "s",
                  "simulated time between particle snapshots (0 = only output.snapshot_times)", 0, 1e6);
-  p.declare_vector("output.snapshot_times", {}, "s", "extra snapshot times (the paper's figures)", 0, 0, 1e6);
+  p.declare_vector("output.snapshot_times", d.snapshot_times, "s", "extra snapshot times (the paper's figures)", 0, 0, 1e6);
   p.declare_real("output.probe_interval", d.probe_interval, "s", "simulated time between probe samples", 0, 1e6);
   p.declare_real("output.checkpoint_interval", 0.1, "s", "simulated time between checkpoints", 1e-6, 1e6);
   p.declare_real("output.progress_interval", 5, "s", "wall-clock seconds between progress lines", 0.1, 1e6);

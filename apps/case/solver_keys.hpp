@@ -14,6 +14,7 @@ struct SolverDefaults {
   double c0 = 40;
   double end_time = 1.0;
   double snapshot_interval = 0.05;
+  std::vector<double> snapshot_times;  ///< extra snapshots (the paper's figure times)
   double probe_interval = 5e-4;
   std::string boundary = "dynamic";
   double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
