@@ -86,8 +86,31 @@ struct Schedule {
   }
 };
 
+/// A pose as numbers: centre, rotation (row-major), velocity, angular velocity.
+template <int D>
+void append_pose(std::vector<double>& a, const RigidPose<D>& p) {
+  for (int i = 0; i < D; ++i) a.push_back(double(p.centre[i]));
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) a.push_back(double(p.rotation(r, c)));
+  for (int i = 0; i < D; ++i) a.push_back(double(p.velocity[i]));
+  for (int i = 0; i < p.omega.size(); ++i) a.push_back(double(p.omega[i]));
+}
+
+template <int D>
+RigidPose<D> read_pose(const std::vector<double>& a, std::size_t& at) {
+  RigidPose<D> p;
+  for (int i = 0; i < D; ++i) p.centre[i] = Real(a[at++]);
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) p.rotation(r, c) = Real(a[at++]);
+  for (int i = 0; i < D; ++i) p.velocity[i] = Real(a[at++]);
+  for (int i = 0; i < p.omega.size(); ++i) p.omega[i] = Real(a[at++]);
+  return p;
+}
+
 template <int D>
 class Run {
+  static constexpr std::size_t pose_size = D + D * D + D + (D == 2 ? 1 : 3);
+
  public:
   Run(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt)
       : def_(def), params_(std::move(params)), opt_(opt), dir_(opt.restart ? *opt.restart : opt.out_dir),
@@ -183,6 +206,7 @@ class Run {
             << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
             << "\nrestarted = " << (opt_.restart ? "true" : "false") << "\n";
     io::write_text_atomically(dir_ / "summary.toml", summary.str());
+    if (def_.report) def_.report(params_, dir_);
     if (def_.figures && params_.boolean("output.figures")) def_.figures(params_, dir_);
     return 0;
   }
@@ -211,6 +235,17 @@ class Run {
     io::CheckpointMeta meta;
     io::read_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
     sim_->restore(meta.time, meta.step);
+    for (std::size_t b = 0; b < sim_->boundaries().size(); ++b) {
+      if (!sim_->boundaries()[b].rigid) continue;
+      const auto it = meta.arrays.find("body_" + std::to_string(b));
+      if (it == meta.arrays.end() || it->second.size() != 2 * pose_size)
+        throw CaseError("--restart '" + dir_.string() + "': checkpoint.h5 has no state of body '" +
+                        sim_->boundaries()[b].name + "'");
+      std::size_t at = 0;
+      const RigidPose<D> initial = read_pose<D>(it->second, at);
+      const RigidPose<D> pose = read_pose<D>(it->second, at);
+      sim_->restore_body(static_cast<std::int32_t>(b), initial, pose);
+    }
     sim_->initialize(true);
     const double t = meta.time;
     if (fs::exists(dir_ / "probes.csv")) {
@@ -238,10 +273,12 @@ class Run {
       row.push_back(double(probe_pressure<D>(sim_->particles(), sim_->kernel(), p.point)));
     probes_.append(row);
     for (std::size_t k = 0; k < series_specs_.size(); ++k) {
-      std::vector<double> r{t};
-      const auto v = series_specs_[k].sample(*sim_);
-      r.insert(r.end(), v.begin(), v.end());
-      series_[k].append(r);
+      const auto& spec = series_specs_[k];
+      auto rows = spec.sample_rows ? spec.sample_rows(*sim_) : std::vector<std::vector<double>>{spec.sample(*sim_)};
+      for (auto& v : rows) {
+        v.insert(v.begin(), t);
+        series_[k].append(std::move(v));
+      }
     }
   }
 
@@ -264,6 +301,15 @@ class Run {
     meta.time = sim_->time();
     meta.step = sim_->step_count();
     meta.dt = sim_->last_dt();
+    // A rigid body's pose as laid and now; Bullet's state is set back from them on restart.
+    for (std::size_t b = 0; b < sim_->boundaries().size(); ++b) {
+      const auto& B = sim_->boundaries()[b];
+      if (!B.rigid) continue;
+      std::vector<double> a;
+      append_pose(a, B.initial_pose);
+      append_pose(a, B.pose);
+      meta.arrays["body_" + std::to_string(b)] = a;
+    }
     io::write_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
     flush();
   }

@@ -9,7 +9,7 @@
 ///   DIR/<series>.csv        case-specific time series (e.g. front.csv)
 ///   DIR/particles.xdmf      the snapshot series for ParaView
 ///   DIR/snapshots/*.h5      one HDF5 file per snapshot
-///   DIR/checkpoint.h5       the latest checkpoint
+///   DIR/checkpoint.h5       the latest checkpoint (particles, clock, rigid bodies' poses)
 ///   DIR/summary.toml        particles, steps and wall seconds of the run
 /// Exit codes: 0 done, 1 unexpected error, 2 bad input, 3 the simulation failed (message says why).
 #include "case/command_line.hpp"
@@ -26,12 +26,14 @@
 
 namespace sph::app {
 
-/// A case-specific time series written as DIR/<file>.
+/// A case-specific time series written as DIR/<file>: one row per sample from `sample`, or, when
+/// `sample_rows` is set instead, any number of rows per sample (e.g. one per body).
 template <int D>
 struct TimeSeriesSpec {
   std::string file;                  ///< e.g. "front.csv"
   std::vector<std::string> columns;  ///< after the leading "t"
   std::function<std::vector<double>(const Simulation<D>&)> sample;
+  std::function<std::vector<std::vector<double>>(const Simulation<D>&)> sample_rows = {};
 };
 
 template <int D>
@@ -46,6 +48,9 @@ struct CaseDefinition {
   std::function<std::unique_ptr<Simulation<D>>(const ParameterSet&)> build;
   /// Extra time series (sampled with the probes).
   std::function<std::vector<TimeSeriesSpec<D>>(const ParameterSet&)> series;
+  /// Checks the finished run against the reference (optional): prints what it finds and writes it
+  /// into the output folder (e.g. validation.toml).
+  std::function<void(const ParameterSet&, const std::filesystem::path&)> report;
   /// Writes figures into the output folder at the end of a run (optional).
   std::function<void(const ParameterSet&, const std::filesystem::path&)> figures;
 };

@@ -17,6 +17,7 @@ struct SolverDefaults {
   std::vector<double> snapshot_times;  ///< extra snapshots (the paper's figure times)
   double probe_interval = 5e-4;
   std::string boundary = "dynamic";
+  std::string slip = "no_slip";  ///< coupled_dynamic and generalized_wall: no_slip or free_slip
   double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
   std::vector<Probe> probes;
 };

@@ -59,6 +59,7 @@ class Simulation {
   const ParticleSet<D>& particles() const { return particles_; }
   const NeighbourGrid<D>& neighbours() const { return grid_; }
   std::vector<Boundary<D>>& boundaries() { return boundaries_; }
+  const std::vector<Boundary<D>>& boundaries() const { return boundaries_; }
   const std::vector<Vec<D>>& acceleration() const { return accel_; }
 
   /// Adds a wall or body whose particles the treatment lays now; returns its body index.
