@@ -206,3 +206,63 @@ TEST_CASE("polygon mass properties", "[coupling]") {
   const sph::Polygon l_shape{Vec<2>(0, 0), Vec<2>(2, 0), Vec<2>(2, 1), Vec<2>(1, 1), Vec<2>(1, 2), Vec<2>(0, 2)};
   CHECK_THROWS_AS(coupling::polygon_shape(l_shape), std::invalid_argument);
 }
+
+TEST_CASE("a kinematic body follows its prescribed motion and pushes a dynamic one", "[coupling]") {
+  auto s = settings_2d();
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  Simulation<2> sim(s);
+  auto world = std::make_shared<coupling::RigidWorld>(0, 0, 0, 2);  // no gravity: only the push
+  const double r = 0.05;
+  btRigidBody& pusher = world->create_body(coupling::circle_shape(r), 0, at(0.2, 0.5));
+  btRigidBody& ball = world->create_body(coupling::circle_shape(r), 1.0, at(0.35, 0.5));
+  auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
+  // The pusher moves right at 1 m/s and reaches the ball (gap 0.05 m) after 0.05 s.
+  auto motion = [](double t) {
+    sph::RigidPose<2> p;
+    p.centre = Vec<2>(Real(0.2 + 1.0 * t), Real(0.5));
+    p.velocity = Vec<2>(1, 0);
+    return p;
+  };
+  const auto k = bodies->attach(sim, pusher, "pusher", sph::make_boundary_treatment<2>("dynamic"),
+                                sph::circle_solid(Vec<2>(0.2, 0.5), Real(r), s.dx), motion);
+  bodies->attach(sim, ball, "ball", sph::make_boundary_treatment<2>("dynamic"),
+                 sph::circle_solid(Vec<2>(0.35, 0.5), Real(r), s.dx));
+  sim.initialize();
+  for (int n = 0; n < 1000; ++n) sim.step();  // to t = 0.1 s
+  const double t = sim.time();
+  // The particles of the kinematic body are where its motion says, moving with it.
+  const auto& P = sim.particles();
+  const auto& B = sim.boundaries()[static_cast<std::size_t>(k)];
+  CHECK(B.pose.centre.x() == Approx(0.2 + t).epsilon(1e-12));
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.body[i] != k) continue;
+    CHECK((P.x[i] - (B.pose.centre + P.x_body[i])).norm() < 1e-12);
+    CHECK((P.v_wall[i] - Vec<2>(1, 0)).norm() < 1e-12);
+  }
+  // Bullet's contact made the ball move away in +x, ahead of the pusher.
+  const auto ball_pose = coupling::pose_of<2>(ball);
+  CHECK(ball_pose.velocity.x() > 0.5);
+  CHECK(ball_pose.centre.x() > 0.35);
+  CHECK(ball_pose.centre.x() - B.pose.centre.x() > 2 * r - 0.01);
+}
+
+TEST_CASE("a body dropped on a static wall comes to rest on it through Bullet's contact", "[coupling]") {
+  auto s = settings_2d();
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  Simulation<2> sim(s);
+  auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+  world->add_static_box({0, -0.1, 0}, {1, 0, 0});  // a floor whose top is y = 0
+  const double r = 0.05;
+  btRigidBody& disc = world->create_body(coupling::circle_shape(r), 1.0, at(0.5, 0.1));
+  auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
+  bodies->attach(sim, disc, "disc", sph::make_boundary_treatment<2>("dynamic"),
+                 sph::circle_solid(Vec<2>(0.5, 0.1), Real(r), s.dx));
+  sim.initialize();
+  for (int n = 0; n < 5000; ++n) sim.step();  // 0.5 s: it falls 0.05 m in 0.1 s, then rests
+  const auto pose = coupling::pose_of<2>(disc);
+  // Resting on the floor: centre one radius up, within Bullet's contact tolerance (a few mm).
+  CHECK(std::abs(pose.centre.y() - r) < 0.005);
+  CHECK(std::abs(pose.velocity.y()) < 0.05);
+}
