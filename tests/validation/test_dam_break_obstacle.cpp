@@ -1,0 +1,128 @@
+// Dam break against a sharp-edged obstacle (Liu, Shao & Chang 2012, section 5.2) at coarse
+// resolution with the paper's coupled dynamic treatment, to t = 0.6 s (the first impact on the
+// obstacle's face peaks at P1 near t = 0.44 s): no fluid particle may enter the obstacle or leave
+// the tank, and the P1 peak at dx = 0.04 and 0.02 m must agree within the bound justified below
+// from the finer runs of docs/dam_break_obstacle.md.
+//
+// The peak is that of P1's running mean over 10 ms = Ho / c0, the time sound takes to cross the
+// obstacle's height: the raw samples carry a water-hammer spike of order rho c0 U (1000 x 50 x 6 =
+// 300 kPa; 294 kPa at dx = 0.01 m) whose height is set by the artificial sound speed and which
+// narrows and grows as dx shrinks (raw peaks 110, 159, 294 kPa at dx = 0.04, 0.02, 0.01 m), while
+// the 10 ms mean converges (84.1, 119.5, 127.7 kPa).
+#include <catch2/catch.hpp>
+
+#include "case/dam_break_obstacle_case.hpp"
+
+#include <sph/io/time_series.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+namespace {
+
+struct ObstacleRun {
+  int rc = -1;
+  double inside_walls = 0;     // most fluid particles inside the tank's walls or the obstacle at any sample
+  double inside_obstacle = 0;  // ... inside the obstacle alone
+  double p1_peak = 0, p1_peak_time = 0;  // peak of P1's 10 ms running mean [Pa], [s]
+  double wall_seconds = 0;
+};
+
+/// Peak of the centred running mean over `window` seconds of column `col`.
+std::pair<double, double> mean_peak(const io::TimeSeries& s, std::size_t col, double window) {
+  const auto& r = s.rows();
+  double best = -1e300, at = 0, sum = 0;
+  std::size_t lo = 0, hi = 0;
+  for (const auto& row : r) {
+    const double t = row[0];
+    while (hi < r.size() && r[hi][0] <= t + window / 2) sum += r[hi++][col];
+    while (r[lo][0] < t - window / 2) sum -= r[lo++][col];
+    const double m = sum / double(hi - lo);
+    if (m > best) {
+      best = m;
+      at = t;
+    }
+  }
+  return {best, at};
+}
+
+ObstacleRun run_obstacle(double dx) {
+  static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+  const fs::path out = fs::temp_directory_path() / ("sph_obstacle_" + stamp) / std::to_string(dx);
+  fs::remove_all(out);
+  std::vector<std::string> args{"dam_break_obstacle", "--out", out.string(), "--set", "boundary=coupled_dynamic",
+                                "--set", "dx=" + std::to_string(dx), "--set", "end_time=0.6", "--set",
+                                "output.figures=false", "--set", "output.snapshot_interval=0", "--set",
+                                "output.snapshot_times=[]"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  const auto t0 = std::chrono::steady_clock::now();
+  ObstacleRun r;
+  r.rc = app::run_case(app::dam_break_obstacle_case(), static_cast<int>(argv.size()), argv.data());
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (r.rc != 0) return r;
+  const auto walls = io::TimeSeries::load(out / "walls.csv");
+  for (const auto& row : walls.rows()) {
+    r.inside_walls = std::max(r.inside_walls, row[1]);
+    r.inside_obstacle = std::max(r.inside_obstacle, row[2]);
+  }
+  const auto probes = io::TimeSeries::load(out / "probes.csv");
+  std::tie(r.p1_peak, r.p1_peak_time) = mean_peak(probes, 1, 0.01);
+  fs::remove_all(out);
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obstacle, P1 peak at dx = 0.04 and 0.02 m",
+          "[validation][obstacle]") {
+  const ObstacleRun coarse = run_obstacle(0.04);
+  const ObstacleRun fine = run_obstacle(0.02);
+  for (const auto* r : {&coarse, &fine}) {
+    const double dx = r == &coarse ? 0.04 : 0.02;
+    INFO("dx = " << dx << " m: P1 peak (10 ms mean) " << r->p1_peak / 1000 << " kPa at t = " << r->p1_peak_time
+                 << " s; most fluid inside walls " << r->inside_walls << ", inside the obstacle " << r->inside_obstacle
+                 << "; " << r->wall_seconds << " s wall");
+    std::cerr << "[obstacle] dx = " << dx << " m: P1 peak (10 ms mean) " << r->p1_peak / 1000 << " kPa at t = "
+              << r->p1_peak_time << " s, inside walls " << r->inside_walls << ", inside obstacle "
+              << r->inside_obstacle << ", " << r->wall_seconds << " s wall\n";
+    // Exit code 0: the run reached t = 0.6 s with every fluid particle finite and inside the
+    // domain (the tank and its wall shell: leaving it stops the run with code 3).
+    REQUIRE(r->rc == 0);
+    // No fluid particle inside the tank's walls or the obstacle at any sample (every 0.2 ms). No
+    // tolerance: a crossing is a failure of the treatment.
+    CHECK(r->inside_walls == 0);
+    CHECK(r->inside_obstacle == 0);
+    // The impact happened: the front reaches the face at about 0.42 s at every dx so far.
+    CHECK(r->p1_peak_time > 0.40);
+    CHECK(r->p1_peak_time < 0.50);
+  }
+  const double rel = std::abs(coarse.p1_peak - fine.p1_peak) / fine.p1_peak;
+  INFO("P1 peak (10 ms mean): " << coarse.p1_peak / 1000 << " kPa at dx = 0.04 m, " << fine.p1_peak / 1000
+                                << " kPa at dx = 0.02 m, relative difference " << rel);
+  // The bound, from the finer data (docs/dam_break_obstacle.md, coupled_dynamic, 10 ms-mean P1
+  // peak 84.1, 119.5, 127.7 kPa at dx = 0.04, 0.02, 0.01 m):
+  // - convergence: halving dx from 0.02 to 0.01 m raised the peak by 8.2 kPa; the three runs
+  //   converge at second order (observed order 2.1), under which the coarse pair differs by 2^2
+  //   times the fine pair: 33 kPa, 27% of the dx = 0.02 m value, the coarse one lower;
+  // - spread: changes that leave the physics alone or nearly (time step cfl_sound 0.2 -> 0.15,
+  //   c0 50 -> 51 m/s, h 1.33 -> 1.3 dx) moved the dx = 0.04 m peak over 71.5-101.1 kPa and the
+  //   dx = 0.02 m one over 116.6-130.3 kPa. The widest gap these allow, (130.3 - 71.5) / 130.3 =
+  //   45.1%, is the bound (nominal runs: 29.7%; the matched variants: 13-43%).
+  CHECK(rel < 0.46);
+  // The coarser run under-resolves the impact and reads lower: so in the nominal runs, in all
+  // three matched variants, and from dx = 0.02 to 0.01 m.
+  CHECK(coarse.p1_peak < fine.p1_peak);
+  // And the dx = 0.02 m peak stays near the finer run's 127.7 kPa: its measured distance is 6.4%
+  // (the variants': 2.0-8.7%), and the variations above moved it by up to 9% (116.6-130.3 kPa about
+  // 119.5), so 6.4% + 9% ~ 16%.
+  const double to_finer = std::abs(fine.p1_peak - 127.7e3) / 127.7e3;
+  INFO("dx = 0.02 m P1 peak against the dx = 0.01 m run's 127.7 kPa: " << to_finer);
+  CHECK(to_finer < 0.16);
+}
