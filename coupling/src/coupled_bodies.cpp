@@ -45,6 +45,18 @@ sph::RigidPose<D> pose_from(const btTransform& T, const btVector3& v, const btVe
   return pose;
 }
 
+template <int D>
+btTransform transform_of(const sph::RigidPose<D>& pose) {
+  btTransform T;
+  T.setIdentity();
+  T.setOrigin(to_bt<D>(pose.centre));
+  btMatrix3x3 basis = btMatrix3x3::getIdentity();
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) basis[r][c] = pose.rotation(r, c);
+  T.setBasis(basis);
+  return T;
+}
+
 }  // namespace
 
 template <int D>
@@ -54,14 +66,7 @@ sph::RigidPose<D> pose_of(const btRigidBody& body) {
 
 template <int D>
 void set_pose(btRigidBody& body, const sph::RigidPose<D>& pose) {
-  btTransform T;
-  T.setIdentity();
-  T.setOrigin(to_bt<D>(pose.centre));
-  btMatrix3x3 basis = btMatrix3x3::getIdentity();
-  for (int r = 0; r < D; ++r)
-    for (int c = 0; c < D; ++c) basis[r][c] = pose.rotation(r, c);
-  T.setBasis(basis);
-  body.setCenterOfMassTransform(T);
+  body.setCenterOfMassTransform(transform_of<D>(pose));
   body.setLinearVelocity(to_bt<D>(pose.velocity));
   body.setAngularVelocity(angular_to_bt<D>(pose.omega));
 }
@@ -114,15 +119,7 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
     btRigidBody& b = *c.body;
     if (c.motion) {
       // Kinematic: Bullet reads the new transform and derives the velocity it pushes with.
-      sph::RigidPose<D> target = c.motion(t0 + dt);
-      btTransform T;
-      T.setIdentity();
-      T.setOrigin(to_bt<D>(target.centre));
-      btMatrix3x3 basis = btMatrix3x3::getIdentity();
-      for (int r = 0; r < D; ++r)
-        for (int q = 0; q < D; ++q) basis[r][q] = target.rotation(r, q);
-      T.setBasis(basis);
-      b.setWorldTransform(T);
+      b.setWorldTransform(transform_of<D>(c.motion(t0 + dt)));
       continue;
     }
     const auto& load = sim.load(c.boundary);
