@@ -78,18 +78,35 @@ CoupledBodies<D>::CoupledBodies(std::shared_ptr<RigidWorld> world) : world_(std:
 }
 
 template <int D>
-std::int32_t CoupledBodies<D>::attach(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name,
-                                      std::unique_ptr<sph::BoundaryTreatment<D>> treatment,
-                                      const sph::SolidGeometry<D>& solid, Motion motion) {
+std::int32_t CoupledBodies<D>::add(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name, Motion motion,
+                                   const std::function<std::int32_t(const sph::RigidPose<D>&)>& lay) {
   if (!body.isInWorld()) world_->add(body);
   if (motion) set_pose<D>(body, motion(sim.time()));
-  const std::int32_t index = sim.add_body(name, std::move(treatment), solid, pose_of<D>(body));
+  const std::int32_t index = lay(pose_of<D>(body));
   bodies_.push_back({&body, index, name, std::move(motion)});
   if (!registered_) {
     sim.add_driver(this->shared_from_this());
     registered_ = true;
   }
   return index;
+}
+
+template <int D>
+std::int32_t CoupledBodies<D>::attach(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name,
+                                      std::unique_ptr<sph::BoundaryTreatment<D>> treatment,
+                                      const sph::SolidGeometry<D>& solid, Motion motion) {
+  return add(sim, body, name, std::move(motion), [&](const sph::RigidPose<D>& pose) {
+    return sim.add_body(name, std::move(treatment), solid, pose);
+  });
+}
+
+template <int D>
+std::int32_t CoupledBodies<D>::attach(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name,
+                                      std::unique_ptr<sph::BoundaryTreatment<D>> treatment,
+                                      const std::vector<sph::VirtualParticle<D>>& particles, Motion motion) {
+  return add(sim, body, name, std::move(motion), [&](const sph::RigidPose<D>& pose) {
+    return sim.add_body(name, std::move(treatment), particles, pose);
+  });
 }
 
 template <int D>

@@ -52,6 +52,29 @@ std::int32_t Simulation<D>::add_body(const std::string& name, std::unique_ptr<Bo
 }
 
 template <int D>
+std::int32_t Simulation<D>::add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
+                                     const std::vector<VirtualParticle<D>>& own, const RigidPose<D>& pose) {
+  if (initialized_) throw std::logic_error("add_body after initialize");
+  const auto body = static_cast<std::int32_t>(boundaries_.size());
+  const Real rho0 = settings_.eos.rho0, mass = rho0 * settings_.particle_volume();
+  auto& P = particles_;
+  for (const auto& q : own) {
+    if (q.kind == Kind::fluid) throw std::invalid_argument("add_body '" + name + "': a fluid particle in the set");
+    const std::size_t i = P.add(q.x, pose.velocity_at(q.x), rho0, mass, q.kind, body, q.normal);
+    P.x_body[i] = pose.to_body(q.x);
+    P.v_wall[i] = P.v[i];
+  }
+  Boundary<D> b;
+  b.name = name;
+  b.treatment = std::move(treatment);
+  b.rigid = true;
+  b.initial_pose = pose;
+  b.pose = pose;
+  boundaries_.push_back(std::move(b));
+  return body;
+}
+
+template <int D>
 void Simulation<D>::place_body(std::int32_t body, const RigidPose<D>& pose) {
   auto& b = boundaries_.at(static_cast<std::size_t>(body));
   if (!b.rigid) throw std::logic_error("place_body: boundary '" + b.name + "' is not a rigid body");
@@ -489,6 +512,7 @@ std::size_t Simulation<D>::fluid_inside_walls() const {
     if (P.kind[i] != Kind::fluid) continue;
     for (const auto& b : boundaries_) {
       // A body's solid as laid, at its initial pose: bring the point there.
+      if (!b.solid.signed_distance) continue;
       const Vec<D> x = b.rigid ? b.initial_pose.to_lab(b.pose.to_body(P.x[i])) : P.x[i];
       if (b.solid.signed_distance(x) > 0) {
         ++count;

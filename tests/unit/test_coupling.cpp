@@ -266,3 +266,37 @@ TEST_CASE("a body dropped on a static wall comes to rest on it through Bullet's 
   CHECK(std::abs(pose.centre.y() - r) < 0.005);
   CHECK(std::abs(pose.velocity.y()) < 0.05);
 }
+
+TEST_CASE("a body attached from your own particle set behaves as the one laid from its solid", "[coupling]") {
+  // Lay a disc from its solid, copy its particles, attach the copy as a particle set: the two
+  // runs must agree bit for bit.
+  auto run = [](bool own) {
+    auto s = settings_2d();
+    auto sim = std::make_unique<Simulation<2>>(s);
+    const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(0.3, 0.3), 3 * s.h());
+    sim->add_boundary("tank", sph::make_boundary_treatment<2>("dynamic"), tank);
+    auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+    const double r = 0.04;
+    btRigidBody& disc = world->create_body(coupling::circle_shape(r), 500 * M_PI * r * r, at(0.15, 0.2));
+    auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
+    const auto solid = sph::circle_solid(Vec<2>(0.15, 0.2), Real(r), s.dx);
+    if (own) {
+      sph::ParticleSet<2> laid;
+      sph::make_boundary_treatment<2>("coupled_dynamic")->lay_particles(solid, s, 0, laid);
+      std::vector<sph::VirtualParticle<2>> set;
+      for (std::size_t i = 0; i < laid.size(); ++i) set.push_back({laid.x[i], laid.kind[i], laid.normal[i]});
+      bodies->attach(*sim, disc, "disc", sph::make_boundary_treatment<2>("coupled_dynamic"), set);
+    } else {
+      bodies->attach(*sim, disc, "disc", sph::make_boundary_treatment<2>("coupled_dynamic"), solid);
+    }
+    sph::fill_box<2>(sim->particles(), s, Vec<2>::Zero(), Vec<2>(0.3, 0.2), {&tank, &solid});
+    sph::set_hydrostatic<2>(sim->particles(), s, Real(0.2));
+    sim->initialize();
+    for (int k = 0; k < 30; ++k) sim->step();
+    return std::make_pair(coupling::pose_of<2>(disc).centre, sim->load(1).force);
+  };
+  const auto a = run(false), b = run(true);
+  CHECK(a.first == b.first);
+  CHECK(a.second == b.second);
+  CHECK(a.first.y() != Real(0.2));  // it moved
+}

@@ -62,6 +62,11 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
                       std::unique_ptr<sph::BoundaryTreatment<D>> treatment, const sph::SolidGeometry<D>& solid,
                       Motion motion = {});
 
+  /// The same with your own virtual particles instead of a solid (Simulation::add_body).
+  std::int32_t attach(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name,
+                      std::unique_ptr<sph::BoundaryTreatment<D>> treatment,
+                      const std::vector<sph::VirtualParticle<D>>& particles, Motion motion = {});
+
   void advance(sph::Simulation<D>& sim, double t0, double dt, bool final) override;
   /// After a restart: sets every Bullet body from the pose the simulation restored.
   void restored(sph::Simulation<D>& sim) override;
@@ -79,6 +84,8 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
   std::shared_ptr<RigidWorld> world_;
   std::vector<Coupled> bodies_;
   bool registered_ = false;
+  std::int32_t add(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name, Motion motion,
+                   const std::function<std::int32_t(const sph::RigidPose<D>&)>& lay);
 };
 
 extern template class CoupledBodies<2>;

@@ -34,6 +34,14 @@ class BodyDriver {
   virtual void restored(Simulation<D>& /*sim*/) {}
 };
 
+/// A virtual particle you lay yourself (Simulation::add_body from a particle set).
+template <int D>
+struct VirtualParticle {
+  Vec<D> x;
+  Kind kind;
+  Vec<D> normal;  ///< unit, out of the solid into the fluid
+};
+
 /// One wall or body: its name, treatment, the solid as laid and (each step) its members.
 /// A rigid boundary (added by add_body) also has a pose, moved by a driver, and the fluid's load on
 /// it, evaluated at every stage.
@@ -42,7 +50,8 @@ struct Boundary {
   std::string name;
   std::unique_ptr<BoundaryTreatment<D>> treatment;
   std::vector<std::uint32_t> members;
-  SolidGeometry<D> solid;  ///< as laid (lab frame, at the initial pose for a body)
+  SolidGeometry<D> solid;  ///< as laid (lab frame, at the initial pose for a body); no
+                           ///< signed_distance for a body laid from your own particles
   bool rigid = false;
   RigidPose<D> initial_pose, pose;
   RigidLoad<D> load;  ///< the fluid's force and torque about pose.centre at the last stage
@@ -70,6 +79,13 @@ class Simulation {
   /// at every stage. Returns its body index.
   std::int32_t add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
                         const SolidGeometry<D>& solid, const RigidPose<D>& pose);
+  /// The same from your own virtual particles (e.g. sampled from a CAD surface) instead of a
+  /// solid: each with its kind (as the treatment expects: `dynamic` for dynamic, `repulsive` and
+  /// `ghost` for coupled_dynamic, ...) and its surface normal pointing into the fluid, in the lab
+  /// frame with the body at `pose`; mass rho0 dx^D each. Without a solid, fluid_inside_walls()
+  /// cannot check this body.
+  std::int32_t add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
+                        const std::vector<VirtualParticle<D>>& own, const RigidPose<D>& pose);
   /// Moves a body's virtual particles rigidly to `pose` (position, normal, wall velocity).
   void place_body(std::int32_t body, const RigidPose<D>& pose);
   /// After reading a checkpoint: a body's pose as laid and its pose now (particles not moved).
