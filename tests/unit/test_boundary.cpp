@@ -541,3 +541,42 @@ TEST_CASE("boundary: 3D layout of coupled_dynamic and generalized_wall in a box 
 }
 
 }  // namespace
+
+TEST_CASE("coupled_dynamic with hydrostatic virtual pressure carries still water's pressure into the wall",
+          "[boundary]") {
+  // Still water at hydrostatic rest: every fluid neighbour's pressure carried hydrostatically to
+  // a virtual particle, p_f + rho_f g (y_f - y_v), is rho0 g (H - y_v) up to
+  // (rho_f - rho0) g |y_f - y_v| <= (rho0 g H / c0^2) g 2h: 3.9 Pa here.
+  sph::Settings<2> s;
+  s.dx = sph::Real(0.02);
+  s.eos.c0 = 20;
+  s.adaptive_dt = false;
+  s.dt = 1e-6;
+  sph::Simulation<2> sim(s);
+  const sph::Real H = 0.3;
+  const auto tank = sph::box_tank<2>(sph::Vec<2>::Zero(), sph::Vec<2>(0.4, 0.4), 3 * s.h());
+  sph::TreatmentOptions o;
+  o.words["pressure"] = "hydrostatic";
+  sim.add_boundary("tank", sph::make_boundary_treatment<2>("coupled_dynamic", o), tank);
+  sph::fill_box<2>(sim.particles(), s, sph::Vec<2>::Zero(), sph::Vec<2>(0.4, H), {&tank});
+  sph::set_hydrostatic<2>(sim.particles(), s, H);
+  sim.initialize();
+  sim.step();
+  const auto& P = sim.particles();
+  std::size_t checked = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == sph::Kind::fluid) continue;
+    // Below the water, beside the side walls or under the floor, away from the surface's kernel.
+    if (P.x[i].y() > H - 3 * s.h() || P.x[i].y() < -2 * s.h()) continue;
+    if (P.x[i].y() > 0 && P.x[i].x() > 0 && P.x[i].x() < 0.4) continue;
+    bool has_fluid = false;
+    for (std::uint32_t j : sim.neighbours().neighbours(i))
+      if (P.kind[j] == sph::Kind::fluid && (P.x[i] - P.x[j]).norm() < 2 * s.h()) has_fluid = true;
+    if (!has_fluid) continue;
+    const double expected = 1000 * 9.81 * (H - P.x[i].y());
+    const double bound = (1000 * 9.81 * H / (20.0 * 20.0)) * 9.81 * 2 * s.h();
+    CHECK(std::abs(P.p[i] - expected) < bound);
+    ++checked;
+  }
+  CHECK(checked > 20);
+}

@@ -53,6 +53,22 @@ void CoupledDynamicBoundary<D>::interpolate_kind(StageContext<D>& ctx, Kind kind
         P.v[i] = vw + u - 2 * u.dot(nrm) * nrm;
       }
     }
+    if (options_.hydrostatic_pressure) {
+      Real sw = 0, sp = 0;
+      const Vec<D> g = ctx.settings.gravity;
+      for (std::uint32_t j : ctx.neighbours.neighbours(i)) {
+        if (P.kind[j] != Kind::fluid) continue;
+        const Vec<D> xvf = P.x[i] - P.x[j];
+        const Real W = ctx.kernel.W(xvf.norm());
+        if (W <= 0) continue;
+        sw += W;
+        sp += W * (ctx.settings.eos.pressure(P.rho[j]) + P.rho[j] * g.dot(xvf));
+      }
+      const Real pv = sw > 0 ? std::max(sp / sw, Real(0)) : Real(0);
+      P.rho[i] = ctx.settings.eos.density(pv);
+      P.p[i] = pv;
+      continue;
+    }
     P.p[i] = ctx.settings.eos.pressure(P.rho[i]);
   }
 }

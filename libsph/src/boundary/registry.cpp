@@ -41,6 +41,7 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
          c.repulsion_scale = Real(number(o, "repulsion_scale", 1.0));
          c.repulsive_depth_dx = Real(number(o, "repulsive_depth", 0.5));
          c.approaching_only = word(o, "repulsion", "always") == "approaching";
+         c.hydrostatic_pressure = word(o, "pressure", "interpolated") == "hydrostatic";
          return std::make_unique<CoupledDynamicBoundary<D>>(c);
        }},
       {"dynamic", [](const TreatmentOptions&) { return std::make_unique<DynamicBoundary<D>>(); }},
