@@ -4,7 +4,9 @@
 usage: water_entry_table.py OUT_DIR [OUT_DIR ...] [--png FILE]
 Prints a Markdown table, one row per run: dx, D/dx, particles, steps, wall seconds and threads
 (summary.toml), depth/D at t sqrt(g/D) = 0.5, 1.0, 1.5, 1.9 (penetration.csv, interpolated), and
-the RMS error against Sun et al. 2018's SPH (validation.toml); then Sun's own values. With --png,
+the RMS error against Sun et al. 2018's SPH (validation.toml: over t* in [0, 1.9], divided by
+their depth at 1.9) and the same over t* in [0, 1.0] (divided by their depth at 1.0); then Sun's
+own values. With --png,
 draws every run's depth/D on one figure beside the references.
 """
 import os
@@ -46,8 +48,8 @@ def main():
     pts = sorted(zip(sun["t_nondim"], sun["penetration_over_D"]))
     st, sd = [p[0] for p in pts], [p[1] for p in pts]
     print("| dx [m] | D/dx | particles | steps | wall [s] | threads | " +
-          " | ".join(f"depth/D at t*={t}" for t in T_STARS) + " | RMS / final depth |")
-    print("|---" * (7 + len(T_STARS)) + "|")
+          " | ".join(f"depth/D at t*={t}" for t in T_STARS) + " | RMS / final depth | RMS t* <= 1.0 |")
+    print("|---" * (8 + len(T_STARS)) + "|")
     runs = []
     for out in args:
         case = toml(os.path.join(out, "case.toml"))
@@ -61,11 +63,13 @@ def main():
         ds = [x / D for x in pen["depth"]]
         runs.append((dx, ts, ds))
         vals = " | ".join("%.3f" % interp(ts, ds, t) for t in T_STARS)
+        early = [(d - interp(st, sd, t)) ** 2 for t, d in zip(ts, ds) if 0 <= t <= 1.0]
+        rms_early = (sum(early) / len(early)) ** 0.5 / interp(st, sd, 1.0)
         print(f"| {dx:g} | {D / dx:.0f} | {summ.get('particles', '?')} | {summ.get('steps', '?')} | "
               f"{float(summ.get('wall_seconds', 'nan')):.0f} | {summ.get('threads', '?')} | {vals} | "
-              f"{val.get('rms_depth_error_over_final_depth', '?')} |")
+              f"{float(val.get('rms_depth_error_over_final_depth', 'nan')):.4f} | {rms_early:.4f} |")
     print("| Sun et al. 2018 SPH | 200 | | | | | " + " | ".join("%.3f" % interp(st, sd, t) for t in T_STARS) +
-          " | 0 |")
+          " | 0 | 0 |")
     if png:
         import matplotlib
         matplotlib.use("Agg")
