@@ -43,8 +43,11 @@ def main():
     t, x = curve("BEM")
     ax.plot(t, x, "g:", lw=1.5, label="Sun et al. 2018, BEM")
     t, x = curve("experimental")
-    good = [(a, b) for a, b in zip(t, x) if b <= (V0 / (G * D) ** 0.5) * a + 0.5 * a * a + 1e-9]
-    bad = [(a, b) for a, b in zip(t, x) if (a, b) not in good]
+    def free_flight(a, b):
+        return b <= (V0 / (G * D) ** 0.5) * a + 0.5 * a * a + 1e-9
+
+    good = [(a, b) for a, b in zip(t, x) if free_flight(a, b)]
+    bad = [(a, b) for a, b in zip(t, x) if not free_flight(a, b)]
     ax.plot([p[0] for p in good], [p[1] for p in good], "ko", ms=4, label="Greenhow & Lin 1983 (experiment)")
     if bad:
         ax.plot([p[0] for p in bad], [p[1] for p in bad], "ko", mfc="none", ms=4,

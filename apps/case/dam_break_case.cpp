@@ -30,13 +30,8 @@ CaseDefinition<2> dam_break_case() {
     Settings<2> s = settings_from<2>(p);
     const Real L = Real(p.real("tank.length")), Ht = Real(p.real("tank.height"));
     const Real a = Real(p.real("column.length")), H = Real(p.real("column.height"));
-    auto text = [](Real v) {
-      std::ostringstream s;
-      s << v;
-      return s.str();
-    };
-    if (a > L) throw CaseError("column.length = " + text(a) + " m exceeds tank.length = " + text(L) + " m");
-    if (H > Ht) throw CaseError("column.height = " + text(H) + " m exceeds tank.height = " + text(Ht) + " m");
+    if (a > L) throw CaseError("column.length = " + number_text(a) + " m exceeds tank.length = " + number_text(L) + " m");
+    if (H > Ht) throw CaseError("column.height = " + number_text(H) + " m exceeds tank.height = " + number_text(Ht) + " m");
     // Fluid that leaves the tank and its walls stops the run.
     const Real margin = 3 * s.h();
     s.domain_lo = Vec<2>(-margin, -margin);

@@ -7,16 +7,6 @@
 
 namespace sph::app {
 
-namespace {
-
-std::string text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
-
 Polygon obstacle_polygon(const ParameterSet& p) {
   const double Ho = p.real("obstacle.height");
   const auto& v = p.vector("obstacle.polygon");
@@ -63,18 +53,18 @@ CaseDefinition<2> dam_break_obstacle_case() {
     const Real Ho = Real(p.real("obstacle.height"));
     const Real L = Real(p.real("tank.length")) * Ho, Ht = Real(p.real("tank.height")) * Ho;
     const Real a = Real(p.real("column.length")) * Ho, H = Real(p.real("column.height")) * Ho;
-    if (a > L) throw CaseError("column.length = " + text(a) + " m exceeds tank.length = " + text(L) + " m");
-    if (H > Ht) throw CaseError("column.height = " + text(H) + " m exceeds tank.height = " + text(Ht) + " m");
+    if (a > L) throw CaseError("column.length = " + number_text(a) + " m exceeds tank.length = " + number_text(L) + " m");
+    if (H > Ht) throw CaseError("column.height = " + number_text(H) + " m exceeds tank.height = " + number_text(Ht) + " m");
     const Polygon poly = obstacle_polygon(p);
     for (const auto& v : poly)
       if (v.x() < 0 || v.x() > L || v.y() < 0 || v.y() > Ht)
-        throw CaseError("obstacle.polygon: vertex (" + text(v.x()) + ", " + text(v.y()) +
-                        ") m lies outside the tank [0, " + text(L) + "] x [0, " + text(Ht) + "] m");
+        throw CaseError("obstacle.polygon: vertex (" + number_text(v.x()) + ", " + number_text(v.y()) +
+                        ") m lies outside the tank [0, " + number_text(L) + "] x [0, " + number_text(Ht) + "] m");
     const SolidGeometry<2> obstacle = polygon_solid(poly);
     for (const auto& v : poly)
       if (v.x() < a && v.y() < H)
-        throw CaseError("obstacle.polygon: vertex (" + text(v.x()) + ", " + text(v.y()) +
-                        ") m lies in the water column [0, " + text(a) + "] x [0, " + text(H) + "] m");
+        throw CaseError("obstacle.polygon: vertex (" + number_text(v.x()) + ", " + number_text(v.y()) +
+                        ") m lies in the water column [0, " + number_text(a) + "] x [0, " + number_text(H) + "] m");
     // Fluid that leaves the tank and its walls stops the run.
     const Real margin = 3 * s.h();
     s.domain_lo = Vec<2>(-margin, -margin);

@@ -12,6 +12,12 @@
 #include <toml++/toml.h>
 
 namespace sph::app {
+
+std::string number_text(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 namespace {
 
 // Integer keys store their bounds as doubles; these are the sentinels of "no bound" for both kinds.

@@ -19,6 +19,9 @@ class CaseError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A number as a message shows it (shortest stream form: 0.5, 1e-05).
+std::string number_text(double v);
+
 /// A named measuring point (case key of type probes): `at` is the point (D numbers), `normal` an
 /// optional unit vector pointing into the fluid (empty when not given).
 struct Probe {

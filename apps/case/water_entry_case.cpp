@@ -22,16 +22,6 @@
 
 namespace sph::app {
 
-namespace {
-
-std::string text(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-}  // namespace
-
 CaseDefinition<2> water_entry_case() {
   CaseDefinition<2> def;
   def.name = "water_entry";
@@ -71,14 +61,14 @@ CaseDefinition<2> water_entry_case() {
     const double L = p.real("water.length"), H = p.real("water.depth"), Ht = p.real("tank.height");
     const double D = p.real("body.diameter"), r = D / 2, xc = p.real("body.x");
     const double yc = H + r + p.real("body.gap");
-    if (H >= Ht) throw CaseError("water.depth = " + text(H) + " m must be below tank.height = " + text(Ht) + " m");
+    if (H >= Ht) throw CaseError("water.depth = " + number_text(H) + " m must be below tank.height = " + number_text(Ht) + " m");
     if (xc - r < 0 || xc + r > L)
-      throw CaseError("body.x = " + text(xc) + " m puts the cylinder (D = " + text(D) +
-                      " m) outside the tank [0, water.length = " + text(L) + " m]");
+      throw CaseError("body.x = " + number_text(xc) + " m puts the cylinder (D = " + number_text(D) +
+                      " m) outside the tank [0, water.length = " + number_text(L) + " m]");
     if (yc + r > Ht)
-      throw CaseError("the cylinder's top (" + text(yc + r) + " m) is above tank.height = " + text(Ht) + " m");
+      throw CaseError("the cylinder's top (" + number_text(yc + r) + " m) is above tank.height = " + number_text(Ht) + " m");
     if (D < 4 * s.dx)
-      throw CaseError("body.diameter = " + text(D) + " m is less than 4 dx (dx = " + text(s.dx) +
+      throw CaseError("body.diameter = " + number_text(D) + " m is less than 4 dx (dx = " + number_text(s.dx) +
                       " m): the cylinder would not be resolved");
     const Real margin = 3 * s.h();
     s.domain_lo = Vec<2>(-margin, -margin);
@@ -154,7 +144,7 @@ CaseDefinition<2> water_entry_case() {
                            "the depth there\n", t_max, rms);
       io::write_text_atomically(dir / "validation.toml",
                                 "# water entry against Sun et al. (2018) delta+-SPH, D/dx = 200\n"
-                                "t_star_max = " + text(t_max) + "\nrms_depth_error_over_final_depth = " + text(rms) + "\n");
+                                "t_star_max = " + number_text(t_max) + "\nrms_depth_error_over_final_depth = " + number_text(rms) + "\n");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "warning: no comparison with Sun et al. 2018: %s\n", e.what());
     }

@@ -30,6 +30,14 @@ sph::Settings<2> settings_2d() {
   return s;
 }
 
+// The same with a fixed dt of 1e-4 s, for the tests without fluid.
+sph::Settings<2> settings_fixed_dt() {
+  auto s = settings_2d();
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  return s;
+}
+
 btTransform at(double x, double y, double angle = 0) {
   btTransform T;
   T.setIdentity();
@@ -41,9 +49,7 @@ btTransform at(double x, double y, double angle = 0) {
 }  // namespace
 
 TEST_CASE("a coupled body alone falls as g t^2 / 2 and carries its particles", "[coupling]") {
-  auto s = settings_2d();
-  s.adaptive_dt = false;
-  s.dt = 1e-4;
+  auto s = settings_fixed_dt();
   Simulation<2> sim(s);
   auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
   const double r = 0.05;
@@ -208,9 +214,7 @@ TEST_CASE("polygon mass properties", "[coupling]") {
 }
 
 TEST_CASE("a kinematic body follows its prescribed motion and pushes a dynamic one", "[coupling]") {
-  auto s = settings_2d();
-  s.adaptive_dt = false;
-  s.dt = 1e-4;
+  auto s = settings_fixed_dt();
   Simulation<2> sim(s);
   auto world = std::make_shared<coupling::RigidWorld>(0, 0, 0, 2);  // no gravity: only the push
   const double r = 0.05;
@@ -248,9 +252,7 @@ TEST_CASE("a kinematic body follows its prescribed motion and pushes a dynamic o
 }
 
 TEST_CASE("a body dropped on a static wall comes to rest on it through Bullet's contact", "[coupling]") {
-  auto s = settings_2d();
-  s.adaptive_dt = false;
-  s.dt = 1e-4;
+  auto s = settings_fixed_dt();
   Simulation<2> sim(s);
   auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
   world->add_static_box({0, -0.1, 0}, {1, 0, 0});  // a floor whose top is y = 0

@@ -48,7 +48,7 @@ Float release_cylinder(double rho_body, double y0, double duration, double dx = 
   // Free slip, as in the water entry: no boundary layer is resolved at D/dx = 20, and a no-slip
   // wall with artificial viscosity pushes the fluid off the body (measured with the body held
   // still at mid-depth, dx = 1 cm: vertical load 1.081 of the buoyancy with no slip, 0.988 with
-  // free slip, mean over 0.5-1 s).
+  // free slip, mean over 0.5-1 s; apps/held_body).
   TreatmentOptions options;
   options.words["slip"] = "free_slip";
   bodies->attach(sim, body, "cylinder", make_boundary_treatment<2>("coupled_dynamic", options), solid);
@@ -100,8 +100,8 @@ TEST_CASE("a cylinder of density 500 settles at its Archimedes draught", "[valid
 
 // NOT MET YET (issue 4), so tagged [!mayfail]: it runs and reports in CI without failing it.
 // The bound asks for the vertical load to match the weight to about 0.5%. Measured with the body
-// held still at mid-depth (mean over 0.5-1 s): 0.988 of the buoyancy at dx = 1 cm (coupled
-// dynamic, free slip), 1.011 with dynamic particles; released, the cylinder sinks 0.10 D in 1 s
+// held still at mid-depth (mean over 0.5-1 s, apps/held_body): 0.988 of the buoyancy at dx = 1 cm
+// (coupled dynamic, free slip), 1.011 with dynamic particles; released, the cylinder sinks 0.10 D in 1 s
 // at D/dx = 20 and rises 0.28 D at D/dx = 40 (the repulsive force, 0.01 c0^2 / dx at contact,
 // grows relative to gravity as dx shrinks at fixed c0).
 TEST_CASE("a neutrally buoyant cylinder released at rest stays put for 1 s", "[validation][coupling][!mayfail]") {

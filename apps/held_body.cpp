@@ -1,0 +1,85 @@
+// The fluid's load on a submerged body held still: the hydrostatic check of a treatment on a body.
+//
+//   held_body [--boundary coupled_dynamic] [--slip free_slip] [--interpolation mls]
+//             [--virtual-pressure interpolated] [--repulsive-depth 0.5] [--repulsion-scale 1]
+//             [--dx 0.01] [--c0 20] [--kgc 1] [--end 1.0]
+//
+// A cylinder D = 0.2 m at mid-depth of still water 0.3 m deep in a 1.0 m x 0.5 m tank (dynamic
+// walls); the body is added with Simulation::add_body and no driver, so it stays where it is.
+// Prints the vertical load over the buoyancy rho0 g pi r^2 every 0.1 s and, last, its mean over
+// the second half of the run (the load rings at the tank's acoustic modes: judge the mean).
+#include <sph/boundary/registry.hpp>
+#include <sph/geometry.hpp>
+#include <sph/simulation.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+int main(int argc, char** argv) {
+  using namespace sph;
+  std::string boundary = "coupled_dynamic";
+  TreatmentOptions o;
+  o.words["slip"] = "free_slip";
+  double dx = 0.01, c0 = 20, end = 1.0;
+  bool kgc = true;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    const std::string key = argv[k], value = argv[k + 1];
+    if (key == "--boundary") boundary = value;
+    else if (key == "--slip") o.words["slip"] = value;
+    else if (key == "--interpolation") o.words["interpolation"] = value;
+    else if (key == "--virtual-pressure") o.words["pressure"] = value;
+    else if (key == "--repulsive-depth") o.numbers["repulsive_depth"] = std::atof(value.c_str());
+    else if (key == "--repulsion-scale") o.numbers["repulsion_scale"] = std::atof(value.c_str());
+    else if (key == "--dx") dx = std::atof(value.c_str());
+    else if (key == "--c0") c0 = std::atof(value.c_str());
+    else if (key == "--kgc") kgc = value != "0";
+    else if (key == "--end") end = std::atof(value.c_str());
+    else {
+      std::fprintf(stderr, "held_body: unknown option '%s' (see the comment at the top of apps/held_body.cpp)\n",
+                   key.c_str());
+      return 2;
+    }
+  }
+  if (!(dx > 0 && dx <= 0.05) || !(c0 > 0) || !(end > 0)) {
+    std::fprintf(stderr, "held_body: need 0 < dx <= 0.05, c0 > 0, end > 0\n");
+    return 2;
+  }
+  const double length = 1.0, depth = 0.3, height = 0.5, r = 0.1, xc = 0.5, yc = 0.15;
+  Settings<2> s;
+  s.dx = Real(dx);
+  s.eos.c0 = Real(c0);
+  s.kernel_gradient_correction = kgc;
+  Simulation<2> sim(s);
+  const auto tank = box_tank<2>(Vec<2>(0, 0), Vec<2>(Real(length), Real(height)), 3 * s.h());
+  sim.add_boundary("tank", make_boundary_treatment<2>("dynamic"), tank);
+  const auto solid = circle_solid(Vec<2>(Real(xc), Real(yc)), Real(r), s.dx);
+  RigidPose<2> pose;
+  pose.centre = Vec<2>(Real(xc), Real(yc));
+  const auto body = sim.add_body("cylinder", make_boundary_treatment<2>(boundary, o), solid, pose);
+  fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
+  set_hydrostatic<2>(sim.particles(), s, Real(depth));
+  sim.initialize();
+  const double buoyancy = 1000 * 9.81 * std::acos(-1.0) * r * r;
+  double next = 0.1, sum = 0;
+  long n = 0;
+  while (sim.time() < end) {
+    sim.step();
+    if (sim.failure()) {
+      std::fprintf(stderr, "error: %s\n", sim.failure()->c_str());
+      return 3;
+    }
+    const double ratio = sim.load(body).force.y() / buoyancy;
+    if (sim.time() >= next) {
+      std::printf("t = %.2f s: vertical load / buoyancy %.4f\n", sim.time(), ratio);
+      next += 0.1;
+    }
+    if (sim.time() > end / 2) {
+      sum += ratio;
+      ++n;
+    }
+  }
+  std::printf("mean vertical load / buoyancy over t in [%.2f, %.2f] s: %.4f\n", end / 2, end, sum / n);
+  return 0;
+}
