@@ -38,7 +38,7 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_choice("interpolation", "mls", {"shepard", "mls"},
                    "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
   p.declare_choice("slip", d.slip, {"no_slip", "free_slip"},
-                   "coupled_dynamic, generalized_wall: wall condition on the velocity");
+                   "coupled_dynamic, generalized_wall, ghost_mirror: wall condition on the velocity");
   p.declare_choice("repulsion", "always", {"always", "approaching"},
                    "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour, or only on approaching ones");
   p.declare_choice("virtual_pressure", "interpolated", {"interpolated", "hydrostatic"},

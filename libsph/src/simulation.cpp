@@ -123,7 +123,12 @@ void Simulation<D>::advance_drivers(double t0, double dt, bool final) {
 
 template <int D>
 StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
-  return StageContext<D>{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, t};
+  StageContext<D> ctx{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, t};
+  if (b.rigid) {
+    ctx.pose = &b.pose;
+    ctx.initial_pose = &b.initial_pose;
+  }
+  return ctx;
 }
 
 template <int D>
@@ -131,7 +136,6 @@ void Simulation<D>::rebuild_neighbours() {
   const Real radius = kernel_.support_radius();
   if (settings_.reorder_interval > 0 && step_ % settings_.reorder_interval == 0)
     particles_.permute(grid_.cell_order(particles_.x, radius));
-  grid_.build(particles_.x, radius);
 
   const std::size_t n = particles_.size();
   in_sums_.resize(n);
@@ -149,6 +153,11 @@ void Simulation<D>::rebuild_neighbours() {
     in_sums_[i] = b.treatment->in_fluid_sums(k) ? 1 : 0;
     evolves_rho_[i] = b.treatment->evolves_density() ? 1 : 0;
   }
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, time_);
+    b.treatment->before_neighbour_search(ctx);
+  }
+  grid_.build(particles_.x, radius);
 }
 
 template <int D>

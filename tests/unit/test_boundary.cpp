@@ -406,7 +406,9 @@ ShotResult shoot(const std::string& treatment, const sph::TreatmentOptions& opti
   return out;
 }
 
-void check_shot(const std::string& treatment, const sph::TreatmentOptions& options) {
+enum class Shots { single, clump, all };
+
+void check_shot(const std::string& treatment, const sph::TreatmentOptions& options, Shots which = Shots::all) {
   struct Shot {
     const char* name;
     Vec<2> v;
@@ -414,6 +416,7 @@ void check_shot(const std::string& treatment, const sph::TreatmentOptions& optio
   };
   for (const Shot& shot : {Shot{"vertical", Vec<2>(0, -3), false}, Shot{"oblique", Vec<2>(2, Real(-2.2)), false},
                            Shot{"vertical 3x3 clump", Vec<2>(0, -3), true}}) {
+    if ((which == Shots::single && shot.clump) || (which == Shots::clump && !shot.clump)) continue;
     const ShotResult r = shoot(treatment, options, shot.v, shot.clump);
     INFO(treatment << ", " << shot.name << " shot: min y = " << r.min_y << " m (" << r.min_y / 0.01
                    << " dx), x in [" << r.min_x << ", " << r.max_x << "], max y = " << r.max_y << ", "
@@ -443,6 +446,19 @@ TEST_CASE("boundary: a fluid particle shot at 3 m/s does not cross the wall", "[
   SECTION("coupled_dynamic, shepard") { check_shot("coupled_dynamic", {{}, {{"interpolation", "shepard"}}}); }
   SECTION("repulsive_lj, D = 30 m^2/s^2") { check_shot("repulsive_lj", {{{"lj_strength", 30.0}}, {}}); }
   SECTION("generalized_wall") { check_shot("generalized_wall", {}); }
+  SECTION("ghost_mirror, no slip") { check_shot("ghost_mirror", {}, Shots::single); }
+  SECTION("ghost_mirror, free slip") { check_shot("ghost_mirror", {{}, {{"slip", "free_slip"}}}, Shots::single); }
+}
+
+// NOT MET (so [!mayfail]: it runs and reports without failing CI). Mirrored ghosts alone (eq 12)
+// hold a single particle at 3 m/s, but a 3 x 3 clump at 3 m/s goes through the floor (min y about
+// -3 dx, both slip conditions): the pair force between a particle and its own image vanishes as
+// the two meet at the wall (grad W -> 0 as r -> 0), so nothing stops a particle the clump pushes
+// past the force's peak. The paper's section 3.3 notes that such ghosts are usually paired with a
+// line of repulsive particles; coupled_dynamic is that pairing.
+TEST_CASE("boundary: ghost_mirror holds a 3x3 clump shot at 3 m/s", "[boundary][shot][!mayfail]") {
+  const OneThread one_thread;
+  check_shot("ghost_mirror", {}, Shots::clump);
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -579,4 +595,77 @@ TEST_CASE("coupled_dynamic with hydrostatic virtual pressure carries still water
     ++checked;
   }
   CHECK(checked > 20);
+}
+
+// ------------------------------------------------------------------------------------------------
+// ghost_mirror (eq 12)
+// ------------------------------------------------------------------------------------------------
+
+TEST_CASE("ghost_mirror: every fluid particle near a wall has its mirror image with eq (12)'s fields",
+          "[boundary][ghost_mirror]") {
+  for (const bool no_slip : {true, false}) {
+    CAPTURE(no_slip);
+    sph::Settings<2> s;
+    s.dx = Real(0.01);
+    sph::Simulation<2> sim(s);
+    const Real L = Real(0.2);
+    const auto tank = sph::box_tank<2>(Vec<2>(0, 0), Vec<2>(L, L), 3 * s.h());
+    sph::TreatmentOptions o;
+    o.words["slip"] = no_slip ? "no_slip" : "free_slip";
+    sim.add_boundary("tank", sph::make_boundary_treatment<2>("ghost_mirror", o), tank);
+    // Three particles: near the floor only, near the floor-left corner, and far from every wall.
+    const Real rho0 = s.eos.rho0, m = rho0 * s.dx * s.dx;
+    const Vec<2> floor_x(Real(0.1), Real(0.007)), corner_x(Real(0.004), Real(0.009)), far_x(Real(0.1), Real(0.1));
+    const Vec<2> v(Real(0.3), Real(-0.4));
+    sim.particles().add(floor_x, v, rho0 * Real(1.002), m, Kind::fluid);
+    sim.particles().add(corner_x, v, rho0 * Real(1.001), m, Kind::fluid);
+    sim.particles().add(far_x, v, rho0, m, Kind::fluid);
+    sim.initialize();
+    const auto& P = sim.particles();
+    struct Expect {
+      Vec<2> x, v;
+      Real rho;
+    };
+    auto mirror_y = [](Vec<2> a) { return Vec<2>(a.x(), -a.y()); };
+    auto mirror_x = [](Vec<2> a) { return Vec<2>(-a.x(), a.y()); };
+    const Vec<2> v_floor = no_slip ? Vec<2>(-v) : mirror_y(v);
+    const Vec<2> v_side = no_slip ? Vec<2>(-v) : mirror_x(v);
+    const std::vector<Expect> expected = {
+        {mirror_y(floor_x), v_floor, rho0 * Real(1.002)},
+        {mirror_y(corner_x), v_floor, rho0 * Real(1.001)},
+        {mirror_x(corner_x), v_side, rho0 * Real(1.001)},
+        {-corner_x, -v, rho0 * Real(1.001)},  // through the corner, both components reversed
+    };
+    std::size_t active = 0;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::ghost && P.m[i] > 0) ++active;
+    CHECK(active == expected.size());  // the far particle has none
+    for (const auto& e : expected) {
+      bool found = false;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.kind[i] != Kind::ghost || P.m[i] == 0 || (P.x[i] - e.x).norm() > 1e-12) continue;
+        found = true;
+        CHECK((P.v[i] - e.v).norm() < 1e-12);
+        CHECK(P.rho[i] == Approx(e.rho).epsilon(1e-12));
+        CHECK(P.p[i] == Approx(s.eos.pressure(e.rho)).epsilon(1e-12));
+        CHECK(P.m[i] == m);
+      }
+      CAPTURE(e.x.transpose());
+      CHECK(found);
+    }
+  }
+}
+
+TEST_CASE("ghost_mirror: a clear error in 3D and for a solid without outlines", "[boundary][ghost_mirror]") {
+  sph::Settings<3> s3;
+  sph::ParticleSet<3> P3;
+  const auto tank3 = sph::box_tank<3>(Vec<3>::Zero(), Vec<3>::Constant(Real(0.1)), Real(0.03));
+  CHECK_THROWS_WITH(sph::make_boundary_treatment<3>("ghost_mirror")->lay_particles(tank3, s3, 0, P3),
+                    Catch::Contains("ghost_mirror") && Catch::Contains("3D"));
+  sph::Settings<2> s2;
+  sph::ParticleSet<2> P2;
+  sph::SolidGeometry<2> bare;
+  bare.signed_distance = [](const Vec<2>& x) { return -x.y(); };
+  CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("ghost_mirror")->lay_particles(bare, s2, 0, P2),
+                    Catch::Contains("outlines"));
 }

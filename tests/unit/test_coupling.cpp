@@ -137,7 +137,7 @@ TEST_CASE("the loads on the bodies are the exact reaction of what their particle
   // Without the kernel gradient correction every fluid-fluid pair term of eq (6) is antisymmetric,
   // so the fluid's momentum changes only through the walls and bodies: sum_i m_i (a_i - g) over
   // the fluid plus the loads on all bodies (the tank included) must vanish to round-off.
-  for (const std::string treatment : {"coupled_dynamic", "dynamic", "generalized_wall", "repulsive_lj"}) {
+  for (const std::string treatment : {"coupled_dynamic", "dynamic", "generalized_wall", "ghost_mirror", "repulsive_lj"}) {
     CAPTURE(treatment);
     auto f = fluid_with_bodies(treatment, false);
     for (int k = 0; k < 20; ++k) f.sim->step();  // the bodies move, the fluid hits them

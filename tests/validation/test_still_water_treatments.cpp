@@ -64,13 +64,14 @@ StillWater run_still_water(const std::string& treatment) {
 }  // namespace
 
 TEST_CASE("still water: no treatment lets a particle through a wall in 2 s", "[validation]") {
-  for (const std::string treatment : {"dynamic", "coupled_dynamic", "generalized_wall", "repulsive_lj"}) {
+  for (const std::string treatment : {"dynamic", "coupled_dynamic", "generalized_wall", "ghost_mirror", "repulsive_lj"}) {
     const auto r = run_still_water(treatment);
     INFO(treatment << ": bottom pressure error " << 100 * r.bottom_error << " %, near-wall noise " << r.noise);
     CHECK(r.max_inside == 0);
-    if (treatment == "dynamic" || treatment == "generalized_wall") {
+    if (treatment == "dynamic" || treatment == "generalized_wall" || treatment == "ghost_mirror") {
       // 3%, the foundation's bound: these treatments give the wall the fluid's pressure (dynamic
-      // by continuity, generalized_wall with the hydrostatic term), so the bottom probe must read
+      // by continuity, generalized_wall with the hydrostatic term, ghost_mirror by copying it to
+      // the mirror image), so the bottom probe must read
       // hydrostatic; the mean over 0.5 s (8 periods 4H/c0 of the tank's acoustic mode) removes
       // the ringing. coupled_dynamic and repulsive_lj push the first fluid row off the wall with
       // their repulsive force even at rest; their bottom pressure is reported in

@@ -6,7 +6,7 @@ namespace sph {
 
 template <int D>
 void CoupledDynamicBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
-                                              std::int32_t body, ParticleSet<D>& particles) const {
+                                              std::int32_t body, ParticleSet<D>& particles) {
   const Real dx = settings.dx;
   const Real line = options_.repulsive_depth_dx * dx;
   lay_surface_line<D>(solid, settings, line, Kind::repulsive, body, particles);

@@ -8,7 +8,7 @@ namespace sph {
 
 template <int D>
 void DynamicBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
-                                       std::int32_t body, ParticleSet<D>& particles) const {
+                                       std::int32_t body, ParticleSet<D>& particles) {
   // Layers down to the support radius 2h below the surface, so that a fluid particle touching
   // the wall sees a full kernel support.
   lay_lattice_layer<D>(solid, settings, 0, support_layers(settings) * settings.dx, Kind::dynamic, body, particles);

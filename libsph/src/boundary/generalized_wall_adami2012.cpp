@@ -7,7 +7,7 @@ namespace sph {
 
 template <int D>
 void GeneralizedWallBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
-                                               std::int32_t body, ParticleSet<D>& particles) const {
+                                               std::int32_t body, ParticleSet<D>& particles) {
   lay_lattice_layer<D>(solid, settings, 0, support_layers(settings) * settings.dx, Kind::ghost, body, particles);
 }
 

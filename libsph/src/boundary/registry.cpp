@@ -1,6 +1,7 @@
 #include <sph/boundary/coupled_dynamic_liu2012.hpp>
 #include <sph/boundary/dynamic_crespo2007.hpp>
 #include <sph/boundary/generalized_wall_adami2012.hpp>
+#include <sph/boundary/ghost_mirror_colagrossi2003.hpp>
 #include <sph/boundary/registry.hpp>
 #include <sph/boundary/repulsive_monaghan1994.hpp>
 
@@ -51,6 +52,7 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
        }},
       {"generalized_wall",
        [](const TreatmentOptions& o) { return std::make_unique<GeneralizedWallBoundary<D>>(no_slip(o)); }},
+      {"ghost_mirror", [](const TreatmentOptions& o) { return std::make_unique<GhostMirrorBoundary<D>>(no_slip(o)); }},
   };
   return r;
 }

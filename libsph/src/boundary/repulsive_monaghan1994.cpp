@@ -7,7 +7,7 @@ namespace sph {
 
 template <int D>
 void RepulsiveBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
-                                         std::int32_t body, ParticleSet<D>& particles) const {
+                                         std::int32_t body, ParticleSet<D>& particles) {
   lay_surface_line<D>(solid, settings, settings.dx / 2, Kind::repulsive, body, particles);
 }
 

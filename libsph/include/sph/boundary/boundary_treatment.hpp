@@ -3,6 +3,9 @@
 /// wall or body. The fluid-fluid equations never branch on the treatment; each treatment owns the
 /// fields of its virtual particles and its own fluid-wall terms (STYLE.md, items 2 and 3).
 ///
+/// Once per step, before the neighbour search: before_neighbour_search(), for treatments whose
+/// virtual particles follow the fluid (ghost_mirror regenerates its mirror images there).
+///
 /// Order of calls in every stage of a step (see Simulation::evaluate_rates):
 ///   1. update_virtual():   set density / pressure / velocity of its virtual particles from the
 ///                          fluid (ghost interpolation, mirroring, EOS of dynamic particles);
@@ -13,6 +16,7 @@
 #include <sph/kernel.hpp>
 #include <sph/neighbour_grid.hpp>
 #include <sph/particles.hpp>
+#include <sph/rigid_motion.hpp>
 #include <sph/settings.hpp>
 
 #include <cstdint>
@@ -37,6 +41,11 @@ struct StageContext {
   std::vector<Vec<D>>& wall_force;
   std::span<const std::uint32_t> members;  ///< indices of this boundary's particles (current order)
   double time;
+  /// The body's current pose and the pose it had when its particles were laid (both null for a
+  /// fixed wall): a treatment that keeps geometry of its own maps it with
+  /// pose->to_lab(initial_pose->to_body(x)).
+  const RigidPose<D>* pose = nullptr;
+  const RigidPose<D>* initial_pose = nullptr;
 };
 
 /// Geometry of a solid (wall or body) in D dimensions: the signed distance to its surface,
@@ -52,7 +61,7 @@ class BoundaryTreatment {
 
   /// Lays this treatment's virtual particles for the solid into `particles`, owned by `body`.
   virtual void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
-                             std::int32_t body, ParticleSet<D>& particles) const = 0;
+                             std::int32_t body, ParticleSet<D>& particles) = 0;
 
   /// Whether virtual particles of kind k are neighbours in the fluid's continuity and momentum
   /// sums (eqs 5, 6).
@@ -60,6 +69,10 @@ class BoundaryTreatment {
   /// Whether the density of this treatment's particles is integrated in time (from density_rates).
   virtual bool evolves_density() const { return false; }
 
+  /// Once per step (and once in Simulation::initialize), after any reordering of the particles
+  /// and before the neighbour search: the place to move virtual particles that follow the fluid.
+  /// ctx.neighbours is stale here and must not be read.
+  virtual void before_neighbour_search(StageContext<D>& /*ctx*/) {}
   /// Once, after every particle is laid and the fluid has its initial state.
   virtual void initialize(StageContext<D>& /*ctx*/) {}
   virtual void update_virtual(StageContext<D>& /*ctx*/) {}

@@ -52,7 +52,7 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
 
   std::string_view name() const override { return "coupled_dynamic"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
-                     ParticleSet<D>& particles) const override;
+                     ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::repulsive || k == Kind::ghost; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;

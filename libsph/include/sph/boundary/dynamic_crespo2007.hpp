@@ -16,7 +16,7 @@ class DynamicBoundary final : public BoundaryTreatment<D> {
  public:
   std::string_view name() const override { return "dynamic"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
-                     ParticleSet<D>& particles) const override;
+                     ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::dynamic; }
   bool evolves_density() const override { return true; }
   void initialize(StageContext<D>& ctx) override;

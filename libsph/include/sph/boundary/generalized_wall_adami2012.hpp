@@ -19,7 +19,7 @@ class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
   explicit GeneralizedWallBoundary(bool no_slip) : no_slip_(no_slip) {}
   std::string_view name() const override { return "generalized_wall"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
-                     ParticleSet<D>& particles) const override;
+                     ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;

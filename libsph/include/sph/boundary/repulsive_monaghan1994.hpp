@@ -18,7 +18,7 @@ class RepulsiveBoundary final : public BoundaryTreatment<D> {
   explicit RepulsiveBoundary(Real strength) : strength_(strength) {}
   std::string_view name() const override { return "repulsive_lj"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
-                     ParticleSet<D>& particles) const override;
+                     ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind) const override { return false; }
   void add_fluid_forces(StageContext<D>& ctx) override;
 

@@ -1,0 +1,71 @@
+#pragma once
+/// Mirrored ghost particles (Colagrossi & Landrini 2003), the conventional ghost treatment of the
+/// paper's section 3.3, eq (12): every fluid particle i within the kernel support 2h of a straight
+/// wall has a ghost g at its mirror image across the wall,
+///   x_g = 2 x_w - x_i,   p_g = p_i,   rho_g = rho_i,   m_g = m_i,
+///   free slip: v_g,t = v_i,t, v_g,n = -v_i,n;   no slip: v_g = -v_i,
+/// velocities relative to the wall's own (v_g = v_wall + mirrored (v_i - v_wall) on a moving wall).
+/// Near a corner where two walls meet at a right angle a particle within 2h of both also gets the
+/// image across both (the point reflection through the corner), so the corner's quadrant is filled.
+/// The ghosts enter the fluid's sums like fluid particles; nothing else keeps fluid out.
+///
+/// The ghosts follow the fluid: they are regenerated before every neighbour search and moved with
+/// their fluid particles at every stage. The treatment lays a fixed pool of slots (two lattices of
+/// the wall's support depth, twice what a wall under fluid at rest density needs); a slot without
+/// a fluid particle to mirror has zero mass, so it is inert in every sum. More fluid particles
+/// near a wall than slots is an error, reported with the wall's name.
+///
+/// Walls are the straight edges of the solid's 2D outlines (box tanks, polygons). An image that
+/// falls outside the solid (at a corner that points into the fluid, or any corner that is not a
+/// right angle) is not made: such walls see fewer ghosts there. 2D only.
+#include <sph/boundary/boundary_treatment.hpp>
+#include <sph/geometry.hpp>
+
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class GhostMirrorBoundary final : public BoundaryTreatment<D> {
+ public:
+  explicit GhostMirrorBoundary(bool no_slip) : no_slip_(no_slip) {}
+  std::string_view name() const override { return "ghost_mirror"; }
+  void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
+                     ParticleSet<D>& particles) override;
+  bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
+  void before_neighbour_search(StageContext<D>& ctx) override;
+  void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
+  void update_virtual(StageContext<D>& ctx) override;
+
+  /// One straight wall: a point on it, its unit tangent and length, and its unit normal into the
+  /// fluid (as laid: the body at its initial pose).
+  struct Wall {
+    Vec<D> a, t, n;
+    Real length;
+  };
+  /// A ghost's source: the fluid particle and the walls it is mirrored across (second = -1 for a
+  /// single mirror).
+  struct Image {
+    std::uint32_t fluid;
+    int first, second;
+  };
+
+ private:
+  /// The walls at the body's current pose (the laid ones for a fixed wall).
+  std::vector<Wall> current_walls(const StageContext<D>& ctx) const;
+  /// The position and the unit normal of the image described by `image`.
+  Vec<D> image_position(const std::vector<Wall>& walls, const Image& image, const Vec<D>& x) const;
+  bool inside_solid(const StageContext<D>& ctx, const Vec<D>& x) const;
+
+  bool no_slip_;
+  SolidGeometry<D> solid_;
+  std::vector<Wall> walls_;
+  std::vector<std::pair<int, int>> corners_;  ///< pairs of walls meeting at a right angle
+  std::vector<Image> images_;                 ///< source of slot k (members order), this step
+  std::string owner_;
+};
+
+extern template class GhostMirrorBoundary<2>;
+extern template class GhostMirrorBoundary<3>;
+
+}  // namespace sph

@@ -1,0 +1,198 @@
+#include <sph/boundary/ghost_mirror_colagrossi2003.hpp>
+#include <sph/boundary/solid_layout.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sph {
+
+template <int D>
+void GhostMirrorBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
+                                           std::int32_t body, ParticleSet<D>& particles) {
+  if constexpr (D != 2) {
+    throw std::invalid_argument("ghost_mirror mirrors across the straight edges of 2D outlines; it has no 3D form yet");
+  } else {
+    if (solid.outlines.empty() || !solid.signed_distance)
+      throw std::invalid_argument("ghost_mirror needs a solid with outlines (box_tank, polygon_tank, polygon_solid)");
+    solid_ = solid;
+    walls_.clear();
+    corners_.clear();
+    for (const auto& poly : solid.outlines) {
+      const std::size_t n = poly.size(), first = walls_.size();
+      for (std::size_t k = 0; k < n; ++k) {
+        const Vec<2> a = poly[k], b = poly[(k + 1) % n];
+        const Real length = (b - a).norm();
+        if (!(length > 0)) continue;
+        Wall w{a, (b - a) / length, Vec<2>::Zero(), length};
+        Vec<2> nrm(-w.t.y(), w.t.x());
+        // Into the fluid: the side where the solid's signed distance decreases.
+        const Vec<2> mid = (a + b) / 2;
+        const Real probe = Real(1e-3) * length;
+        if (solid.signed_distance(mid + probe * nrm) > solid.signed_distance(mid - probe * nrm)) nrm = -nrm;
+        w.n = nrm;
+        walls_.push_back(w);
+      }
+      // Consecutive walls meeting at a right angle (the last meets the first).
+      const std::size_t m = walls_.size() - first;
+      for (std::size_t k = 0; k < m; ++k) {
+        const int w1 = int(first + k), w2 = int(first + (k + 1) % m);
+        if (std::abs(walls_[w1].n.dot(walls_[w2].n)) < Real(1e-6)) corners_.emplace_back(w1, w2);
+      }
+    }
+    // The pool. What a wall can need: the fluid lattice sites within 2h of it on the fluid side
+    // (at rest density), plus a 2h x 2h block per right-angle corner, with a quarter to spare for
+    // compression and clustering. The slots are laid on the solid's lattice of the support depth,
+    // in as many copies as that takes, copy c shifted by c dx / copies along the diagonal so that
+    // idle slots do not coincide.
+    const Real depth = support_layers(settings) * settings.dx, support = 2 * settings.h();
+    const Vec<2> pad = Vec<2>::Constant(support + 2 * settings.dx);
+    const auto band = lattice_points<2>(solid.lo - pad, solid.hi + pad, settings.dx, [&](const Vec<2>& p) {
+      const Real d = solid.signed_distance(p);
+      return d <= 0 && d > -support;
+    });
+    const Real block = std::ceil(support / settings.dx);
+    const auto needed = static_cast<std::size_t>(
+        std::ceil(Real(1.25) * (Real(band.size()) + Real(corners_.size()) * block * block)));
+    const auto sites = lattice_points<2>(solid.lo - pad, solid.hi + pad, settings.dx, [&](const Vec<2>& p) {
+      const Real d = solid.signed_distance(p);
+      return d > 0 && d <= depth;
+    });
+    if (sites.empty()) throw std::invalid_argument("ghost_mirror: the solid has no lattice site to hold its ghosts");
+    const std::size_t copies = std::max<std::size_t>(1, (needed + sites.size() - 1) / sites.size());
+    const std::size_t start = particles.size();
+    const Real rho0 = settings.eos.rho0;
+    for (std::size_t c = 0; c < copies; ++c) {
+      const Vec<2> shift = Vec<2>::Constant(settings.dx * Real(c) / Real(copies));
+      for (const auto& p : sites)
+        particles.add(p + shift, Vec<2>::Zero(), rho0, 0, Kind::ghost, body,
+                      surface_normal(solid, p, Real(0.01) * settings.dx));
+    }
+    for (std::size_t i = start; i < particles.size(); ++i) particles.m[i] = 0;
+  }
+}
+
+template <int D>
+std::vector<typename GhostMirrorBoundary<D>::Wall> GhostMirrorBoundary<D>::current_walls(
+    const StageContext<D>& ctx) const {
+  if (!ctx.pose) return walls_;
+  const Mat<D> turn = ctx.pose->rotation * ctx.initial_pose->rotation.transpose();
+  std::vector<Wall> now = walls_;
+  for (auto& w : now) {
+    w.a = ctx.pose->to_lab(ctx.initial_pose->to_body(w.a));
+    w.t = turn * w.t;
+    w.n = turn * w.n;
+  }
+  return now;
+}
+
+template <int D>
+Vec<D> GhostMirrorBoundary<D>::image_position(const std::vector<Wall>& walls, const Image& image,
+                                              const Vec<D>& x) const {
+  // x_g = 2 x_w - x_i with x_w the foot of x on the wall (eq 12); twice for a corner.
+  const Wall& w1 = walls[image.first];
+  Vec<D> g = x - 2 * (x - w1.a).dot(w1.n) * w1.n;
+  if (image.second >= 0) {
+    const Wall& w2 = walls[image.second];
+    g -= 2 * (g - w2.a).dot(w2.n) * w2.n;
+  }
+  return g;
+}
+
+template <int D>
+bool GhostMirrorBoundary<D>::inside_solid(const StageContext<D>& ctx, const Vec<D>& x) const {
+  const Vec<D> laid = ctx.pose ? ctx.initial_pose->to_lab(ctx.pose->to_body(x)) : x;
+  return solid_.signed_distance(laid) > 0;
+}
+
+template <int D>
+void GhostMirrorBoundary<D>::before_neighbour_search(StageContext<D>& ctx) {
+  auto& P = ctx.particles;
+  const Real support = 2 * ctx.settings.h();
+  const auto walls = current_walls(ctx);
+  images_.clear();
+  // Near wall k: 0 < distance < 2h and the foot of the particle on the wall's segment.
+  auto near = [&](const Wall& w, const Vec<D>& x) {
+    const Vec<D> r = x - w.a;
+    const Real d = r.dot(w.n), s = r.dot(w.t);
+    return d > 0 && d < support && s >= 0 && s <= w.length;
+  };
+  auto corner_near = [&](const Wall& w, const Vec<D>& x) {
+    const Real d = (x - w.a).dot(w.n);
+    return d > 0 && d < support;
+  };
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    const auto fi = static_cast<std::uint32_t>(i);
+    for (int k = 0; k < int(walls.size()); ++k) {
+      if (!near(walls[k], P.x[i])) continue;
+      const Image image{fi, k, -1};
+      if (inside_solid(ctx, image_position(walls, image, P.x[i]))) images_.push_back(image);
+    }
+    for (const auto& [w1, w2] : corners_) {
+      if (!corner_near(walls[w1], P.x[i]) || !corner_near(walls[w2], P.x[i])) continue;
+      const Image image{fi, w1, w2};
+      if (inside_solid(ctx, image_position(walls, image, P.x[i]))) images_.push_back(image);
+    }
+  }
+  const auto& members = ctx.members;
+  if (images_.size() > members.size())
+    throw std::runtime_error("ghost_mirror on boundary " + std::to_string(members.empty() ? -1 : P.body[members[0]]) +
+                             ": " + std::to_string(images_.size()) + " fluid particles need mirror images, " +
+                             std::to_string(members.size()) + " slots");
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const std::uint32_t j = members[k];
+    if (k < images_.size()) {
+      P.x[j] = image_position(walls, images_[k], P.x[images_[k].fluid]);
+    } else {
+      // Idle slot: inert where it is.
+      P.m[j] = 0;
+      P.rho[j] = ctx.settings.eos.rho0;
+      P.p[j] = 0;
+      P.v[j].setZero();
+    }
+  }
+}
+
+template <int D>
+void GhostMirrorBoundary<D>::update_virtual(StageContext<D>& ctx) {
+  auto& P = ctx.particles;
+  const auto walls = current_walls(ctx);
+  const auto& members = ctx.members;
+  const std::size_t n = std::min(images_.size(), members.size());
+#pragma omp parallel for schedule(static)
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t j = members[k];
+    const Image& image = images_[k];
+    const std::uint32_t i = image.fluid;
+    const Vec<D> g = image_position(walls, image, P.x[i]);
+    const Vec<D> vw = ctx.pose ? ctx.pose->velocity_at(g) : Vec<D>(Vec<D>::Zero());
+    // Eq (12) relative to the wall: free slip reverses the normal part across each wall of the
+    // image, no slip the whole relative velocity.
+    Vec<D> u = P.v[i] - vw;
+    if (no_slip_) {
+      u = -u;
+    } else {
+      u -= 2 * u.dot(walls[image.first].n) * walls[image.first].n;
+      if (image.second >= 0) u -= 2 * u.dot(walls[image.second].n) * walls[image.second].n;
+    }
+    Vec<D> nrm = walls[image.first].n;
+    if (image.second >= 0) nrm = (nrm + walls[image.second].n).normalized();
+    P.x[j] = g;
+    P.v_wall[j] = vw;
+    P.v[j] = vw + u;
+    // p_g = p_i, rho_g = rho_i, but never below rest: as in the other treatments a wall does
+    // not pull fluid (a particle whose density fell below rho0, a drop or a splash, would
+    // otherwise be drawn to its own image and through the wall).
+    P.rho[j] = std::max(P.rho[i], ctx.settings.eos.rho0);
+    P.p[j] = ctx.settings.eos.pressure(P.rho[j]);
+    P.m[j] = P.m[i];
+    P.normal[j] = nrm;
+  }
+}
+
+template class GhostMirrorBoundary<2>;
+template class GhostMirrorBoundary<3>;
+
+}  // namespace sph
