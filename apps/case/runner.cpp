@@ -86,7 +86,8 @@ struct Schedule {
   }
 };
 
-/// A pose as numbers: centre, rotation (row-major), velocity, angular velocity.
+/// A pose as numbers: centre, rotation (row-major), velocity, angular velocity, acceleration,
+/// angular acceleration.
 template <int D>
 void append_pose(std::vector<double>& a, const RigidPose<D>& p) {
   for (int i = 0; i < D; ++i) a.push_back(double(p.centre[i]));
@@ -94,6 +95,8 @@ void append_pose(std::vector<double>& a, const RigidPose<D>& p) {
     for (int c = 0; c < D; ++c) a.push_back(double(p.rotation(r, c)));
   for (int i = 0; i < D; ++i) a.push_back(double(p.velocity[i]));
   for (int i = 0; i < p.omega.size(); ++i) a.push_back(double(p.omega[i]));
+  for (int i = 0; i < D; ++i) a.push_back(double(p.acceleration[i]));
+  for (int i = 0; i < p.alpha.size(); ++i) a.push_back(double(p.alpha[i]));
 }
 
 template <int D>
@@ -104,12 +107,14 @@ RigidPose<D> read_pose(const std::vector<double>& a, std::size_t& at) {
     for (int c = 0; c < D; ++c) p.rotation(r, c) = Real(a[at++]);
   for (int i = 0; i < D; ++i) p.velocity[i] = Real(a[at++]);
   for (int i = 0; i < p.omega.size(); ++i) p.omega[i] = Real(a[at++]);
+  for (int i = 0; i < D; ++i) p.acceleration[i] = Real(a[at++]);
+  for (int i = 0; i < p.alpha.size(); ++i) p.alpha[i] = Real(a[at++]);
   return p;
 }
 
 template <int D>
 class Run {
-  static constexpr std::size_t pose_size = D + D * D + D + (D == 2 ? 1 : 3);
+  static constexpr std::size_t pose_size = D + D * D + 2 * (D + (D == 2 ? 1 : 3));
 
  public:
   Run(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt)

@@ -43,7 +43,7 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour, or only on approaching ones");
   p.declare_choice("virtual_pressure", "interpolated", {"interpolated", "hydrostatic"},
                    "coupled_dynamic: virtual particles' pressure from their interpolated density (eq 19), or the "
-                   "fluid's pressure carried hydrostatically to them (Adami 2012; walls at rest)");
+                   "fluid's pressure carried to them with g minus the wall's acceleration (Adami 2012, eq 27)");
   p.declare_real("repulsion_scale", 1, "", "coupled_dynamic: factor on the soft repulsive force (1 = the paper, 0 = off)",
                  0, 100);
   p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",

@@ -45,6 +45,35 @@ sph::RigidPose<D> pose_from(const btTransform& T, const btVector3& v, const btVe
   return pose;
 }
 
+/// The body's acceleration under the load (force and torque about its centre) and gravity, in the
+/// directions its factors leave free (planar in 2D).
+struct Rates {
+  btVector3 a, alpha;
+};
+template <int D>
+Rates rates_under(const btRigidBody& b, const sph::RigidLoad<D>& load) {
+  return {(to_bt<D>(load.force) * b.getInvMass() + b.getGravity()) * b.getLinearFactor(),
+          (b.getInvInertiaTensorWorld() * angular_to_bt<D>(load.torque)) * b.getAngularFactor()};
+}
+
+template <int D>
+void set_rates(sph::RigidPose<D>& pose, const Rates& r) {
+  pose.acceleration = from_bt<D>(r.a);
+  pose.alpha = angular_from_bt<D>(r.alpha);
+}
+
+/// A prescribed motion's pose at t with its acceleration by central differences of its velocity
+/// (the motion gives positions and velocities only).
+template <int D>
+sph::RigidPose<D> prescribed(const typename CoupledBodies<D>::Motion& motion, double t) {
+  sph::RigidPose<D> pose = motion(t);
+  const double e = 1e-6;
+  const sph::RigidPose<D> before = motion(t - e), after = motion(t + e);
+  pose.acceleration = (after.velocity - before.velocity) / sph::Real(2 * e);
+  pose.alpha = (after.omega - before.omega) / sph::Real(2 * e);
+  return pose;
+}
+
 template <int D>
 btTransform transform_of(const sph::RigidPose<D>& pose) {
   btTransform T;
@@ -81,8 +110,15 @@ template <int D>
 std::int32_t CoupledBodies<D>::add(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name, Motion motion,
                                    const std::function<std::int32_t(const sph::RigidPose<D>&)>& lay) {
   if (!body.isInWorld()) world_->add(body);
-  if (motion) set_pose<D>(body, motion(sim.time()));
-  const std::int32_t index = lay(pose_of<D>(body));
+  sph::RigidPose<D> pose;
+  if (motion) {
+    pose = prescribed<D>(motion, sim.time());
+    set_pose<D>(body, pose);
+  } else {
+    pose = pose_of<D>(body);
+    set_rates<D>(pose, rates_under<D>(body, sph::RigidLoad<D>{}));  // gravity alone until the first load
+  }
+  const std::int32_t index = lay(pose);
   bodies_.push_back({&body, index, name, std::move(motion)});
   if (!registered_) {
     sim.add_driver(this->shared_from_this());
@@ -115,24 +151,26 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
     // Midpoint prediction at t0 + dt/2 under the first stage's load, Bullet left untouched.
     for (const auto& c : bodies_) {
       if (c.motion) {
-        sim.place_body(c.boundary, c.motion(t0 + dt / 2));
+        sim.place_body(c.boundary, prescribed<D>(c.motion, t0 + dt / 2));
         continue;
       }
       btRigidBody& b = *c.body;
-      const auto& load = sim.load(c.boundary);
-      const btVector3 a = (to_bt<D>(load.force) * b.getInvMass() + b.getGravity()) * b.getLinearFactor();
-      const btVector3 alpha = (b.getInvInertiaTensorWorld() * angular_to_bt<D>(load.torque)) * b.getAngularFactor();
+      const Rates r = rates_under<D>(b, sim.load(c.boundary));
+      const btVector3 a = r.a, alpha = r.alpha;
       const double half = dt / 2;
       btTransform predicted;
       // Position under constant acceleration: x + (v + a dt/4) dt/2.
       btTransformUtil::integrateTransform(b.getCenterOfMassTransform(), b.getLinearVelocity() + a * (half / 2),
                                           b.getAngularVelocity() + alpha * (half / 2), half, predicted);
-      sim.place_body(c.boundary, pose_from<D>(predicted, b.getLinearVelocity() + a * half,
-                                              b.getAngularVelocity() + alpha * half));
+      auto pose = pose_from<D>(predicted, b.getLinearVelocity() + a * half, b.getAngularVelocity() + alpha * half);
+      set_rates<D>(pose, r);
+      sim.place_body(c.boundary, pose);
     }
     return;
   }
-  for (const auto& c : bodies_) {
+  std::vector<Rates> rates(bodies_.size());
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const auto& c = bodies_[k];
     btRigidBody& b = *c.body;
     if (c.motion) {
       // Kinematic: Bullet reads the new transform and derives the velocity it pushes with.
@@ -140,12 +178,23 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
       continue;
     }
     const auto& load = sim.load(c.boundary);
+    rates[k] = rates_under<D>(b, load);
     b.applyCentralForce(to_bt<D>(load.force));
     b.applyTorque(angular_to_bt<D>(load.torque));
   }
   world_->step(dt);
-  for (const auto& c : bodies_)
-    sim.place_body(c.boundary, c.motion ? c.motion(t0 + dt) : pose_of<D>(*c.body));
+  // The new pose carries the acceleration under the last load (contacts left out): the best
+  // estimate of the wall acceleration until the next stage's load.
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const auto& c = bodies_[k];
+    if (c.motion) {
+      sim.place_body(c.boundary, prescribed<D>(c.motion, t0 + dt));
+      continue;
+    }
+    auto pose = pose_of<D>(*c.body);
+    set_rates<D>(pose, rates[k]);
+    sim.place_body(c.boundary, pose);
+  }
 }
 
 template <int D>

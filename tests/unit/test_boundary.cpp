@@ -669,3 +669,51 @@ TEST_CASE("ghost_mirror: a clear error in 3D and for a solid without outlines", 
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("ghost_mirror")->lay_particles(bare, s2, 0, P2),
                     Catch::Contains("outlines"));
 }
+
+TEST_CASE("wall pressure from the fluid's momentum balance uses g minus the wall's acceleration",
+          "[boundary]") {
+  // The tank is a rigid body: at rest its virtual particles carry the fluid's pressure with g
+  // (hydrostatic), in free fall with g - a = 0 (the bare Shepard mean of the fluid's pressure).
+  // generalized_wall (Adami et al. 2012, eq 27) and coupled_dynamic with virtual_pressure =
+  // hydrostatic.
+  for (const std::string treatment : {"generalized_wall", "coupled_dynamic"}) {
+    for (const bool falling : {false, true}) {
+      CAPTURE(treatment, falling);
+      sph::Settings<2> s;
+      s.dx = Real(0.02);
+      s.eos.c0 = 20;
+      sph::Simulation<2> sim(s);
+      const Real H = Real(0.3);
+      const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.4)), 3 * s.h());
+      sph::TreatmentOptions o;
+      o.words["pressure"] = "hydrostatic";
+      sph::RigidPose<2> pose;
+      pose.centre = Vec<2>(Real(0.2), Real(0.2));
+      if (falling) pose.acceleration = s.gravity;
+      const auto body = sim.add_body("tank", sph::make_boundary_treatment<2>(treatment, o), tank, pose);
+      sph::fill_box<2>(sim.particles(), s, Vec<2>::Zero(), Vec<2>(Real(0.4), H), {&tank});
+      sph::set_hydrostatic<2>(sim.particles(), s, H);
+      sim.initialize();
+      REQUIRE(sim.boundaries()[std::size_t(body)].pose.acceleration == pose.acceleration);
+      const auto& P = sim.particles();
+      const sph::Kernel<2> W(s.kernel, s.h());
+      std::size_t checked = 0;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.kind[i] != Kind::ghost) continue;
+        double sw = 0, sp = 0;
+        for (std::uint32_t j : sim.neighbours().neighbours(i)) {
+          if (P.kind[j] != Kind::fluid) continue;
+          const Vec<2> xvf = P.x[i] - P.x[j];
+          const double w = W.W(xvf.norm());
+          sw += w;
+          sp += w * (P.p[j] + (falling ? 0.0 : double(P.rho[j] * s.gravity.dot(xvf))));
+        }
+        if (sw <= 0) continue;
+        const double expected = std::max(sp / sw, 0.0);
+        CHECK(P.p[i] == Approx(expected).margin(1e-6 * 1000 * 9.81 * H));
+        ++checked;
+      }
+      CHECK(checked > 20);
+    }
+  }
+}

@@ -31,13 +31,17 @@ inline AngularVec<D> moment_of(const Vec<D>& r, const Vec<D>& f) {
 }
 
 /// Where a rigid body is and how it moves: centre of mass, orientation (body to lab), velocity of
-/// the centre and angular velocity.
+/// the centre and angular velocity, and their rates (the treatments whose wall pressure carries
+/// the fluid's momentum balance into the wall need the wall's acceleration, Adami et al. 2012
+/// eq 27).
 template <int D>
 struct RigidPose {
   Vec<D> centre = Vec<D>::Zero();
   Mat<D> rotation = Mat<D>::Identity();
   Vec<D> velocity = Vec<D>::Zero();
   AngularVec<D> omega = AngularVec<D>::Zero();
+  Vec<D> acceleration = Vec<D>::Zero();     ///< of the centre
+  AngularVec<D> alpha = AngularVec<D>::Zero();  ///< angular acceleration
 
   /// Lab position of body coordinates r.
   Vec<D> to_lab(const Vec<D>& r) const { return centre + rotation * r; }
@@ -45,6 +49,11 @@ struct RigidPose {
   Vec<D> to_body(const Vec<D>& x) const { return rotation.transpose() * (x - centre); }
   /// Velocity of the rigid motion at lab position x.
   Vec<D> velocity_at(const Vec<D>& x) const { return velocity + angular_cross<D>(omega, x - centre); }
+  /// Acceleration of the rigid motion at lab position x: a + alpha x r + omega x (omega x r).
+  Vec<D> acceleration_at(const Vec<D>& x) const {
+    const Vec<D> r = x - centre;
+    return acceleration + angular_cross<D>(alpha, r) + angular_cross<D>(omega, angular_cross<D>(omega, r));
+  }
 };
 
 /// The fluid's load on a body: force and torque about the body's centre [N, N m; per metre of

@@ -55,7 +55,9 @@ void CoupledDynamicBoundary<D>::interpolate_kind(StageContext<D>& ctx, Kind kind
     }
     if (options_.hydrostatic_pressure) {
       Real sw = 0, sp = 0;
-      const Vec<D> g = ctx.settings.gravity;
+      // g - a_v: on a moving body the fluid's momentum balance carried to the particle includes
+      // the body's acceleration there (Adami et al. 2012, eq 27).
+      const Vec<D> g = ctx.settings.gravity - (ctx.pose ? ctx.pose->acceleration_at(P.x[i]) : Vec<D>(Vec<D>::Zero()));
       for (std::uint32_t j : ctx.neighbours.neighbours(i)) {
         if (P.kind[j] != Kind::fluid) continue;
         const Vec<D> xvf = P.x[i] - P.x[j];

@@ -39,7 +39,7 @@ void GeneralizedWallBoundary<D>::update_virtual(StageContext<D>& ctx) {
       P.v[w] = vw;
       continue;
     }
-    const Vec<D> a_wall = Vec<D>::Zero();
+    const Vec<D> a_wall = ctx.pose ? ctx.pose->acceleration_at(P.x[w]) : Vec<D>(Vec<D>::Zero());
     P.p[w] = std::max(Real(0), (sp + (g - a_wall).dot(srx)) / sw);
     P.rho[w] = eos.density(P.p[w]);
     P.v[w] = no_slip_ ? Vec<D>(2 * vw - sv / sw) : vw;

@@ -42,8 +42,8 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     /// Pressure of the virtual particles from their fluid neighbours' pressures carried
     /// hydrostatically to them, p_v = sum_f W_vf (p_f + rho_f g . (x_v - x_f)) / sum_f W_vf (the
     /// wall pressure of Adami et al. 2012 for a wall at rest), density from the EOS, instead of the
-    /// density by eq (19). Option `pressure = "hydrostatic"`. The body's own acceleration is not
-    /// in it yet (a moving body's should be g - a). Measured with a cylinder held still at
+    /// density by eq (19). Option `pressure = "hydrostatic"`. On a moving body g becomes g - a_v,
+    /// a_v the rigid motion's acceleration at the particle. Measured with a cylinder held still at
     /// mid-depth (dx = 1 cm, c0 = 20, free slip): the load rings at +-5% of the buoyancy instead
     /// of +-80%, with a mean of 1.030 instead of 0.988 (1.006 without KGC).
     bool hydrostatic_pressure = false;

@@ -8,7 +8,8 @@
 ///   p_w = (sum_f p_f W_wf + (g - a_w) . sum_f rho_f (x_w - x_f) W_wf) / sum_f W_wf,
 /// its density from the EOS, and for no slip the velocity 2 v_wall - sum_f v_f W_wf / sum_f W_wf
 /// (their eq 22). As in the other treatments the pressure is kept >= 0 so that a wall never pulls
-/// fluid. The wall acceleration a_w is zero for fixed walls (moving walls: the coupling's job).
+/// fluid. The wall acceleration a_w is zero for fixed walls; on a body it is the rigid motion's
+/// (RigidPose::acceleration_at, which the coupling sets from the body's last load).
 #include <sph/boundary/boundary_treatment.hpp>
 
 namespace sph {
