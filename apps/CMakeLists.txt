@@ -16,5 +16,5 @@ add_executable(floating_box floating_box.cpp)
 target_link_libraries(floating_box PRIVATE sph coupling sph_warnings)
 # The load on a submerged body held still (docs/water_entry.md, "What is not right yet").
 add_executable(held_body held_body.cpp)
-target_link_libraries(held_body PRIVATE sph sph_warnings)
+target_link_libraries(held_body PRIVATE sph coupling sph_warnings)
 install(TARGETS dam_break dam_break_obstacle still_water water_entry bench floating_box RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

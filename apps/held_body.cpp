@@ -2,17 +2,30 @@
 //
 //   held_body [--boundary coupled_dynamic] [--slip free_slip] [--interpolation mls]
 //             [--virtual-pressure interpolated] [--repulsive-depth 0.5] [--repulsion-scale 1]
-//             [--dx 0.01] [--c0 20] [--kgc 1] [--end 1.0]
+//             [--dx 0.01] [--c0 20] [--kgc 1] [--end 1.0] [--release 0]
 //
 // A cylinder D = 0.2 m at mid-depth of still water 0.3 m deep in a 1.0 m x 0.5 m tank (dynamic
 // walls); the body is added with Simulation::add_body and no driver, so it stays where it is.
 // Prints the vertical load over the buoyancy rho0 g pi r^2 every 0.1 s and, last, its mean over
 // the second half of the run (the load rings at the tank's acoustic modes: judge the mean).
+//
+// With --release 1 the cylinder is instead a Bullet body of the water's density (neutrally
+// buoyant), released at rest: the set-up of the neutral-buoyancy test in
+// tests/validation/test_floating_bodies.cpp. It prints the centre's excursion from its start
+// every 0.1 s and, last, the largest excursion in units of D.
+#include <coupling/coupled_bodies.hpp>
+#include <coupling/rigid_world.hpp>
+#include <coupling/shapes.hpp>
+
+#include <btBulletDynamicsCommon.h>
+
 #include <sph/boundary/registry.hpp>
 #include <sph/geometry.hpp>
 #include <sph/simulation.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -23,7 +36,7 @@ int main(int argc, char** argv) {
   TreatmentOptions o;
   o.words["slip"] = "free_slip";
   double dx = 0.01, c0 = 20, end = 1.0;
-  bool kgc = true;
+  bool kgc = true, release = false;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = argv[k], value = argv[k + 1];
     if (key == "--boundary") boundary = value;
@@ -36,6 +49,7 @@ int main(int argc, char** argv) {
     else if (key == "--c0") c0 = std::atof(value.c_str());
     else if (key == "--kgc") kgc = value != "0";
     else if (key == "--end") end = std::atof(value.c_str());
+    else if (key == "--release") release = value != "0";
     else {
       std::fprintf(stderr, "held_body: unknown option '%s' (see the comment at the top of apps/held_body.cpp)\n",
                    key.c_str());
@@ -57,11 +71,39 @@ int main(int argc, char** argv) {
   const auto solid = circle_solid(Vec<2>(Real(xc), Real(yc)), Real(r), s.dx);
   RigidPose<2> pose;
   pose.centre = Vec<2>(Real(xc), Real(yc));
+  const double pi = std::acos(-1.0), buoyancy = 1000 * 9.81 * pi * r * r;
+  if (release) {
+    auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+    btTransform start;
+    start.setIdentity();
+    start.setOrigin(btVector3(xc, yc, 0));
+    btRigidBody& cylinder = world->create_body(coupling::circle_shape(r), 1000 * pi * r * r, start);
+    auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
+    bodies->attach(sim, cylinder, "cylinder", make_boundary_treatment<2>(boundary, o), solid);
+    fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
+    set_hydrostatic<2>(sim.particles(), s, Real(depth));
+    sim.initialize();
+    double next = 0.1, worst = 0;
+    while (sim.time() < end) {
+      sim.step();
+      if (sim.failure()) {
+        std::fprintf(stderr, "error: %s\n", sim.failure()->c_str());
+        return 3;
+      }
+      const double dy = coupling::pose_of<2>(cylinder).centre.y() - yc;
+      worst = std::max(worst, std::abs(dy));
+      if (sim.time() >= next) {
+        std::printf("t = %.2f s: centre %+.4f D from its start\n", sim.time(), dy / (2 * r));
+        next += 0.1;
+      }
+    }
+    std::printf("largest excursion over t in [0, %.2f] s: %.4f D\n", end, worst / (2 * r));
+    return 0;
+  }
   const auto body = sim.add_body("cylinder", make_boundary_treatment<2>(boundary, o), solid, pose);
   fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
   set_hydrostatic<2>(sim.particles(), s, Real(depth));
   sim.initialize();
-  const double buoyancy = 1000 * 9.81 * std::acos(-1.0) * r * r;
   double next = 0.1, sum = 0;
   long n = 0;
   while (sim.time() < end) {

@@ -99,11 +99,10 @@ TEST_CASE("a cylinder of density 500 settles at its Archimedes draught", "[valid
 }
 
 // NOT MET YET (issue 4), so tagged [!mayfail]: it runs and reports in CI without failing it.
-// The bound asks for the vertical load to match the weight to about 0.5%. Measured with the body
-// held still at mid-depth (mean over 0.5-1 s, apps/held_body): 0.988 of the buoyancy at dx = 1 cm
-// (coupled dynamic, free slip), 1.011 with dynamic particles; released, the cylinder sinks 0.10 D in 1 s
-// at D/dx = 20 and rises 0.28 D at D/dx = 40 (the repulsive force, 0.01 c0^2 / dx at contact,
-// grows relative to gravity as dx shrinks at fixed c0).
+// The bound asks for the vertical load to match the weight to about 0.5%. Measured with this
+// set-up (apps/held_body --release 1, docs/water_entry.md): the cylinder sinks 0.10 D in 1 s. Two
+// errors add up: the kernel gradient correction (without it, 0.025 D) and the gap the repulsion
+// of eq (15) holds open, which grows with c0^2 (without KGC but at c0 = 40, 0.10 D again).
 TEST_CASE("a neutrally buoyant cylinder released at rest stays put for 1 s", "[validation][coupling][!mayfail]") {
   const double D = 0.2, y0 = 0.15;  // centre at mid-depth, 0.05 m of water above and below
   const auto f = release_cylinder(1000, y0, 1.0);
