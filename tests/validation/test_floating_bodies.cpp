@@ -102,7 +102,7 @@ TEST_CASE("a cylinder of density 500 settles at its Archimedes draught", "[valid
 // The bound asks for the vertical load to match the weight to about 0.5%. Measured with this
 // set-up (apps/held_body --release 1, docs/water_entry.md): the cylinder sinks 0.10 D in 1 s. Two
 // errors add up: the kernel gradient correction (without it, 0.025 D) and the gap the repulsion
-// of eq (15) holds open, which grows with c0^2 (without KGC but at c0 = 40, 0.10 D again).
+// of eq (15) holds open, which grows with c0^2 (without KGC but at c0 = 40, 0.11 D again).
 TEST_CASE("a neutrally buoyant cylinder released at rest stays put for 1 s", "[validation][coupling][!mayfail]") {
   const double D = 0.2, y0 = 0.15;  // centre at mid-depth, 0.05 m of water above and below
   const auto f = release_cylinder(1000, y0, 1.0);
