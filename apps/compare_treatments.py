@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Compare dam_break runs (one per boundary treatment) against Buchner (2002) and Marrone (2011).
 
-usage: compare_treatments.py PREFIX LABEL=RUN_DIR [LABEL=RUN_DIR ...] [--H 0.6]
+usage: compare_treatments.py PREFIX LABEL=RUN_DIR[@COLUMN] [LABEL=RUN_DIR[@COLUMN] ...] [--H 0.6]
+RUN_DIR@COLUMN reads probes.csv column COLUMN as P1 (several probe variants from one run); such an
+entry appears in the P1 figure and table only.
 Writes PREFIX_P1.png and PREFIX_P2.png (p* against t* for every run, the experiment and Marrone's
 delta-SPH at H/dx = 320) and prints a markdown table row per run:
   first P1 peak p* and its t* (maximum over t* in [2, 3.5], the first impact),
@@ -44,10 +46,10 @@ def summary(run):
     return out
 
 
-def metrics(run, H):
+def metrics(run, H, column="P1"):
     p = read_csv(os.path.join(run, "probes.csv"))
     ts = [t * math.sqrt(G / H) for t in p["t"]]
-    ps = [x / (RHO * G * H) for x in p["P1"]]
+    ps = [x / (RHO * G * H) for x in p[column]]
     first = [(y, t) for y, t in zip(ps, ts) if 2.0 <= t <= 3.5]
     peak, t_peak = max(first) if first else (float("nan"), float("nan"))
     win = [y for y, t in zip(ps, ts) if 3.5 <= t <= 5.5]
@@ -78,12 +80,17 @@ def main():
         k = args.index("--H")
         H = float(args[k + 1])
         del args[k : k + 2]
-    prefix, runs = args[0], [a.split("=", 1) for a in args[1:]]
+    prefix = args[0]
+    runs = []
+    for a in args[1:]:
+        label, run = a.split("=", 1)
+        run, column = run.split("@", 1) if "@" in run else (run, "P1")
+        runs.append((label, run, column))
     print("| treatment | first P1 peak p* (t*) | mean P1 p*, t* 3.5-5.5 | RMS error vs experiment, t* 2.5-6 "
           "| wall crossings | P1 noise | particles | wall time [s] |")
     print("|---|---|---|---|---|---|---|---|")
-    for label, run in runs:
-        peak, tp, mean, rms, cross, noise = metrics(run, H)
+    for label, run, column in runs:
+        peak, tp, mean, rms, cross, noise = metrics(run, H, column)
         s = summary(run)
         print(f"| {label} | {peak:.2f} ({tp:.2f}) | {mean:.3f} | {rms:.3f} | {cross} | {noise:.3f} "
               f"| {s.get('particles', '?')} | {float(s.get('wall_seconds', 'nan')):.0f} |")
@@ -93,10 +100,14 @@ def main():
         ax.plot(exp["time"], exp[probe], "ko", ms=3, label="Buchner 2002 (experiment)", zorder=5)
         ref = read_csv(os.path.join(DATA, f"damb_marrone2011_dsph_{probe}_trixiparticles.csv"))
         ax.plot(ref["time"], ref["h320"], "k--", lw=1, label="Marrone 2011 delta-SPH, H/dx = 320")
-        for label, run in runs:
+        for label, run, column in runs:
+            if probe != "P1" and column != "P1":
+                continue
             p = read_csv(os.path.join(run, "probes.csv"))
-            ax.plot([t * math.sqrt(G / H) for t in p["t"]], [x / (RHO * G * H) for x in p[probe]], lw=0.9,
-                    label=label)
+            if (column if probe == "P1" else probe) not in p:
+                continue
+            y = p[column if probe == "P1" else probe]
+            ax.plot([t * math.sqrt(G / H) for t in p["t"]], [x / (RHO * G * H) for x in y], lw=0.9, label=label)
         ax.set_xlim(1.5, 8)
         ax.set_ylim(-0.5, 2.0)
         ax.set_xlabel("t (g/H)^1/2")

@@ -87,6 +87,7 @@ std::string format_numbers(const std::vector<double>& v, bool toml) {
 std::string format_probe(const Probe& p, bool toml) {
   std::string s = "{ name = " + quote(p.name) + ", at = " + format_numbers(p.at, toml);
   if (!p.normal.empty()) s += ", normal = " + format_numbers(p.normal, toml);
+  if (p.size > 0) s += ", size = " + format_real(p.size, toml);
   return s + " }";
 }
 
@@ -249,9 +250,15 @@ Probe convert_probe(const ParamSpec& s, const toml::node& element, std::size_t n
                                     line_note(at.line));
       (field == "at" ? p.at : p.normal) = std::move(*numbers);
       has_at = has_at || field == "at";
+    } else if (field == "size") {
+      const auto size = as_number(value);
+      if (!size || !(*size >= 0))
+        throw CaseError(where + "'size' must be a number >= 0 (the sensor face's length, metres)" +
+                        line_note(at.line));
+      p.size = *size;
     } else {
       throw CaseError(where + "unknown field '" + std::string(field.str()) +
-                      "' (a probe has name, at and optionally normal)" + line_note(at.line));
+                      "' (a probe has name, at and optionally normal and size)" + line_note(at.line));
     }
   }
   if (!has_name) throw CaseError(where + "missing 'name'" + line_note(at.line));

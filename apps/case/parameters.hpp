@@ -28,6 +28,7 @@ struct Probe {
   std::string name;
   std::vector<double> at;
   std::vector<double> normal;
+  double size = 0;  ///< length of the sensor's face along the wall [m] (0: a point)
 };
 
 enum class ParamType { real, integer, boolean, string, choice, vector, probes };

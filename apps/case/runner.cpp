@@ -48,6 +48,22 @@ std::vector<ProbePoint<D>> probe_points(const ParameterSet& params) {
       if (!(n.norm() > 0)) throw CaseError("probe '" + p.name + "': 'normal' is zero");
       q.point += Real(offset) * n.normalized();
     }
+    q.samples = {q.point};
+    if (p.size > 0) {
+      // The face runs along the wall, perpendicular to the normal, centred on the probe.
+      if constexpr (D != 2) {
+        throw CaseError("probe '" + p.name + "': 'size' (a sensor face) is supported in 2D cases only");
+      } else {
+        if (p.normal.empty()) throw CaseError("probe '" + p.name + "': 'size' needs 'normal' (the face lies across it)");
+        const Vec<2> n = Vec<2>(Real(p.normal[0]), Real(p.normal[1])).normalized();
+        const Vec<2> along(-n.y(), n.x());
+        const double dx = params.real("dx");
+        const int count = std::max(2, int(std::ceil(p.size / dx)) + 1);
+        q.samples.clear();
+        for (int k = 0; k < count; ++k)
+          q.samples.push_back(q.point + Real(p.size * (double(k) / (count - 1) - 0.5)) * along);
+      }
+    }
     out.push_back(q);
   }
   return out;
@@ -274,8 +290,11 @@ class Run {
   void sample() {
     const double t = sim_->time();
     std::vector<double> row{t};
-    for (const auto& p : probes_def_)
-      row.push_back(double(probe_pressure<D>(sim_->particles(), sim_->kernel(), p.point)));
+    for (const auto& p : probes_def_) {
+      double sum = 0;
+      for (const auto& x : p.samples) sum += double(probe_pressure<D>(sim_->particles(), sim_->kernel(), x));
+      row.push_back(sum / double(p.samples.size()));
+    }
     probes_.append(row);
     for (std::size_t k = 0; k < series_specs_.size(); ++k) {
       const auto& spec = series_specs_[k];

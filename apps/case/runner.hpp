@@ -65,6 +65,10 @@ template <int D>
 struct ProbePoint {
   std::string name;
   Vec<D> point;
+  /// Where the reading is taken: `point` alone, or for a sensor with a face (probe key `size`)
+  /// points spaced at most dx along the face, whose readings are averaged (a pressure sensor
+  /// integrates over its face).
+  std::vector<Vec<D>> samples;
 };
 template <int D>
 std::vector<ProbePoint<D>> probe_points(const ParameterSet& params);

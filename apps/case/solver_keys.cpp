@@ -49,7 +49,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
                  "repulsive_lj: D of eq (10), of the order of the largest velocity squared", 0, 1e9);
   p.declare_probes("probes", d.probes, "m",
-                   "pressure probes: list of { name, at = [x, y], normal = [nx, ny] (optional, into the fluid) }, "
+                   "pressure probes: list of { name, at = [x, y], normal = [nx, ny] (optional, into the fluid), size = face length "
+                   "(optional, 2D: the mean over a sensor face that long, across the normal) }, "
                    "one column of probes.csv each, in this order");
   p.declare_real("probe_offset", 1.5, "dx",
                  "a probe with a normal reads the pressure this far inside the fluid from its wall point", 0, 10);

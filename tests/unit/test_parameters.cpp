@@ -283,6 +283,16 @@ TEST_CASE("parameters: probes keep file order and are checked") {
         case_error([&] { p.load_string("gauges = [ { name = \"P1\", at = [1, 0], nromal = [1, 0] } ]", "s"); });
     CHECK_THAT(msg, Contains("'gauges'") && Contains("nromal"));
   }
+  SECTION("sensor face size") {
+    p.load_string("gauges = [ { name = \"P1\", at = [3.22, 0.16], normal = [-1, 0], size = 0.09 }, "
+                  "{ name = \"P2\", at = [1, 0] } ]",
+                  "s");
+    CHECK(p.probes("gauges")[0].size == 0.09);
+    CHECK(p.probes("gauges")[1].size == 0);
+    const std::string msg =
+        case_error([&] { p.load_string("gauges = [ { name = \"P1\", at = [1, 0], size = -1 } ]", "s.toml"); });
+    CHECK_THAT(msg, Contains("s.toml") && Contains("'gauges'") && Contains("P1") && Contains("'size'"));
+  }
 }
 
 TEST_CASE("parameters: bad --set") {
@@ -350,6 +360,7 @@ TEST_CASE("parameters: to_toml round trip") {
           CHECK(a[i].name == b[i].name);
           CHECK(a[i].at == b[i].at);
           CHECK(a[i].normal == b[i].normal);
+          CHECK(a[i].size == b[i].size);
         }
         break;
       }

@@ -132,3 +132,25 @@ TEST_CASE("runner: bad input stops before any work with exit code 2", "[runner]"
   CHECK(run({"--restart", (dir / "nothing").string()}) == 2);
   CHECK_FALSE(fs::exists(dir / "out" / "probes.csv"));  // nothing was run
 }
+
+TEST_CASE("runner: a probe with a sensor face samples the face at spacing <= dx", "[runner]") {
+  auto params = app::case_parameters<2>(app::dam_break_case());
+  params.set_override("dx=0.02");
+  params.set_override("probe_offset=1.5");
+  params.set_override("probes=[{name=\"S\", at=[3.22, 0.16], normal=[-1.0, 0.0], size=0.09}, {name=\"P\", at=[1.0, 0.5]}]");
+  const auto probes = app::probe_points<2>(params);
+  REQUIRE(probes.size() == 2);
+  const auto& s = probes[0].samples;
+  // ceil(0.09 / 0.02) + 1 = 6 points from y = 0.115 to 0.205, all 1.5 dx inside the wall.
+  REQUIRE(s.size() == 6);
+  CHECK(std::min(s.front().y(), s.back().y()) == Approx(0.115));
+  CHECK(std::max(s.front().y(), s.back().y()) == Approx(0.205));
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    CHECK(s[k].x() == Approx(3.22 - 0.03));
+    if (k > 0) CHECK(std::abs(s[k].y() - s[k - 1].y()) <= 0.02 + 1e-12);
+  }
+  CHECK(probes[1].samples.size() == 1);  // a point probe reads its point
+  CHECK(probes[1].samples[0] == probes[1].point);
+  params.set_override("probes=[{name=\"S\", at=[3.22, 0.16], size=0.09}]");
+  CHECK_THROWS_WITH(app::probe_points<2>(params), Catch::Contains("'S'") && Catch::Contains("normal"));
+}
