@@ -77,11 +77,18 @@ TEST_CASE("runner: a dam break writes probes.csv, front.csv, the XDMF series and
 }
 
 TEST_CASE("runner: a run restarted from a checkpoint reaches the same state as one without", "[runner]") {
+  // The default walls, and ghost_mirror, whose ghosts are regenerated from the fluid every step.
+  const std::string boundary = GENERATE(as<std::string>{}, "dynamic", "ghost_mirror");
+  CAPTURE(boundary);
+  auto with_boundary = [&](std::vector<std::string> args) {
+    args.insert(args.end(), {"--set", "boundary=" + boundary});
+    return args;
+  };
   const int threads = omp_get_max_threads();
   omp_set_num_threads(1);
-  const auto whole = scratch("whole"), split = scratch("split");
-  REQUIRE(run(coarse(whole, 0.2)) == 0);
-  REQUIRE(run(coarse(split, 0.1)) == 0);
+  const auto whole = scratch("whole_" + boundary), split = scratch("split_" + boundary);
+  REQUIRE(run(with_boundary(coarse(whole, 0.2))) == 0);
+  REQUIRE(run(with_boundary(coarse(split, 0.1))) == 0);
   REQUIRE(run({"--restart", split.string(), "--set", "end_time=0.2"}) == 0);
   omp_set_num_threads(threads);
 
