@@ -1,7 +1,7 @@
 // The fluid's load on a submerged body held still: the hydrostatic check of a treatment on a body.
 //
 //   held_body [--boundary coupled_dynamic] [--slip free_slip] [--interpolation mls]
-//             [--virtual-pressure interpolated] [--repulsive-depth 0.5] [--repulsion-scale 1]
+//             [--virtual-pressure interpolated] [--repulsion always] [--repulsive-depth 0.5] [--repulsion-scale 1]
 //             [--dx 0.01] [--c0 20] [--kgc 1] [--end 1.0] [--release 0]
 //
 // A cylinder D = 0.2 m at mid-depth of still water 0.3 m deep in a 1.0 m x 0.5 m tank (dynamic
@@ -43,6 +43,7 @@ int main(int argc, char** argv) {
     else if (key == "--slip") o.words["slip"] = value;
     else if (key == "--interpolation") o.words["interpolation"] = value;
     else if (key == "--virtual-pressure") o.words["pressure"] = value;
+    else if (key == "--repulsion") o.words["repulsion"] = value;
     else if (key == "--repulsive-depth") o.numbers["repulsive_depth"] = std::atof(value.c_str());
     else if (key == "--repulsion-scale") o.numbers["repulsion_scale"] = std::atof(value.c_str());
     else if (key == "--dx") dx = std::atof(value.c_str());

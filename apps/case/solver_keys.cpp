@@ -39,9 +39,9 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
   p.declare_choice("slip", d.slip, {"no_slip", "free_slip"},
                    "coupled_dynamic, generalized_wall, ghost_mirror: wall condition on the velocity");
-  p.declare_choice("repulsion", "always", {"always", "approaching"},
+  p.declare_choice("repulsion", d.repulsion, {"always", "approaching"},
                    "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour, or only on approaching ones");
-  p.declare_choice("virtual_pressure", "interpolated", {"interpolated", "hydrostatic"},
+  p.declare_choice("virtual_pressure", d.virtual_pressure, {"interpolated", "hydrostatic"},
                    "coupled_dynamic: virtual particles' pressure from their interpolated density (eq 19), or the "
                    "fluid's pressure carried to them with g minus the wall's acceleration (Adami 2012, eq 27)");
   p.declare_real("repulsion_scale", 1, "", "coupled_dynamic: factor on the soft repulsive force (1 = the paper, 0 = off)",

@@ -42,8 +42,17 @@ CaseDefinition<2> water_entry_case() {
   // below dx, and a no-slip wall with the artificial viscosity acts as a friction of kinematic
   // viscosity alpha c0 h / 8 (5e-3 m^2/s at dx = 1 cm, 5000 times water's) that brakes the
   // cylinder: at dx = 1 cm no slip ends 27% short of Sun et al.'s depth at t* = 1.9
-  // (RMS error 0.16 of the depth, against 0.022 with free slip).
+  // (RMS error 0.16 of the depth, against 0.022 with free slip; paper-strict repulsion and
+  // virtual pressure).
   def.defaults.slip = "free_slip";
+  // The body's treatment as measured best for bodies (docs/water_entry.md): the soft repulsion of
+  // eq (15) only on approaching fluid (the paper's words: "a repulsive force on fluid particles
+  // approaching solid boundaries"; at rest it would hold the fluid off the body and bias its
+  // load), and the virtual particles' pressure carried from the fluid with g minus the body's
+  // acceleration (Adami et al. 2012, eq 27). At dx = 1 cm: RMS 0.011 against 0.022 with the
+  // paper-strict repulsion = "always", virtual_pressure = "interpolated".
+  def.defaults.repulsion = "approaching";
+  def.defaults.virtual_pressure = "hydrostatic";
   def.defaults.probes = {};
   def.declare = [](ParameterSet& p) {
     p.declare_real("water.length", 2.0, "m", "length of the water (and of the tank)", 0.01, 1e3);
