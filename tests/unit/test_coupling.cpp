@@ -75,6 +75,8 @@ TEST_CASE("a coupled body alone falls as g t^2 / 2 and carries its particles", "
   CHECK(pose.velocity.y() == Approx(-9.81 * t).epsilon(1e-9));
   CHECK(pose.centre.x() == 0.5);
   CHECK(sim.boundaries()[index].pose.centre.y() == pose.centre.y());
+  // The pose the treatments see carries the body's acceleration: gravity alone, no fluid.
+  CHECK((sim.boundaries()[index].pose.acceleration - Vec<2>(0, Real(-9.81))).norm() < 1e-12);
   // The particle moved rigidly with the body, and its wall velocity is the body's.
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.id[i] != probe_id) continue;
@@ -302,3 +304,37 @@ TEST_CASE("a body attached from your own particle set behaves as the one laid fr
   CHECK(a.second == b.second);
   CHECK(a.first.y() != Real(0.2));  // it moved
 }
+
+TEST_CASE("a prescribed motion's pose carries its acceleration, and acceleration_at is the rigid one",
+          "[coupling]") {
+  auto s = settings_fixed_dt();
+  Simulation<2> sim(s);
+  auto world = std::make_shared<coupling::RigidWorld>(0, 0, 0, 2);
+  const double r = 0.05;
+  btRigidBody& wheel = world->create_body(coupling::circle_shape(r), 0, at(0.5, 0.5));
+  auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
+  // Centre accelerating at (2, -1) m/s^2 from rest, turning at omega = 3 + 4 t rad/s.
+  auto motion = [](double t) {
+    sph::RigidPose<2> p;
+    p.centre = Vec<2>(Real(0.5 + t * t), Real(0.5 - 0.5 * t * t));
+    p.velocity = Vec<2>(Real(2 * t), Real(-t));
+    p.rotation = sph::rotation_2d(Real(3 * t + 2 * t * t));
+    p.omega[0] = Real(3 + 4 * t);
+    return p;
+  };
+  const auto k = bodies->attach(sim, wheel, "wheel", sph::make_boundary_treatment<2>("dynamic"),
+                                sph::circle_solid(Vec<2>(0.5, 0.5), Real(r), s.dx), motion);
+  sim.initialize();
+  for (int n = 0; n < 100; ++n) sim.step();
+  const auto& pose = sim.boundaries()[static_cast<std::size_t>(k)].pose;
+  const double t = sim.time();
+  // Central differences of a velocity linear in t: exact up to round-off over 2e-6 s.
+  CHECK((pose.acceleration - Vec<2>(2, -1)).norm() < 1e-6);
+  CHECK(pose.alpha[0] == Approx(4).margin(1e-6));
+  // a + alpha x r - omega^2 r at a point of the rim.
+  const Vec<2> x = pose.centre + Vec<2>(Real(r), 0);
+  const double w = 3 + 4 * t;
+  const Vec<2> expected = Vec<2>(2, -1) + Vec<2>(0, Real(4 * r)) - Vec<2>(Real(w * w * r), 0);
+  CHECK((pose.acceleration_at(x) - expected).norm() < 1e-5);
+}
+
