@@ -73,6 +73,22 @@ int main(int argc, char** argv) {
   RigidPose<2> pose;
   pose.centre = Vec<2>(Real(xc), Real(yc));
   const double pi = std::acos(-1.0), buoyancy = 1000 * 9.81 * pi * r * r;
+  // The water around the body, then steps to `end` with `each` called after every step.
+  auto run = [&](const auto& each) {
+    fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
+    set_hydrostatic<2>(sim.particles(), s, Real(depth));
+    sim.initialize();
+    while (sim.time() < end) {
+      sim.step();
+      if (sim.failure()) {
+        std::fprintf(stderr, "error: %s\n", sim.failure()->c_str());
+        return false;
+      }
+      each();
+    }
+    return true;
+  };
+  double next = 0.1;
   if (release) {
     auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
     btTransform start;
@@ -81,38 +97,23 @@ int main(int argc, char** argv) {
     btRigidBody& cylinder = world->create_body(coupling::circle_shape(r), 1000 * pi * r * r, start);
     auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
     bodies->attach(sim, cylinder, "cylinder", make_boundary_treatment<2>(boundary, o), solid);
-    fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
-    set_hydrostatic<2>(sim.particles(), s, Real(depth));
-    sim.initialize();
-    double next = 0.1, worst = 0;
-    while (sim.time() < end) {
-      sim.step();
-      if (sim.failure()) {
-        std::fprintf(stderr, "error: %s\n", sim.failure()->c_str());
-        return 3;
-      }
+    double worst = 0;
+    const bool ok = run([&] {
       const double dy = coupling::pose_of<2>(cylinder).centre.y() - yc;
       worst = std::max(worst, std::abs(dy));
       if (sim.time() >= next) {
         std::printf("t = %.2f s: centre %+.4f D from its start\n", sim.time(), dy / (2 * r));
         next += 0.1;
       }
-    }
+    });
+    if (!ok) return 3;
     std::printf("largest excursion over t in [0, %.2f] s: %.4f D\n", end, worst / (2 * r));
     return 0;
   }
   const auto body = sim.add_body("cylinder", make_boundary_treatment<2>(boundary, o), solid, pose);
-  fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
-  set_hydrostatic<2>(sim.particles(), s, Real(depth));
-  sim.initialize();
-  double next = 0.1, sum = 0;
+  double sum = 0;
   long n = 0;
-  while (sim.time() < end) {
-    sim.step();
-    if (sim.failure()) {
-      std::fprintf(stderr, "error: %s\n", sim.failure()->c_str());
-      return 3;
-    }
+  const bool ok = run([&] {
     const double ratio = sim.load(body).force.y() / buoyancy;
     if (sim.time() >= next) {
       std::printf("t = %.2f s: vertical load / buoyancy %.4f\n", sim.time(), ratio);
@@ -122,7 +123,8 @@ int main(int argc, char** argv) {
       sum += ratio;
       ++n;
     }
-  }
+  });
+  if (!ok) return 3;
   std::printf("mean vertical load / buoyancy over t in [%.2f, %.2f] s: %.4f\n", end / 2, end, sum / n);
   return 0;
 }
