@@ -21,6 +21,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_real("alpha", 0.08, "", "artificial viscosity, linear term (paper section 2: 0.05-0.1)", 0, 10);
   p.declare_bool("wall_artificial_viscosity", true,
                  "artificial viscosity also between fluid and wall particles (with no-slip walls it acts as friction)");
+  p.declare_bool("wall_tension", true,
+                 "fluid in tension (p < 0) pulls on wall particles (false: a wall only pushes, the fluid's own p enters fluid-wall pairs as max(p, 0))");
   p.declare_bool("kgc", true, "kernel gradient correction of the pressure and continuity terms (the paper uses it)");
   p.declare_real("kgc_min_determinant", 0.5, "",
                  "KGC falls back to the plain gradient where the correction matrix's determinant is smaller", 0, 1);
@@ -39,8 +41,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
   p.declare_choice("slip", d.slip, {"no_slip", "free_slip"},
                    "coupled_dynamic, generalized_wall, ghost_mirror: wall condition on the velocity");
-  p.declare_choice("repulsion", d.repulsion, {"always", "approaching"},
-                   "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour, or only on approaching ones");
+  p.declare_choice("repulsion", d.repulsion, {"always", "approaching", "contact"},
+                   "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour (always), only on approaching ones, or less its value at the spacing dx on those closer than dx (contact)");
   p.declare_choice("virtual_pressure", d.virtual_pressure, {"interpolated", "hydrostatic"},
                    "coupled_dynamic: virtual particles' pressure from their interpolated density (eq 19), or the "
                    "fluid's pressure carried to them with g minus the wall's acceleration (Adami 2012, eq 27)");
@@ -78,6 +80,7 @@ Settings<D> settings_from(const ParameterSet& p) {
   s.viscosity = Real(p.real("viscosity"));
   s.alpha = Real(p.real("alpha"));
   s.wall_artificial_viscosity = p.boolean("wall_artificial_viscosity");
+  s.wall_tension = p.boolean("wall_tension");
   s.kernel_gradient_correction = p.boolean("kgc");
   s.kgc_min_determinant = Real(p.real("kgc_min_determinant"));
   s.diffusion = parse_diffusion(p.string("density_diffusion"));

@@ -249,6 +249,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
     if (P.kind[i] != Kind::fluid) continue;
     const Vec<D> xi = P.x[i], vi = P.v[i];
     const Real rhoi = P.rho[i], pri = p_rho2[i];
+    const Real pri_wall = settings.wall_tension ? pri : std::max(pri, Real(0));  // see Settings::wall_tension
     Vec<D> a = Vec<D>::Zero();
     Real dr = 0, diff = 0;
     for (std::uint32_t j : grid.neighbours(i)) {
@@ -262,7 +263,8 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       const Real mj = P.m[j];
       dr += mj * vij.dot(grad);  // eq (5)
       const bool fluid_j = P.kind[j] == Kind::fluid;
-      a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j], pri, p_rho2[j], mj);
+      a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j],
+                                fluid_j ? pri : pri_wall, p_rho2[j], mj);
       if constexpr (DIFFUSION) {
         if (fluid_j) {
           // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
@@ -368,8 +370,9 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
       Vec<D> grad = F * xij;
       if (kgc) grad = kgc_[i] * grad;
       const Vec<D> vij = P.v[i] - P.v[j];
-      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j], p_rho2_[i],
-                                          p_rho2_[j], P.m[j]);
+      const Real pri_wall = settings_.wall_tension ? p_rho2_[i] : std::max(p_rho2_[i], Real(0));  // as fluid_sums
+      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j], pri_wall, p_rho2_[j],
+                                          P.m[j]);
     }
     wall_force_[j] += f;
   }

@@ -341,6 +341,32 @@ TEST_CASE("boundary: repulsive force functions chi, f and the factor of eqs 15-1
             (real_is_float ? 1e-5 : 1e-13) * expected);
     }
   }
+
+  SECTION("contact variant: eq 15 less its value at the spacing dd") {
+    using sph::liu2012::contact_factor;
+    CHECK(contact_factor(0, c, dd, h) == 0);
+    CHECK(contact_factor(dd, c, dd, h) == 0);
+    CHECK(contact_factor(Real(1.2) * dd, c, dd, h) == 0);  // eq 15 alone is > 0 there
+    // Continuous at dd: |a| = factor r just below dd is within the slope times delta of 0.
+    CHECK(std::abs(double(contact_factor(Real(1 - delta) * dd, c, dd, h)) * (1 - delta) * dd) <
+          1e3 * delta * dd * c * c);
+    // Positive and |a| = factor r strictly rising towards contact, like 1/r near it.
+    double prev = 0;
+    bool rising = true;
+    for (int k = 999; k >= 1; --k) {
+      const Real r = Real(k) * dd / 1000;
+      const double a = double(contact_factor(r, c, dd, h)) * double(r);
+      if (!(a > prev)) rising = false;
+      prev = a;
+    }
+    CHECK(rising);
+    const Real r = Real(0.3) * dd;
+    const double expected = 0.01 * c * c *
+                            (double(chi(r, dd) * f(r / (Real(0.75) * h))) / double(r) -
+                             double(chi(dd, dd) * f(dd / (Real(0.75) * h))) / double(dd));
+    CHECK(std::abs(double(contact_factor(r, c, dd, h)) * double(r) - expected) <
+          (real_is_float ? 1e-5 : 1e-12) * expected);
+  }
 }
 
 // ------------------------------------------------------------------------------------------------
@@ -444,6 +470,12 @@ TEST_CASE("boundary: a fluid particle shot at 3 m/s does not cross the wall", "[
   SECTION("dynamic") { check_shot("dynamic", {}); }
   SECTION("coupled_dynamic, mls") { check_shot("coupled_dynamic", {{}, {{"interpolation", "mls"}}}); }
   SECTION("coupled_dynamic, shepard") { check_shot("coupled_dynamic", {{}, {{"interpolation", "shepard"}}}); }
+  SECTION("coupled_dynamic, contact repulsion, hydrostatic virtual pressure") {
+    check_shot("coupled_dynamic", {{}, {{"repulsion", "contact"}, {"pressure", "hydrostatic"}}});
+  }
+  SECTION("coupled_dynamic, approaching repulsion, hydrostatic virtual pressure") {
+    check_shot("coupled_dynamic", {{}, {{"repulsion", "approaching"}, {"pressure", "hydrostatic"}}});
+  }
   SECTION("repulsive_lj, D = 30 m^2/s^2") { check_shot("repulsive_lj", {{{"lj_strength", 30.0}}, {}}); }
   SECTION("generalized_wall") { check_shot("generalized_wall", {}); }
   SECTION("ghost_mirror, no slip") { check_shot("ghost_mirror", {}, Shots::single); }

@@ -221,3 +221,37 @@ TEST_CASE("simulation: a fluid particle outside the domain is reported by failur
   fine->step();
   CHECK_FALSE(fine->failure().has_value());
 }
+
+TEST_CASE("simulation: a wall pushes a fluid particle in tension away unless wall_tension is on", "[simulation]") {
+  // One fluid particle dx/2 above the floor, alone, with p = c0^2 (990 - 1000) = -4000 Pa and no
+  // gravity: every treatment keeps its wall pressure >= 0, so with wall_tension off the pair terms
+  // of the floor push it up (or not at all); with it on, its own tension pulls it into the floor.
+  for (const std::string treatment : {"dynamic", "coupled_dynamic", "generalized_wall"}) {
+    CAPTURE(treatment);
+    for (const bool tension : {false, true}) {
+      CAPTURE(tension);
+      auto s = base_settings<2>();
+      s.gravity = Vec<2>::Zero();
+      s.kernel_gradient_correction = false;  // a lone particle has no full neighbourhood to correct
+      s.wall_tension = tension;
+      Simulation<2> sim(s);
+      const Real layers = std::ceil(2 * s.h() / s.dx);
+      const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.3), Real(0.2)), layers * s.dx);
+      sim.add_boundary("tank", sph::make_boundary_treatment<2>(treatment), tank);
+      REQUIRE(sph::fill_box<2>(sim.particles(), s, Vec<2>(Real(0.15), 0), Vec<2>(Real(0.16), Real(0.01)), {&tank}) == 1);
+      auto& P = sim.particles();
+      for (std::size_t i = 0; i < P.size(); ++i)
+        if (P.kind[i] == sph::Kind::fluid) P.rho[i] = 990;
+      sim.initialize();
+      sim.step();
+      const auto& Q = sim.particles();
+      const auto& a = sim.acceleration();
+      Real ay = 0;
+      for (std::size_t i = 0; i < Q.size(); ++i)
+        if (Q.kind[i] == sph::Kind::fluid) ay = a[i].y();
+      INFO("vertical acceleration " << ay << " m/s^2");
+      if (tension) CHECK(ay < -1);  // drawn into the floor: -p/rho^2 terms of order 4000/(1000 dx)
+      else CHECK(ay >= 0);
+    }
+  }
+}

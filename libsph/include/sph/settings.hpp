@@ -33,6 +33,14 @@ struct Settings {
   /// mirrored (no-slip) wall velocities it is a wall friction of kinematic viscosity about
   /// alpha c0 h / 8 (0.01 m^2/s in the dam break at dx = 0.02 m, 10^4 times water's).
   bool wall_artificial_viscosity = true;
+  /// Whether fluid in tension (p < 0, gauge) pulls on wall particles; every treatment keeps its
+  /// own pressure >= 0. Off: in a fluid-virtual pair the fluid particle's pressure enters the
+  /// momentum term as max(p_i, 0), so a wall only pushes. Off stops a splash particle at
+  /// p = -42 kPa from being drawn 0.25 dx into the obstacle's apex (obstacle case, dx = 0.04 m,
+  /// contact repulsion), but it also cuts the real suction on a body: the water entry at
+  /// D/dx = 11 goes from RMS 0.011 to 0.066 and a neutrally buoyant cylinder drifts 0.107 D
+  /// instead of 0.011 D (tests/validation with wall_tension off). So on by default.
+  bool wall_tension = true;
   bool kernel_gradient_correction = true;
   /// KGC falls back to the plain gradient where |det| of the uncorrected matrix is below this
   /// (free surface, sparse neighbourhoods); for a full neighbourhood det is about 1. At 0.3 the

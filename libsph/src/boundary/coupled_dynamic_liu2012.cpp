@@ -90,13 +90,18 @@ void CoupledDynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
   if (options_.repulsion_scale == 0) return;
   const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
   const Real scale = options_.repulsion_scale;
+  const Repulsion mode = options_.repulsion;
   for (std::uint32_t j : ctx.members) {
     if (P.kind[j] != Kind::repulsive) continue;
     for (std::uint32_t i : ctx.neighbours.neighbours(j)) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xij = P.x[i] - P.x[j];
-      if (options_.approaching_only && (P.v[i] - P.v_wall[j]).dot(xij) >= 0) continue;
-      const Vec<D> a = scale * liu2012::repulsion_factor(xij.norm(), c0, dd, h) * xij;
+      if (mode == Repulsion::approaching && (P.v[i] - P.v_wall[j]).dot(xij) >= 0) continue;
+      const Real r = xij.norm();
+      const Real factor = mode == Repulsion::contact ? liu2012::contact_factor(r, c0, dd, h)
+                                                     : liu2012::repulsion_factor(r, c0, dd, h);
+      if (factor == 0) continue;
+      const Vec<D> a = scale * factor * xij;
       ctx.acceleration[i] += a;
       ctx.wall_force[j] -= P.m[i] * a;  // the reaction on the body
     }

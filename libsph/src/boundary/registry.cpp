@@ -27,6 +27,13 @@ bool no_slip(const TreatmentOptions& o) {
     throw std::invalid_argument("unknown slip condition '" + s + "' (known: no_slip, free_slip)");
   return s == "no_slip";
 }
+Repulsion repulsion(const TreatmentOptions& o) {
+  const auto s = word(o, "repulsion", "always");
+  if (s == "always") return Repulsion::always;
+  if (s == "approaching") return Repulsion::approaching;
+  if (s == "contact") return Repulsion::contact;
+  throw std::invalid_argument("unknown repulsion '" + s + "' (known: always, approaching, contact)");
+}
 
 template <int D>
 using Factory = std::function<std::unique_ptr<BoundaryTreatment<D>>(const TreatmentOptions&)>;
@@ -41,7 +48,7 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
          c.slip = no_slip(o) ? Slip::no_slip : Slip::free_slip;
          c.repulsion_scale = Real(number(o, "repulsion_scale", 1.0));
          c.repulsive_depth_dx = Real(number(o, "repulsive_depth", 0.5));
-         c.approaching_only = word(o, "repulsion", "always") == "approaching";
+         c.repulsion = repulsion(o);
          c.hydrostatic_pressure = word(o, "pressure", "interpolated") == "hydrostatic";
          return std::make_unique<CoupledDynamicBoundary<D>>(c);
        }},

@@ -25,6 +25,7 @@
 namespace sph {
 
 enum class Slip { no_slip, free_slip };
+enum class Repulsion { always, approaching, contact };
 
 template <int D>
 class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
@@ -34,11 +35,19 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     Slip slip = Slip::no_slip;
     Real repulsive_depth_dx = Real(0.5);  ///< depth of the repulsive line below the surface [dx]
     Real repulsion_scale = 1;             ///< factor on eq (15) (1 = the paper; 0 switches it off)
-    /// Apply eq (15) only to fluid particles approaching the repulsive particle ((v_i - v_wall) .
-    /// x_ij < 0), one reading of the paper's words ("a repulsive force on fluid particles
-    /// approaching solid boundaries"). Off by default: it brings still water's bottom pressure from
-    /// -11% to -2% (0.6 m x 0.3 m pool, dx = 0.02 m) but let one particle into the wall in 2 s.
-    bool approaching_only = false;
+    /// Which fluid neighbours eq (15) acts on (option `repulsion`):
+    ///  - always: every neighbour closer than 1.5 dx, as the paper writes it. At rest the first row
+    ///    of fluid, one spacing dx from the line, feels 0.01 c^2 chi(dx) f / dx (13 g at dx = 2 cm,
+    ///    c0 = 40; 1/dx, so 109 g at 2.5 mm): it carries part of the fluid's weight and holds a gap.
+    ///  - approaching: only fluid approaching the repulsive particle ((v_i - v_wall) . x_ij < 0),
+    ///    one reading of the paper's words ("a repulsive force on fluid particles approaching solid
+    ///    boundaries"). Nothing at rest, but it is a ratchet, not a spring: a particle pushed slowly
+    ///    by the fluid behind it creeps in (water entry at dx = 2.5 mm: 16 particles up to 0.7 dx
+    ///    into the tank's floor by t = 0.2 s).
+    ///  - contact: eq (15) less its value at the lattice spacing dx, on every neighbour closer than
+    ///    dx, so that a particle at the spacing of the initial lattice feels nothing and one pushed
+    ///    closer meets a force that grows like 1/r (a conservative, velocity-free spring).
+    Repulsion repulsion = Repulsion::always;
     /// Pressure of the virtual particles from their fluid neighbours' pressures carried
     /// hydrostatically to them, p_v = sum_f W_vf (p_f + rho_f g . (x_v - x_f)) / sum_f W_vf (the
     /// wall pressure of Adami et al. 2012 for a wall at rest), density from the EOS, instead of the

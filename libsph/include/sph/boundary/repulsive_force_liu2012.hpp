@@ -32,4 +32,14 @@ inline Real repulsion_factor(Real r, Real c, Real dd, Real h_ij) {
   return Real(0.01) * c * c * chi(r, dd) * f(r / (Real(0.75) * h_ij)) / (r * r);
 }
 
+/// Factor of the contact variant (our addition, option `repulsion = "contact"`): eq (15) less its
+/// magnitude at the lattice spacing dd, so |a| = 0.01 c^2 (chi f / r - chi f / dd |_{r = dd}) for
+/// r < dd and 0 beyond. |eq 15| falls monotonically in r (chi and f do not rise, 1/r falls), so
+/// this is positive below dd, continuous at dd, and grows like 1/r at contact: a particle resting
+/// at the initial spacing feels nothing, one pushed closer a spring that stiffens.
+inline Real contact_factor(Real r, Real c, Real dd, Real h_ij) {
+  if (!(r > 0) || !(r < dd)) return 0;
+  return repulsion_factor(r, c, dd, h_ij) - repulsion_factor(dd, c, dd, h_ij) * dd / r;
+}
+
 }  // namespace sph::liu2012
