@@ -749,3 +749,14 @@ TEST_CASE("wall pressure from the fluid's momentum balance uses g minus the wall
     }
   }
 }
+
+TEST_CASE("boundary: an unknown treatment option value is an error naming the value and the choices", "[boundary]") {
+  using Catch::Matchers::Contains;
+  const sph::TreatmentOptions bad_repulsion{{}, {{"repulsion", "sometimes"}}};
+  CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_repulsion),
+                    Contains("sometimes") && Contains("always, approaching, contact"));
+  const sph::TreatmentOptions bad_slip{{}, {{"slip", "partial"}}};
+  CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_slip), Contains("partial"));
+  for (const std::string ok : {"always", "approaching", "contact"})
+    CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"repulsion", ok}}}));
+}
