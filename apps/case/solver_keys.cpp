@@ -41,8 +41,8 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
   p.declare_choice("slip", d.slip, {"no_slip", "free_slip"},
                    "coupled_dynamic, generalized_wall, ghost_mirror: wall condition on the velocity");
-  p.declare_choice("repulsion", d.repulsion, {"always", "approaching", "contact"},
-                   "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour (always), only on approaching ones, or less its value at the spacing dx on those closer than dx (contact)");
+  p.declare_choice("repulsion", d.repulsion, {"always", "approaching", "contact", "approaching_contact"},
+                   "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour (always), only on approaching ones, less its value at the spacing dx on those closer than dx (contact), or eq 15 on approaching ones and the contact force on the rest (approaching_contact)");
   p.declare_choice("virtual_pressure", d.virtual_pressure, {"interpolated", "hydrostatic"},
                    "coupled_dynamic: virtual particles' pressure from their interpolated density (eq 19), or the "
                    "fluid's pressure carried to them with g minus the wall's acceleration (Adami 2012, eq 27)");

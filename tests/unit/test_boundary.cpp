@@ -754,9 +754,9 @@ TEST_CASE("boundary: an unknown treatment option value is an error naming the va
   using Catch::Matchers::Contains;
   const sph::TreatmentOptions bad_repulsion{{}, {{"repulsion", "sometimes"}}};
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_repulsion),
-                    Contains("sometimes") && Contains("always, approaching, contact"));
+                    Contains("sometimes") && Contains("always, approaching, contact, approaching_contact"));
   const sph::TreatmentOptions bad_slip{{}, {{"slip", "partial"}}};
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_slip), Contains("partial"));
-  for (const std::string ok : {"always", "approaching", "contact"})
+  for (const std::string ok : {"always", "approaching", "contact", "approaching_contact"})
     CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"repulsion", ok}}}));
 }

@@ -96,10 +96,11 @@ void CoupledDynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
     for (std::uint32_t i : ctx.neighbours.neighbours(j)) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xij = P.x[i] - P.x[j];
-      if (mode == Repulsion::approaching && (P.v[i] - P.v_wall[j]).dot(xij) >= 0) continue;
+      const bool approaching = (P.v[i] - P.v_wall[j]).dot(xij) < 0;
+      if (mode == Repulsion::approaching && !approaching) continue;
       const Real r = xij.norm();
-      const Real factor = mode == Repulsion::contact ? liu2012::contact_factor(r, c0, dd, h)
-                                                     : liu2012::repulsion_factor(r, c0, dd, h);
+      const bool contact = mode == Repulsion::contact || (mode == Repulsion::approaching_contact && !approaching);
+      const Real factor = contact ? liu2012::contact_factor(r, c0, dd, h) : liu2012::repulsion_factor(r, c0, dd, h);
       if (factor == 0) continue;
       const Vec<D> a = scale * factor * xij;
       ctx.acceleration[i] += a;

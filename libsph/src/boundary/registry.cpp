@@ -32,7 +32,8 @@ Repulsion repulsion(const TreatmentOptions& o) {
   if (s == "always") return Repulsion::always;
   if (s == "approaching") return Repulsion::approaching;
   if (s == "contact") return Repulsion::contact;
-  throw std::invalid_argument("unknown repulsion '" + s + "' (known: always, approaching, contact)");
+  if (s == "approaching_contact") return Repulsion::approaching_contact;
+  throw std::invalid_argument("unknown repulsion '" + s + "' (known: always, approaching, contact, approaching_contact)");
 }
 
 template <int D>

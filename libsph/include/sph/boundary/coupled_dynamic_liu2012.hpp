@@ -25,7 +25,7 @@
 namespace sph {
 
 enum class Slip { no_slip, free_slip };
-enum class Repulsion { always, approaching, contact };
+enum class Repulsion { always, approaching, contact, approaching_contact };
 
 template <int D>
 class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
@@ -47,6 +47,8 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     ///  - contact: eq (15) less its value at the lattice spacing dx, on every neighbour closer than
     ///    dx, so that a particle at the spacing of the initial lattice feels nothing and one pushed
     ///    closer meets a force that grows like 1/r (a conservative, velocity-free spring).
+    ///  - approaching_contact: eq (15) on approaching fluid, the contact force on the rest, so that
+    ///    what creeps in under the approaching rule meets the spring.
     Repulsion repulsion = Repulsion::always;
     /// Pressure of the virtual particles from their fluid neighbours' pressures carried
     /// hydrostatically to them, p_v = sum_f W_vf (p_f + rho_f g . (x_v - x_f)) / sum_f W_vf (the
