@@ -46,12 +46,15 @@ CaseDefinition<2> water_entry_case() {
   // virtual pressure).
   def.defaults.slip = "free_slip";
   // The body's treatment as measured best for bodies (docs/water_entry.md): the soft repulsion of
-  // eq (15) only on approaching fluid (the paper's words: "a repulsive force on fluid particles
+  // eq (15) on approaching fluid (the paper's words: "a repulsive force on fluid particles
   // approaching solid boundaries"; at rest it would hold the fluid off the body and bias its
-  // load), and the virtual particles' pressure carried from the fluid with g minus the body's
-  // acceleration (Adami et al. 2012, eq 27). At dx = 1 cm: RMS 0.011 against 0.022 with the
-  // paper-strict repulsion = "always", virtual_pressure = "interpolated".
-  def.defaults.repulsion = "approaching";
+  // load), and on the rest only what exceeds its value at the spacing dx, so that fluid pushed
+  // slowly by the water behind it cannot creep into a wall (with the approaching rule alone, 16
+  // particles crept up to 0.7 dx into the tank's floor at dx = 2.5 mm); and the virtual
+  // particles' pressure carried from the fluid with g minus the body's acceleration (Adami et
+  // al. 2012, eq 27). At dx = 1 cm: RMS 0.012 against 0.022 with the paper-strict
+  // repulsion = "always", virtual_pressure = "interpolated".
+  def.defaults.repulsion = "approaching_contact";
   def.defaults.virtual_pressure = "hydrostatic";
   def.defaults.probes = {};
   def.declare = [](ParameterSet& p) {

@@ -476,6 +476,9 @@ TEST_CASE("boundary: a fluid particle shot at 3 m/s does not cross the wall", "[
   SECTION("coupled_dynamic, approaching repulsion, hydrostatic virtual pressure") {
     check_shot("coupled_dynamic", {{}, {{"repulsion", "approaching"}, {"pressure", "hydrostatic"}}});
   }
+  SECTION("coupled_dynamic, approaching_contact repulsion, hydrostatic virtual pressure (the water entry's)") {
+    check_shot("coupled_dynamic", {{}, {{"repulsion", "approaching_contact"}, {"pressure", "hydrostatic"}}});
+  }
   SECTION("repulsive_lj, D = 30 m^2/s^2") { check_shot("repulsive_lj", {{{"lj_strength", 30.0}}, {}}); }
   SECTION("generalized_wall") { check_shot("generalized_wall", {}); }
   SECTION("ghost_mirror, no slip") { check_shot("ghost_mirror", {}, Shots::single); }

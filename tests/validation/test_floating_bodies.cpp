@@ -49,14 +49,15 @@ Float release_cylinder(double rho_body, double y0, double duration, double dx = 
   // wall with artificial viscosity pushes the fluid off the body (measured with the body held
   // still at mid-depth, dx = 1 cm: vertical load 1.081 of the buoyancy with no slip, 0.988 with
   // free slip, mean over 0.5-1 s; apps/held_body).
-  // The body treatment of the water_entry case: repulsion only on approaching fluid, virtual
-  // pressure carried from the fluid (docs/water_entry.md). With the paper-strict options
+  // The body treatment of the water_entry case: eq (15) on approaching fluid and its excess over
+  // the value at the spacing dx on the rest, virtual pressure carried from the fluid
+  // (docs/water_entry.md). With the paper-strict options
   // (repulsion always, MLS virtual pressure) the neutrally buoyant cylinder below sinks 0.10 D in
   // 1 s: the repulsion holds the fluid off the body at rest and biases its load
   // (apps/held_body --release 1).
   TreatmentOptions options;
   options.words["slip"] = "free_slip";
-  options.words["repulsion"] = "approaching";
+  options.words["repulsion"] = "approaching_contact";
   options.words["pressure"] = "hydrostatic";
   bodies->attach(sim, body, "cylinder", make_boundary_treatment<2>("coupled_dynamic", options), solid);
   fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
@@ -106,8 +107,8 @@ TEST_CASE("a cylinder of density 500 settles at its Archimedes draught", "[valid
 }
 
 // The bound asks for the vertical load to match the weight to about 0.5%. Measured with this
-// set-up (apps/held_body --release 1 --virtual-pressure hydrostatic --repulsion approaching):
-// 0.011 D (0.006 D at c0 = 40, 0.001 D without KGC); with the paper-strict options 0.10 D.
+// set-up (apps/held_body --release 1 --virtual-pressure hydrostatic --repulsion approaching_contact):
+// 0.0057 D (0.011 D with --repulsion approaching); with the paper-strict options 0.10 D.
 TEST_CASE("a neutrally buoyant cylinder released at rest stays put for 1 s", "[validation][coupling]") {
   const double D = 0.2, y0 = 0.15;  // centre at mid-depth, 0.05 m of water above and below
   const auto f = release_cylinder(1000, y0, 1.0);
