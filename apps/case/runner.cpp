@@ -37,7 +37,7 @@ std::vector<ProbePoint<D>> probe_points(const ParameterSet& params) {
     if (p.at.size() != D)
       throw CaseError("probe '" + p.name + "': 'at' has " + std::to_string(p.at.size()) +
                       " components, the case is " + std::to_string(D) + "D");
-    ProbePoint<D> q{p.name, Vec<D>::Zero()};
+    ProbePoint<D> q{p.name, Vec<D>::Zero(), {}};
     for (int k = 0; k < D; ++k) q.point[k] = Real(p.at[static_cast<std::size_t>(k)]);
     if (!p.normal.empty()) {
       if (p.normal.size() != D)
