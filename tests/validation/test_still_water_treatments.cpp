@@ -23,15 +23,16 @@ struct StillWater {
   double noise;         // mean near-wall noise over t in [1.5, 2] s
 };
 
-StillWater run_still_water(const std::string& treatment) {
+StillWater run_still_water(const std::string& treatment, const std::string& repulsion = "always") {
   static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  const fs::path out = fs::temp_directory_path() / ("sph_still_" + stamp) / treatment;
+  const fs::path out = fs::temp_directory_path() / ("sph_still_" + stamp) / (treatment + "_" + repulsion);
   fs::remove_all(out);
   // A 0.6 m x 0.3 m pool at dx = 0.02 m (15 particles deep), c0 = 40 m/s as in the dam break.
   std::vector<std::string> args{"still_water", "--out", out.string(), "--set", "boundary=" + treatment,
                                 "--set", "dx=0.02", "--set", "water.depth=0.3", "--set", "tank.length=0.6",
                                 "--set", "tank.height=0.4", "--set", "probes=[{name=\"bottom\", at=[0.3, 0.0], normal=[0.0, 1.0]}]",
-                                "--set", "output.figures=false", "--set", "output.snapshot_interval=0"};
+                                "--set", "output.figures=false", "--set", "output.snapshot_interval=0",
+                                "--set", "repulsion=" + repulsion};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   REQUIRE(app::run_case(app::still_water_case(), static_cast<int>(argv.size()), argv.data()) == 0);
@@ -79,4 +80,15 @@ TEST_CASE("still water: no treatment lets a particle through a wall in 2 s", "[v
       CHECK(std::abs(r.bottom_error) < 0.03);
     }
   }
+}
+
+TEST_CASE("still water: coupled_dynamic with the contact repulsion reads hydrostatic at the bottom", "[validation]") {
+  // repulsion = "contact" subtracts eq (15)'s value at the lattice spacing, so at rest it no
+  // longer holds the first row off the wall (docs/boundary_treatments.md: -0.40% with the MLS
+  // virtual pressure, -11.2% as the paper writes it). The same 3% bound as the treatments that
+  // carry the fluid's pressure into the wall.
+  const auto r = run_still_water("coupled_dynamic", "contact");
+  INFO("coupled_dynamic, contact: bottom pressure error " << 100 * r.bottom_error << " %, near-wall noise " << r.noise);
+  CHECK(r.max_inside == 0);
+  CHECK(std::abs(r.bottom_error) < 0.03);
 }
