@@ -79,13 +79,8 @@ int main(int argc, char** argv) {
   for (const auto& c : {Vec<2>(-1, -1), Vec<2>(1, -1), Vec<2>(1, 1), Vec<2>(-1, 1)})
     outline.push_back(centre + R * Vec<2>(c.x() * Real(width / 2), c.y() * Real(tall / 2)));
   const auto solid = sph::polygon_solid(outline);
-  // The options measured best for bodies (docs/water_entry.md): free slip, the soft repulsion on
-  // approaching fluid (on the rest only what exceeds its value at the spacing dx), the virtual
-  // pressure carried from the fluid with g - a_body.
-  sph::TreatmentOptions options;
-  options.words["slip"] = "free_slip";
-  options.words["repulsion"] = "approaching_contact";
-  options.words["pressure"] = "hydrostatic";
+  // The options measured best for bodies (coupling::body_treatment_options, docs/water_entry.md).
+  const sph::TreatmentOptions options = coupling::body_treatment_options();
   auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
   const auto index = bodies->attach(sim, box, "box", sph::make_boundary_treatment<2>("coupled_dynamic", options), solid);
 

@@ -2,7 +2,7 @@
 //
 //   held_body [--boundary coupled_dynamic] [--slip free_slip] [--interpolation mls]
 //             [--virtual-pressure interpolated] [--repulsion always] [--repulsive-depth 0.5] [--repulsion-scale 1]
-//             [--dx 0.01] [--c0 20] [--kgc 1] [--end 1.0] [--release 0]
+//             [--dx 0.01] [--c0 20] [--kgc 1] [--wall-tension 1] [--end 1.0] [--release 0]
 //
 // A cylinder D = 0.2 m at mid-depth of still water 0.3 m deep in a 1.0 m x 0.5 m tank (dynamic
 // walls); the body is added with Simulation::add_body and no driver, so it stays where it is.
@@ -36,7 +36,7 @@ int main(int argc, char** argv) {
   TreatmentOptions o;
   o.words["slip"] = "free_slip";
   double dx = 0.01, c0 = 20, end = 1.0;
-  bool kgc = true, release = false;
+  bool kgc = true, wall_tension = true, release = false;
   for (int k = 1; k + 1 < argc; k += 2) {
     const std::string key = argv[k], value = argv[k + 1];
     if (key == "--boundary") boundary = value;
@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
     else if (key == "--dx") dx = std::atof(value.c_str());
     else if (key == "--c0") c0 = std::atof(value.c_str());
     else if (key == "--kgc") kgc = value != "0";
+    else if (key == "--wall-tension") wall_tension = value != "0";
     else if (key == "--end") end = std::atof(value.c_str());
     else if (key == "--release") release = value != "0";
     else {
@@ -66,6 +67,7 @@ int main(int argc, char** argv) {
   s.dx = Real(dx);
   s.eos.c0 = Real(c0);
   s.kernel_gradient_correction = kgc;
+  s.wall_tension = wall_tension;
   Simulation<2> sim(s);
   const auto tank = box_tank<2>(Vec<2>(0, 0), Vec<2>(Real(length), Real(height)), 3 * s.h());
   sim.add_boundary("tank", make_boundary_treatment<2>("dynamic"), tank);

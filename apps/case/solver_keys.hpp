@@ -18,7 +18,7 @@ struct SolverDefaults {
   double probe_interval = 5e-4;
   std::string boundary = "dynamic";
   std::string slip = "no_slip";  ///< coupled_dynamic and generalized_wall: no_slip or free_slip
-  std::string repulsion = "always";               ///< coupled_dynamic: always, approaching or contact
+  std::string repulsion = "always";               ///< coupled_dynamic: always, approaching, contact or approaching_contact
   std::string virtual_pressure = "interpolated";  ///< coupled_dynamic: interpolated or hydrostatic
   double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
   std::vector<Probe> probes;

@@ -53,7 +53,8 @@ CaseDefinition<2> water_entry_case() {
   // particles crept up to 0.7 dx into the tank's floor at dx = 2.5 mm); and the virtual
   // particles' pressure carried from the fluid with g minus the body's acceleration (Adami et
   // al. 2012, eq 27). At dx = 1 cm: RMS 0.012 against 0.022 with the paper-strict
-  // repulsion = "always", virtual_pressure = "interpolated".
+  // repulsion = "always", virtual_pressure = "interpolated". The same options as
+  // coupling::body_treatment_options(), here as case keys.
   def.defaults.repulsion = "approaching_contact";
   def.defaults.virtual_pressure = "hydrostatic";
   def.defaults.probes = {};

@@ -228,6 +228,13 @@ PairConstants wall_pair_constants(const Settings<D>& settings, const Kernel<D>& 
   return k;
 }
 
+/// p_i / rho_i^2 of a fluid particle as it enters a fluid-virtual pair term: as it is, or with
+/// its tension dropped so that walls only push (Settings::wall_tension).
+template <int D>
+Real p_rho2_at_wall(const Settings<D>& settings, Real p_rho2) {
+  return settings.wall_tension ? p_rho2 : std::max(p_rho2, Real(0));
+}
+
 /// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
 /// time, so the pair loop has no branch on them.
 template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
@@ -249,7 +256,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
     if (P.kind[i] != Kind::fluid) continue;
     const Vec<D> xi = P.x[i], vi = P.v[i];
     const Real rhoi = P.rho[i], pri = p_rho2[i];
-    const Real pri_wall = settings.wall_tension ? pri : std::max(pri, Real(0));  // see Settings::wall_tension
+    const Real pri_wall = p_rho2_at_wall(settings, pri);
     Vec<D> a = Vec<D>::Zero();
     Real dr = 0, diff = 0;
     for (std::uint32_t j : grid.neighbours(i)) {
@@ -370,9 +377,8 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
       Vec<D> grad = F * xij;
       if (kgc) grad = kgc_[i] * grad;
       const Vec<D> vij = P.v[i] - P.v[j];
-      const Real pri_wall = settings_.wall_tension ? p_rho2_[i] : std::max(p_rho2_[i], Real(0));  // as fluid_sums
-      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j], pri_wall, p_rho2_[j],
-                                          P.m[j]);
+      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j],
+                                          p_rho2_at_wall(settings_, p_rho2_[i]), p_rho2_[j], P.m[j]);
     }
     wall_force_[j] += f;
   }

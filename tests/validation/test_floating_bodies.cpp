@@ -49,17 +49,13 @@ Float release_cylinder(double rho_body, double y0, double duration, double dx = 
   // wall with artificial viscosity pushes the fluid off the body (measured with the body held
   // still at mid-depth, dx = 1 cm: vertical load 1.081 of the buoyancy with no slip, 0.988 with
   // free slip, mean over 0.5-1 s; apps/held_body).
-  // The body treatment of the water_entry case: eq (15) on approaching fluid and its excess over
-  // the value at the spacing dx on the rest, virtual pressure carried from the fluid
-  // (docs/water_entry.md). With the paper-strict options
-  // (repulsion always, MLS virtual pressure) the neutrally buoyant cylinder below sinks 0.10 D in
-  // 1 s: the repulsion holds the fluid off the body at rest and biases its load
-  // (apps/held_body --release 1).
-  TreatmentOptions options;
-  options.words["slip"] = "free_slip";
-  options.words["repulsion"] = "approaching_contact";
-  options.words["pressure"] = "hydrostatic";
-  bodies->attach(sim, body, "cylinder", make_boundary_treatment<2>("coupled_dynamic", options), solid);
+  // The body treatment of the water_entry case (coupling::body_treatment_options: free slip,
+  // approaching_contact repulsion, hydrostatic virtual pressure; docs/water_entry.md). With the
+  // paper-strict options (repulsion always, MLS virtual pressure) the neutrally buoyant cylinder
+  // below sinks 0.10 D in 1 s: the repulsion holds the fluid off the body at rest and biases its
+  // load (apps/held_body --release 1).
+  bodies->attach(sim, body, "cylinder", make_boundary_treatment<2>("coupled_dynamic", coupling::body_treatment_options()),
+                 solid);
   fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
   set_hydrostatic<2>(sim.particles(), s, Real(depth));
   sim.initialize();

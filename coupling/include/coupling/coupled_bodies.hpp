@@ -24,6 +24,7 @@
 #include <coupling/rigid_world.hpp>
 
 #include <sph/boundary/boundary_treatment.hpp>
+#include <sph/boundary/registry.hpp>
 #include <sph/geometry.hpp>
 #include <sph/rigid_motion.hpp>
 #include <sph/simulation.hpp>
@@ -36,6 +37,21 @@
 class btRigidBody;
 
 namespace coupling {
+
+/// The coupled_dynamic options measured best on rigid bodies (docs/water_entry.md), for
+/// sph::make_boundary_treatment<D>("coupled_dynamic", body_treatment_options()):
+///   - slip = free_slip: no boundary layer is resolved at body scales of tens of dx, and a
+///     no-slip wall with artificial viscosity acts as a strong friction;
+///   - repulsion = approaching_contact: eq (15) on approaching fluid, only its excess over the
+///     value at the spacing dx on the rest, so a body at rest is left alone (a neutrally buoyant
+///     cylinder stays within 0.0057 D for 1 s) and slowly pushed fluid cannot creep in;
+///   - pressure = hydrostatic: the virtual pressure carried from the fluid with g - a_body.
+/// The water_entry case's defaults are the same three keys.
+inline sph::TreatmentOptions body_treatment_options() {
+  sph::TreatmentOptions o;
+  o.words = {{"slip", "free_slip"}, {"repulsion", "approaching_contact"}, {"pressure", "hydrostatic"}};
+  return o;
+}
 
 /// Pose and velocities of a Bullet body's centre of mass, in libsph's terms (x-y plane in 2D).
 template <int D>

@@ -38,8 +38,8 @@ struct Settings {
   /// momentum term as max(p_i, 0), so a wall only pushes. Off stops a splash particle at
   /// p = -42 kPa from being drawn 0.25 dx into the obstacle's apex (obstacle case, dx = 0.04 m,
   /// contact repulsion), but it also cuts the real suction on a body: the water entry at
-  /// D/dx = 11 goes from RMS 0.011 to 0.066 and a neutrally buoyant cylinder drifts 0.107 D
-  /// instead of 0.011 D (tests/validation with wall_tension off). So on by default.
+  /// D/dx = 11 goes from RMS 0.012 to 0.066 and a neutrally buoyant cylinder drifts 0.12 D
+  /// instead of 0.0057 D (docs/boundary_treatments.md has the commands). So on by default.
   bool wall_tension = true;
   bool kernel_gradient_correction = true;
   /// KGC falls back to the plain gradient where |det| of the uncorrected matrix is below this
