@@ -760,6 +760,12 @@ TEST_CASE("boundary: an unknown treatment option value is an error naming the va
                     Contains("sometimes") && Contains("always, approaching, contact, approaching_contact"));
   const sph::TreatmentOptions bad_slip{{}, {{"slip", "partial"}}};
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_slip), Contains("partial"));
+  // Before, any word but "hydrostatic" was silently read as the interpolated virtual pressure.
+  const sph::TreatmentOptions bad_pressure{{}, {{"pressure", "hydrostatc"}}};
+  CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_pressure),
+                    Contains("hydrostatc") && Contains("interpolated, hydrostatic"));
+  for (const std::string ok : {"interpolated", "hydrostatic"})
+    CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"pressure", ok}}}));
   for (const std::string ok : {"always", "approaching", "contact", "approaching_contact"})
     CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"repulsion", ok}}}));
 }

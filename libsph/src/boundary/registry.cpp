@@ -35,6 +35,13 @@ Repulsion repulsion(const TreatmentOptions& o) {
   if (s == "approaching_contact") return Repulsion::approaching_contact;
   throw std::invalid_argument("unknown repulsion '" + s + "' (known: always, approaching, contact, approaching_contact)");
 }
+// coupled_dynamic's virtual pressure: interpolated from the fluid (eqs 21-24) or hydrostatic.
+bool hydrostatic_virtual_pressure(const TreatmentOptions& o) {
+  const auto s = word(o, "pressure", "interpolated");
+  if (s != "interpolated" && s != "hydrostatic")
+    throw std::invalid_argument("unknown virtual pressure '" + s + "' (known: interpolated, hydrostatic)");
+  return s == "hydrostatic";
+}
 
 template <int D>
 using Factory = std::function<std::unique_ptr<BoundaryTreatment<D>>(const TreatmentOptions&)>;
@@ -50,7 +57,7 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
          c.repulsion_scale = Real(number(o, "repulsion_scale", 1.0));
          c.repulsive_depth_dx = Real(number(o, "repulsive_depth", 0.5));
          c.repulsion = repulsion(o);
-         c.hydrostatic_pressure = word(o, "pressure", "interpolated") == "hydrostatic";
+         c.hydrostatic_pressure = hydrostatic_virtual_pressure(o);
          return std::make_unique<CoupledDynamicBoundary<D>>(c);
        }},
       {"dynamic", [](const TreatmentOptions&) { return std::make_unique<DynamicBoundary<D>>(); }},
