@@ -13,6 +13,9 @@ delta-SPH at H/dx = 320) and prints a markdown table row per run:
   wall crossings (most fluid particles inside a wall at any sample, walls.csv),
   P1 noise: RMS of p* minus its running mean over a window of 0.25 in t*, over t* in [3.5, 5.5],
   particles and wall seconds (summary.toml).
+A window the run does not reach to its end (a run stopped early, e.g. by a particle leaving the
+domain) gives "-" rather than a figure over part of it; the wall-time column then says where the
+run stopped.
 """
 import bisect
 import math
@@ -53,7 +56,8 @@ def metrics(run, H, column="P1"):
     first = [(y, t) for y, t in zip(ps, ts) if 2.0 <= t <= 3.5]
     peak, t_peak = max(first) if first else (float("nan"), float("nan"))
     win = [y for y, t in zip(ps, ts) if 3.5 <= t <= 5.5]
-    mean = sum(win) / len(win) if win else float("nan")
+    covers = lambda end: ts and ts[-1] >= end  # noqa: E731
+    mean = sum(win) / len(win) if win and covers(5.5) else float("nan")
     e = read_csv(os.path.join(DATA, "damb_buchner2002_exp_P1_trixiparticles.csv"))
     errs = []
     for te, pe in zip(e["time"], e["P1"]):
@@ -61,16 +65,20 @@ def metrics(run, H, column="P1"):
             y = interp(ts, ps, te)
             if y is not None:
                 errs.append((y - pe) ** 2)
-    rms = math.sqrt(sum(errs) / len(errs)) if errs else float("nan")
+    rms = math.sqrt(sum(errs) / len(errs)) if errs and covers(6.0) else float("nan")
     noise_sq = []
     for i, (t, y) in enumerate(zip(ts, ps)):
         if 3.5 <= t <= 5.5:
             near = [yy for tt, yy in zip(ts, ps) if abs(tt - t) <= 0.125]
             noise_sq.append((y - sum(near) / len(near)) ** 2)
-    noise = math.sqrt(sum(noise_sq) / len(noise_sq)) if noise_sq else float("nan")
+    noise = math.sqrt(sum(noise_sq) / len(noise_sq)) if noise_sq and covers(5.5) else float("nan")
     walls = os.path.join(run, "walls.csv")
     crossings = int(max(read_csv(walls)["inside_walls"])) if os.path.exists(walls) else -1
-    return peak, t_peak, mean, rms, crossings, noise
+    return peak, t_peak, mean, rms, crossings, noise, (ts[-1] if ts else float("nan"))
+
+
+def fmt(x, digits):
+    return "-" if math.isnan(x) else f"{x:.{digits}f}"
 
 
 def main():
@@ -90,10 +98,11 @@ def main():
           "| wall crossings | P1 noise | particles | wall time [s] |")
     print("|---|---|---|---|---|---|---|---|")
     for label, run, column in runs:
-        peak, tp, mean, rms, cross, noise = metrics(run, H, column)
+        peak, tp, mean, rms, cross, noise, t_end = metrics(run, H, column)
         s = summary(run)
-        print(f"| {label} | {peak:.2f} ({tp:.2f}) | {mean:.3f} | {rms:.3f} | {cross} | {noise:.3f} "
-              f"| {s.get('particles', '?')} | {float(s.get('wall_seconds', 'nan')):.0f} |")
+        wall = f"{float(s['wall_seconds']):.0f}" if "wall_seconds" in s else f"stopped at t* = {t_end:.2f}"
+        print(f"| {label} | {fmt(peak, 2)} ({fmt(tp, 2)}) | {fmt(mean, 3)} | {fmt(rms, 3)} | {cross} | {fmt(noise, 3)} "
+              f"| {s.get('particles', '?')} | {wall} |")
     for probe in ("P1", "P2"):
         fig, ax = plt.subplots(figsize=(9, 4.2))
         exp = read_csv(os.path.join(DATA, f"damb_buchner2002_exp_{probe}_trixiparticles.csv"))
