@@ -7,8 +7,9 @@
 // The peak is that of P1's running mean over 10 ms = Ho / c0, the time sound takes to cross the
 // obstacle's height: the raw samples carry a water-hammer spike of order rho c0 U (1000 x 50 x 6 =
 // 300 kPa; 294 kPa at dx = 0.01 m) whose height is set by the artificial sound speed and which
-// narrows and grows as dx shrinks (raw peaks 110, 159, 294 kPa at dx = 0.04, 0.02, 0.01 m), while
-// the 10 ms mean converges (84.1, 119.5, 127.7 kPa).
+// changes with dx without settling (raw peaks 110, 159, 294, 206 kPa at dx = 0.04, 0.02, 0.01,
+// 0.005 m). The 10 ms mean settles under the dynamic treatment (103.3, 111.3, 111.0, 106.4 kPa) but
+// not under the paper-strict coupled one tested here (84.1, 119.5, 127.7, 77.1 kPa): see the bound.
 #include <catch2/catch.hpp>
 
 #include "case/dam_break_obstacle_case.hpp"
@@ -107,22 +108,20 @@ TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obst
   INFO("P1 peak (10 ms mean): " << coarse.p1_peak / 1000 << " kPa at dx = 0.04 m, " << fine.p1_peak / 1000
                                 << " kPa at dx = 0.02 m, relative difference " << rel);
   // The bound, from the finer data (docs/dam_break_obstacle.md, coupled_dynamic, 10 ms-mean P1
-  // peak 84.1, 119.5, 127.7 kPa at dx = 0.04, 0.02, 0.01 m):
-  // - convergence: halving dx from 0.02 to 0.01 m raised the peak by 8.2 kPa; the three runs
-  //   converge at second order (observed order 2.1), under which the coarse pair differs by 2^2
-  //   times the fine pair: 33 kPa, 27% of the dx = 0.02 m value, the coarse one lower;
-  // - spread: changes that leave the physics alone or nearly (time step cfl_sound 0.2 -> 0.15,
-  //   c0 50 -> 51 m/s, h 1.33 -> 1.3 dx) moved the dx = 0.04 m peak over 71.5-101.1 kPa and the
-  //   dx = 0.02 m one over 116.6-130.3 kPa. The widest gap these allow, (130.3 - 71.5) / 130.3 =
-  //   45.1%, is the bound (nominal runs: 29.7%; the matched variants: 13-43%).
+  // peak 84.1, 119.5, 127.7, 77.1 kPa at dx = 0.04, 0.02, 0.01, 0.005 m):
+  // - resolution: each halving of dx moved the peak by 35.4, 8.2 and -50.6 kPa, up to 40% of the
+  //   larger of the pair (0.01 -> 0.005 m; the impact on the face is a free surface meeting an
+  //   inclined wall, whose pressure is sensitive to the local angle and arrival of the front);
+  // - spread at fixed dx: changes that leave the physics alone or nearly (time step cfl_sound
+  //   0.2 -> 0.15, c0 50 -> 51 m/s, h 1.33 -> 1.3 dx) moved the dx = 0.04 m peak over 71.5-101.1
+  //   kPa and the dx = 0.02 m one over 116.6-130.3 kPa. The widest gap these allow,
+  //   (130.3 - 71.5) / 130.3 = 45.1%, is the bound (nominal runs: 29.7%; the matched variants:
+  //   13-43%), which also covers the 40% one resolution step moved the finest pair.
   CHECK(rel < 0.46);
-  // The coarser run under-resolves the impact and reads lower: so in the nominal runs, in all
-  // three matched variants, and from dx = 0.02 to 0.01 m.
-  CHECK(coarse.p1_peak < fine.p1_peak);
-  // And the dx = 0.02 m peak stays near the finer run's 127.7 kPa: its measured distance is 6.4%
-  // (the variants': 2.0-8.7%), and the variations above moved it by up to 9% (116.6-130.3 kPa about
-  // 119.5), so 6.4% + 9% ~ 16%.
-  const double to_finer = std::abs(fine.p1_peak - 127.7e3) / 127.7e3;
-  INFO("dx = 0.02 m P1 peak against the dx = 0.01 m run's 127.7 kPa: " << to_finer);
-  CHECK(to_finer < 0.16);
+  // And the dx = 0.02 m peak stays within what the finer runs read, 77.1-127.7 kPa, widened by the
+  // 9% the variations above moved it (116.6-130.3 kPa about 119.5): 70.2-139.2 kPa. (The earlier
+  // check that the coarser run reads lower was dropped: dx = 0.005 m reads 40% below 0.01 m.)
+  INFO("dx = 0.02 m P1 peak against the finer runs' 77.1-127.7 kPa widened by 9%: " << fine.p1_peak / 1000);
+  CHECK(fine.p1_peak > 0.91 * 77.1e3);
+  CHECK(fine.p1_peak < 1.09 * 127.7e3);
 }
