@@ -56,8 +56,8 @@ def metrics(run, H, column="P1"):
     first = [(y, t) for y, t in zip(ps, ts) if 2.0 <= t <= 3.5]
     peak, t_peak = max(first) if first else (float("nan"), float("nan"))
     win = [y for y, t in zip(ps, ts) if 3.5 <= t <= 5.5]
-    covers = lambda end: ts and ts[-1] >= end  # noqa: E731
-    mean = sum(win) / len(win) if win and covers(5.5) else float("nan")
+    t_end = ts[-1] if ts else float("nan")  # a window past t_end is not reported (nan >= x is false)
+    mean = sum(win) / len(win) if win and t_end >= 5.5 else float("nan")
     e = read_csv(os.path.join(DATA, "damb_buchner2002_exp_P1_trixiparticles.csv"))
     errs = []
     for te, pe in zip(e["time"], e["P1"]):
@@ -65,16 +65,16 @@ def metrics(run, H, column="P1"):
             y = interp(ts, ps, te)
             if y is not None:
                 errs.append((y - pe) ** 2)
-    rms = math.sqrt(sum(errs) / len(errs)) if errs and covers(6.0) else float("nan")
+    rms = math.sqrt(sum(errs) / len(errs)) if errs and t_end >= 6.0 else float("nan")
     noise_sq = []
     for i, (t, y) in enumerate(zip(ts, ps)):
         if 3.5 <= t <= 5.5:
             near = [yy for tt, yy in zip(ts, ps) if abs(tt - t) <= 0.125]
             noise_sq.append((y - sum(near) / len(near)) ** 2)
-    noise = math.sqrt(sum(noise_sq) / len(noise_sq)) if noise_sq and covers(5.5) else float("nan")
+    noise = math.sqrt(sum(noise_sq) / len(noise_sq)) if noise_sq and t_end >= 5.5 else float("nan")
     walls = os.path.join(run, "walls.csv")
     crossings = int(max(read_csv(walls)["inside_walls"])) if os.path.exists(walls) else -1
-    return peak, t_peak, mean, rms, crossings, noise, (ts[-1] if ts else float("nan"))
+    return peak, t_peak, mean, rms, crossings, noise, t_end
 
 
 def fmt(x, digits):
