@@ -54,7 +54,7 @@ CaseDefinition<2> dam_break_case() {
                               return std::vector<double>{double(x)};
                             }};
     TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls"}, [](const Simulation<2>& sim) {
-                              return std::vector<double>{double(sim.fluid_inside_walls())};
+                              return std::vector<double>{double(sim.entered())};
                             }};
     return std::vector<TimeSeriesSpec<2>>{front, walls};
   };

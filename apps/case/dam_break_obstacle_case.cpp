@@ -77,16 +77,15 @@ CaseDefinition<2> dam_break_obstacle_case() {
     sim->add_boundary("obstacle", make_boundary_treatment<2>(p.string("boundary"), treatment_options(p)), obstacle);
     return sim;
   };
-  def.series = [](const ParameterSet& p) {
-    const Polygon poly = obstacle_polygon(p);
-    // inside_walls: fluid particles inside the tank's walls or the obstacle; inside_obstacle: in
-    // the obstacle alone (the sharp edge is what this case tests).
-    TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls", "inside_obstacle"}, [poly](const Simulation<2>& sim) {
-                              const auto& P = sim.particles();
-                              std::size_t in_obstacle = 0;
-                              for (std::size_t i = 0; i < P.size(); ++i)
-                                if (P.kind[i] == Kind::fluid && polygon_distance(P.x[i], poly) < 0) ++in_obstacle;
-                              return std::vector<double>{double(sim.fluid_inside_walls()), double(in_obstacle)};
+  def.series = [](const ParameterSet&) {
+    // inside_walls: distinct fluid particles found inside the tank's walls or the obstacle at any
+    // step since the previous sample; inside_obstacle: in the obstacle alone (the sharp edge is
+    // what this case tests).
+    TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls", "inside_obstacle"}, [](const Simulation<2>& sim) {
+                              std::int32_t obstacle = -1;
+                              for (std::size_t b = 0; b < sim.boundaries().size(); ++b)
+                                if (sim.boundaries()[b].name == "obstacle") obstacle = std::int32_t(b);
+                              return std::vector<double>{double(sim.entered()), double(sim.entered(obstacle))};
                             }};
     return std::vector<TimeSeriesSpec<2>>{walls};
   };

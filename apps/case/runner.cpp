@@ -218,14 +218,17 @@ class Run {
     if (last_snapshot_step_ != sim_->step_count()) snapshot();
     checkpoint();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-    std::fprintf(stderr, "\n[%s] done: t = %.4f s, %lld steps in %.1f s wall (%.0f steps/s)\n", def_.name.c_str(),
-                 sim_->time(), sim_->step_count() - step0, wall, double(sim_->step_count() - step0) / wall);
+    std::fprintf(stderr, "\n[%s] done: t = %.4f s, %lld steps in %.1f s wall (%.0f steps/s), %zu fluid particles ever inside a solid\n",
+                 def_.name.c_str(), sim_->time(), sim_->step_count() - step0, wall,
+                 double(sim_->step_count() - step0) / wall, sim_->ever_entered());
     // What the comparison tables quote: the cost of this run (of this leg, after a restart).
     std::ostringstream summary;
     summary << "particles = " << sim_->particles().size() << "\nfluid_particles = "
             << sim_->particles().count(Kind::fluid) << "\nsteps = " << sim_->step_count() - step0
             << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
-            << "\nrestarted = " << (opt_.restart ? "true" : "false") << "\n";
+            << "\nrestarted = " << (opt_.restart ? "true" : "false")
+            << "\n# distinct fluid particles found inside a wall or body at any step of the run\nfluid_ever_inside = "
+            << sim_->ever_entered() << "\n";
     io::write_text_atomically(dir_ / "summary.toml", summary.str());
     if (def_.report) def_.report(params_, dir_);
     if (def_.figures && params_.boolean("output.figures")) def_.figures(params_, dir_);
@@ -267,6 +270,8 @@ class Run {
       const RigidPose<D> pose = read_pose<D>(it->second, at);
       sim_->restore_body(static_cast<std::int32_t>(b), initial, pose);
     }
+    if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
+      sim_->set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
     sim_->initialize(true);
     const double t = meta.time;
     if (fs::exists(dir_ / "probes.csv")) {
@@ -304,6 +309,8 @@ class Run {
         series_[k].append(std::move(v));
       }
     }
+    // Crossing counts (Simulation::entered) cover the steps since the previous sample.
+    sim_->reset_entered();
   }
 
   void snapshot() {
@@ -334,6 +341,8 @@ class Run {
       append_pose(a, B.pose);
       meta.arrays["body_" + std::to_string(b)] = a;
     }
+    const auto flags = sim_->crossing_flags();
+    meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
     io::write_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
     flush();
   }

@@ -53,7 +53,7 @@ CaseDefinition<2> still_water_case() {
                                 sum += e * e;
                                 ++n;
                               }
-                              return std::vector<double>{double(sim.fluid_inside_walls()),
+                              return std::vector<double>{double(sim.entered()),
                                                          n ? std::sqrt(sum / double(n)) : 0.0};
                             }};
     return std::vector<TimeSeriesSpec<2>>{walls};

@@ -135,7 +135,7 @@ CaseDefinition<2> water_entry_case() {
                               return std::vector<double>{0.0};
                             }};
     TimeSeriesSpec<2> walls{"walls.csv", {"inside_solids"}, [](const Simulation<2>& sim) {
-                              return std::vector<double>{double(sim.fluid_inside_walls())};
+                              return std::vector<double>{double(sim.entered())};
                             }};
     return std::vector<TimeSeriesSpec<2>>{bodies, depth, walls};
   };

@@ -318,14 +318,19 @@ void Simulation<D>::fluid_rates() {
 template <int D>
 void Simulation<D>::evaluate_rates(double t) {
   const std::size_t n = particles_.size();
+  auto& P = particles_;
+  // The fluid's pressure first: treatments that carry it into the wall (generalized_wall's eq 27,
+  // coupled_dynamic's hydrostatic virtual pressure) must read p = EOS(rho) of this stage's
+  // densities, not those of the step's start, or the wall lags the fluid by half a step.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
   for (auto& b : boundaries_) {
     auto ctx = context(b, t);
     b.treatment->update_virtual(ctx);
   }
-  auto& P = particles_;
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
     p_rho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
     volume_[i] = P.m[i] / P.rho[i];
     if (P.kind[i] != Kind::fluid) {
@@ -458,6 +463,7 @@ void Simulation<D>::step() {
   for (std::size_t i = 0; i < n; ++i)
     if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
   check_state();
+  track_crossings();
 }
 
 template <int D>
@@ -519,26 +525,6 @@ void Simulation<D>::check_state() {
         << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
         << ", at t = " << time_ << " s (step " << step_ << ")";
   failure_ = msg.str();
-}
-
-template <int D>
-std::size_t Simulation<D>::fluid_inside_walls() const {
-  const auto& P = particles_;
-  std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
-    for (const auto& b : boundaries_) {
-      // A body's solid as laid, at its initial pose: bring the point there.
-      if (!b.solid.signed_distance) continue;
-      const Vec<D> x = b.rigid ? b.initial_pose.to_lab(b.pose.to_body(P.x[i])) : P.x[i];
-      if (b.solid.signed_distance(x) > 0) {
-        ++count;
-        break;
-      }
-    }
-  }
-  return count;
 }
 
 template class Simulation<2>;

@@ -769,3 +769,71 @@ TEST_CASE("boundary: an unknown treatment option value is an error naming the va
   for (const std::string ok : {"always", "approaching", "contact", "approaching_contact"})
     CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"repulsion", ok}}}));
 }
+
+namespace {
+
+/// Between the two stages of a step: scales the fluid's densities (as a fast compression would)
+/// without touching their pressures, and keeps the midpoint state the second stage will read.
+struct CompressAtMidpoint final : sph::BodyDriver<2> {
+  Real factor = Real(1.02);
+  std::vector<Vec<2>> x;
+  std::vector<Real> rho;
+  void advance(sph::Simulation<2>& sim, double, double, bool final) override {
+    if (final) return;
+    auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == Kind::fluid) P.rho[i] *= factor;
+    x = P.x;
+    rho = P.rho;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("generalized_wall: the second stage's wall pressure is eq 27 of the midpoint fluid state",
+          "[boundary][generalized_wall]") {
+  // Adami et al. 2012, eq (27): p_w = (sum_f p_f W_wf + g . sum_f rho_f x_wf W_wf) / sum_f W_wf, all
+  // at one time level. The second stage evaluates it at t^n + dt/2, so p_f must be EOS(rho_f) of
+  // the midpoint densities, not the pressures left from t^n (the wall would then be first order
+  // in time and lag an impact by half a step). The driver compresses the fluid by 2% between the
+  // stages, which makes the two readings differ by about 0.02 rho0 c0^2 / gamma.
+  sph::Settings<2> s;
+  s.dx = Real(0.02);
+  s.eos.c0 = 20;
+  s.adaptive_dt = false;
+  s.dt = 1e-5;
+  sph::Simulation<2> sim(s);
+  const Real H = Real(0.2);
+  const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.3), Real(0.3)), 3 * s.h());
+  sim.add_boundary("tank", sph::make_boundary_treatment<2>("generalized_wall"), tank);
+  sph::fill_box<2>(sim.particles(), s, Vec<2>::Zero(), Vec<2>(Real(0.3), H));
+  sph::set_hydrostatic<2>(sim.particles(), s, H);
+  auto driver = std::make_shared<CompressAtMidpoint>();
+  sim.add_driver(driver);
+  sim.initialize();
+  sim.step();
+  const auto& P = sim.particles();
+  REQUIRE(driver->x.size() == P.size());  // no reordering inside a step
+  const sph::Kernel<2> W(s.kernel, s.h());
+  std::size_t checked = 0;
+  double worst = 0;
+  for (std::size_t w = 0; w < P.size(); ++w) {
+    if (P.kind[w] != Kind::ghost) continue;
+    double sw = 0, sp = 0;
+    for (std::size_t f = 0; f < P.size(); ++f) {
+      if (P.kind[f] != Kind::fluid) continue;
+      const Vec<2> xwf = driver->x[w] - driver->x[f];
+      const double wk = W.W(xwf.norm());
+      if (wk <= 0) continue;
+      sw += wk;
+      sp += wk * (double(s.eos.pressure(driver->rho[f])) + double(driver->rho[f] * s.gravity.dot(xwf)));
+    }
+    if (sw <= 0) continue;
+    const double expected = std::max(sp / sw, 0.0);
+    worst = std::max(worst, std::abs(double(P.p[w]) - expected));
+    ++checked;
+  }
+  CHECK(checked > 20);
+  // Round-off of sums of ~20 terms of a few kPa; the stale reading is off by ~8 kPa.
+  CHECK(worst < (real_is_float ? 1.0 : 1e-6));
+}

@@ -255,3 +255,42 @@ TEST_CASE("simulation: a wall pushes a fluid particle in tension away unless wal
     }
   }
 }
+
+TEST_CASE("simulation: a particle shot through a thin plate between two samples is counted as entered",
+          "[simulation][crossings]") {
+  // A plate 1 cm thick with no force on the fluid (repulsive_lj of strength 0): a particle at
+  // 20 m/s is inside it for 5 of 50 steps of 0.1 ms. A count taken only at the two ends (as
+  // walls.csv once was) sees nothing; the per-step flags see it once.
+  auto s = base_settings<2>();
+  s.gravity = Vec<2>::Zero();
+  s.kernel_gradient_correction = false;
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  Simulation<2> sim(s);
+  const sph::Polygon plate{{Real(0.10), Real(-0.1)}, {Real(0.11), Real(-0.1)}, {Real(0.11), Real(0.1)}, {Real(0.10), Real(0.1)}};
+  sph::TreatmentOptions none;
+  none.numbers["lj_strength"] = 0;
+  sim.add_boundary("plate", sph::make_boundary_treatment<2>("repulsive_lj", none), sph::polygon_solid(plate));
+  sim.particles().add(Vec<2>(Real(0.05), 0), Vec<2>(Real(20), 0), s.eos.rho0, s.eos.rho0 * s.particle_volume(),
+                      sph::Kind::fluid);
+  sim.initialize();
+  CHECK(sim.fluid_inside_walls() == 0);
+  for (int k = 0; k < 50; ++k) sim.step();
+  REQUIRE_FALSE(sim.failure().has_value());
+  const auto& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == sph::Kind::fluid) REQUIRE(P.x[i].x() > Real(0.14));  // through and out
+  CHECK(sim.fluid_inside_walls() == 0);
+  CHECK(sim.entered() == 1);
+  CHECK(sim.entered(0) == 1);
+  CHECK(sim.ever_entered() == 1);
+  sim.reset_entered();
+  CHECK(sim.entered() == 0);
+  CHECK(sim.ever_entered() == 1);
+  // The flags survive a checkpoint round trip.
+  Simulation<2> other(s);
+  other.add_boundary("plate", sph::make_boundary_treatment<2>("repulsive_lj", none), sph::polygon_solid(plate));
+  other.set_crossing_flags(sim.crossing_flags());
+  CHECK(other.ever_entered() == 1);
+  CHECK(other.entered() == 0);
+}

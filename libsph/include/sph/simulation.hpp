@@ -121,6 +121,24 @@ class Simulation {
   /// carried along with its pose): particles that went through a solid surface.
   std::size_t fluid_inside_walls() const;
 
+  /// Wall crossings seen at every step, not only at sample instants (wall_crossings.cpp): after
+  /// each step every fluid particle inside a solid is flagged, so a particle that goes through a
+  /// thin part, or in and out between two samples, is still counted.
+  /// Distinct fluid particles found inside boundary `body`'s solid at some step since the last
+  /// reset_entered() (or since the start).
+  std::size_t entered(std::int32_t body) const;
+  /// The same over every boundary (a particle counted once).
+  std::size_t entered() const;
+  /// Starts a new counting interval for entered() (the case runner calls it after each sample).
+  void reset_entered();
+  /// Distinct fluid particles found inside any solid at any step of the run (restarts included).
+  std::size_t ever_entered() const;
+  /// The per-particle flags (indexed by particle id) behind the counts, for checkpoints: for each
+  /// id, 0 if never inside; else 1 + 2 * (boundary + 1) when seen inside since the last reset, or
+  /// 2 * (boundary + 1) when only before it. set_crossing_flags() takes them back.
+  std::vector<std::int32_t> crossing_flags() const;
+  void set_crossing_flags(const std::vector<std::int32_t>& flags);
+
  private:
   void rebuild_neighbours();
   void evaluate_rates(double t);
@@ -129,6 +147,7 @@ class Simulation {
   double stable_dt() const;
   void shepard_filter();
   void check_state();
+  void track_crossings();
   StageContext<D> context(Boundary<D>& b, double t);
   void body_reactions(Boundary<D>& b);
   void advance_drivers(double t0, double dt, bool final);
@@ -151,6 +170,10 @@ class Simulation {
   std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<Real> rho0_;
+  // By particle id: the boundary a fluid particle was last found inside (+1; 0 = never), and
+  // whether that happened since the last reset_entered().
+  std::vector<std::int32_t> inside_body_;
+  std::vector<std::uint8_t> inside_recent_;
 
   double time_ = 0, dt_ = 0;
   long long step_ = 0;
