@@ -46,6 +46,9 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_choice("virtual_pressure", d.virtual_pressure, {"interpolated", "hydrostatic"},
                    "coupled_dynamic: virtual particles' pressure from their interpolated density (eq 19), or the "
                    "fluid's pressure carried to them with g minus the wall's acceleration (Adami 2012, eq 27)");
+  p.declare_choice("wall_diffusion", d.wall_diffusion, {"off", "on"},
+                   "dynamic: the fluid's density diffusion (density_diffusion, delta) also acts on the wall particles' "
+                   "density, which then relaxes toward the water above them instead of keeping an impact's compression");
   p.declare_real("repulsion_scale", 1, "", "coupled_dynamic: factor on the soft repulsive force (1 = the paper, 0 = off)",
                  0, 100);
   p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
@@ -102,6 +105,7 @@ TreatmentOptions treatment_options(const ParameterSet& p) {
   o.words["repulsion"] = p.string("repulsion");
   o.numbers["repulsion_scale"] = p.real("repulsion_scale");
   o.words["pressure"] = p.string("virtual_pressure");
+  o.words["wall_diffusion"] = p.string("wall_diffusion");
   return o;
 }
 

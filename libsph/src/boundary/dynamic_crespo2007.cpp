@@ -44,18 +44,33 @@ void DynamicBoundary<D>::update_virtual(StageContext<D>& ctx) {
 template <int D>
 void DynamicBoundary<D>::density_rates(StageContext<D>& ctx) {
   auto& P = ctx.particles;
+  const auto& S = ctx.settings;
   const auto& members = ctx.members;
   const std::size_t n = members.size();
+  const bool diffuse = diffused_ && S.diffusion != DensityDiffusion::none;
+  const bool hydrostatic = S.diffusion == DensityDiffusion::fourtakas;
+  const Real h = ctx.kernel.h(), eta2 = Real(0.01) * h * h;
+  const Real delta_h_c0 = S.delta * h * S.eos.c0;
+  const Vec<D> g_rho_c2 = S.gravity * (S.eos.rho0 / (S.eos.c0 * S.eos.c0));
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t b = members[k];
-    Real dr = 0;
+    Real dr = 0, diff = 0;
     for (std::uint32_t j : ctx.neighbours.neighbours(b)) {
       if (P.kind[j] != Kind::fluid) continue;
       const Vec<D> xbj = P.x[b] - P.x[j];
-      dr += P.m[j] * (P.v[b] - P.v[j]).dot(ctx.kernel.F(xbj.norm()) * xbj);  // eq (5)
+      const Real r2 = xbj.squaredNorm();
+      const Real F = ctx.kernel.F(std::sqrt(r2));
+      dr += P.m[j] * (P.v[b] - P.v[j]).dot(F * xbj);  // eq (5)
+      if (diffuse) {
+        // The fluid's diffusion term with the wall particle as i (Simulation's fluid sums): it
+        // relaxes rho_b toward the fluid's density carried hydrostatically to the wall particle.
+        Real d = P.rho[j] - P.rho[b];
+        if (hydrostatic) d += g_rho_c2.dot(xbj);
+        diff -= 2 * d * F * r2 / (r2 + eta2) * (P.m[j] / P.rho[j]);
+      }
     }
-    ctx.density_rate[b] = dr;
+    ctx.density_rate[b] = dr + delta_h_c0 * diff;
   }
 }
 

@@ -60,7 +60,13 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
          c.hydrostatic_pressure = hydrostatic_virtual_pressure(o);
          return std::make_unique<CoupledDynamicBoundary<D>>(c);
        }},
-      {"dynamic", [](const TreatmentOptions&) { return std::make_unique<DynamicBoundary<D>>(); }},
+      {"dynamic",
+       [](const TreatmentOptions& o) {
+         const auto s = word(o, "wall_diffusion", "off");
+         if (s != "off" && s != "on")
+           throw std::invalid_argument("unknown wall_diffusion '" + s + "' (known: off, on)");
+         return std::make_unique<DynamicBoundary<D>>(s == "on");
+       }},
       {"repulsive_lj",
        [](const TreatmentOptions& o) {
          return std::make_unique<RepulsiveBoundary<D>>(Real(number(o, "lj_strength", 30.0)));

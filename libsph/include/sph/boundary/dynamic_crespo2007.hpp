@@ -7,6 +7,13 @@
 /// neighbours, their pressure follows from the EOS, and they enter the fluid's sums like fluid
 /// particles with the wall's velocity. As in DualSPHysics, their density is not allowed below rho0,
 /// so a wall never pulls fluid towards itself.
+///
+/// With `diffused` (the treatment option wall_diffusion) a wall particle's continuity equation
+/// also takes the fluid's density diffusion term (Settings::diffusion; with `fourtakas` the
+/// hydrostatic part removed): pure continuity has nothing that brings a wall particle's density
+/// back once a fast flow has compressed it and moved on, so the floor under a passed surge keeps
+/// the impact's pressure and pushes the water off itself (docs/boundary_treatments.md,
+/// "Near the floor after the surge").
 #include <sph/boundary/boundary_treatment.hpp>
 
 namespace sph {
@@ -14,6 +21,7 @@ namespace sph {
 template <int D>
 class DynamicBoundary final : public BoundaryTreatment<D> {
  public:
+  explicit DynamicBoundary(bool diffused = false) : diffused_(diffused) {}
   std::string_view name() const override { return "dynamic"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
@@ -23,6 +31,9 @@ class DynamicBoundary final : public BoundaryTreatment<D> {
   void update_virtual(StageContext<D>& ctx) override;
   void density_rates(StageContext<D>& ctx) override;
   void after_density_update(StageContext<D>& ctx) override;
+
+ private:
+  bool diffused_;
 };
 
 extern template class DynamicBoundary<2>;
