@@ -59,7 +59,7 @@ int main(int argc, char** argv) {
 
   // 2. The Bullet side: a world with the case's gravity (2D: bodies stay in the x-y plane) and
   //    your body, here a box released just above the water with its lowest corner at the surface.
-  auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+  auto world = std::make_shared<coupling::RigidWorld>(s.gravity);
   const double mass = density * width * tall;  // per metre of depth
   const double lowest = 0.5 * (width * std::sin(angle) + tall * std::cos(angle));
   const Vec<2> centre(Real(length / 2), Real(depth + lowest + dx));

@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
   };
   double next = 0.1;
   if (release) {
-    auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+    auto world = std::make_shared<coupling::RigidWorld>(s.gravity);
     btTransform start;
     start.setIdentity();
     start.setOrigin(btVector3(xc, yc, 0));

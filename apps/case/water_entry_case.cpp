@@ -91,7 +91,7 @@ CaseDefinition<2> water_entry_case() {
 
     // The cylinder: a Bullet body of mass and inertia per metre of depth, its particles laid by
     // the case's treatment.
-    auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+    auto world = std::make_shared<coupling::RigidWorld>(s.gravity);
     const double t = 0.1;  // thickness of the static Bullet walls [m]
     world->add_static_box({-t, -t, 0}, {L + t, 0, 0});
     world->add_static_box({-t, 0, 0}, {0, Ht, 0});

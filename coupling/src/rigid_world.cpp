@@ -29,6 +29,10 @@ RigidWorld::RigidWorld(double gx, double gy, double gz, int dimension)
   impl_->world.setGravity(btVector3(gx, gy, gz));
 }
 
+RigidWorld::RigidWorld(const sph::Vec<2>& g) : RigidWorld(g.x(), g.y(), 0, 2) {}
+
+RigidWorld::RigidWorld(const sph::Vec<3>& g) : RigidWorld(g.x(), g.y(), g.z(), 3) {}
+
 RigidWorld::~RigidWorld() = default;
 
 void RigidWorld::add(btRigidBody& body) {

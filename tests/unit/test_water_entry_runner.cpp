@@ -80,3 +80,23 @@ TEST_CASE("water entry: outputs, and a restart continues the cylinder exactly", 
   CHECK(pen_split.rows().size() == pen.rows().size());
   CHECK(pen_split.rows().back() == pen.rows().back());
 }
+
+TEST_CASE("water entry: Bullet falls with the case's gravity, none leaves a body at rest where it is",
+          "[runner][coupling]") {
+  // gravity = [0, 0] and a body at rest 5 cm above the water (beyond the kernel's reach, 2h =
+  // 2.7 cm): nothing acts on it, so it must not move at all. With Bullet's gravity fixed at
+  // -9.81 m/s^2 it would fall 9.81 * 0.03^2 / 2 = 4.4 mm in 0.03 s.
+  const auto out = scratch("no_gravity");
+  auto args = coarse(out, 0.03);
+  args.insert(args.end(), {"--set", "gravity=[0, 0]", "--set", "body.velocity=0", "--set", "body.gap=0.05"});
+  REQUIRE(run(args) == 0);
+  const double y0 = 0.3 + 0.055 + 0.05;  // water.depth + D / 2 + gap
+  const auto bodies = io::TimeSeries::load(out / "bodies.csv");
+  REQUIRE(bodies.rows().size() > 10);
+  for (const auto& row : bodies.rows()) {
+    CAPTURE(row[0]);
+    CHECK(row[2] == 0.5);  // x
+    CHECK(row[3] == y0);   // y
+    CHECK(row[6] == 0);    // vy
+  }
+}

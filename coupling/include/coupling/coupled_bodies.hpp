@@ -15,7 +15,7 @@
 /// Kinematic bodies follow a prescribed motion and push the others through Bullet's contacts.
 ///
 /// Usage (2D):
-///   auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+///   auto world = std::make_shared<coupling::RigidWorld>(settings.gravity);  // the fluid's gravity
 ///   btRigidBody& box = world->create_body(coupling::polygon_shape(outline), mass, start);
 ///   auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
 ///   bodies->attach(sim, box, "box", sph::make_boundary_treatment<2>("coupled_dynamic"), solid);

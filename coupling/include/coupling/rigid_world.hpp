@@ -1,11 +1,14 @@
 #pragma once
 /// RigidWorld: owns a Bullet btDiscreteDynamicsWorld (Dbvt broadphase, sequential impulse solver)
-/// whose gravity is the SPH case's. The per-step exchange with libsph (forces to Bullet, poses back
+/// whose gravity is the SPH case's (build it from Settings::gravity, so that the bodies and the
+/// fluid fall alike). The per-step exchange with libsph (forces to Bullet, poses back
 /// to the virtual particles) is CoupledBodies (coupled_bodies.hpp); see DESIGN.md "Rigid bodies
 /// through Bullet".
 ///
 /// In 2D a body is its outline extruded over a unit depth along z (|z| <= 0.5 m), so its mass and
 /// inertia are per metre of depth, like the fluid's 2D particle masses.
+#include <sph/real.hpp>
+
 #include <array>
 #include <memory>
 #include <optional>
@@ -22,6 +25,10 @@ class RigidWorld {
  public:
   /// gravity in m/s^2; dimension 2 restricts every added body to the x-y plane.
   RigidWorld(double gx, double gy, double gz, int dimension);
+  /// The world of an SPH case: its gravity is the fluid's (Settings::gravity, z = 0 in 2D) and its
+  /// dimension that of the vector, e.g. std::make_shared<RigidWorld>(settings.gravity).
+  explicit RigidWorld(const sph::Vec<2>& gravity);
+  explicit RigidWorld(const sph::Vec<3>& gravity);
   ~RigidWorld();
   RigidWorld(const RigidWorld&) = delete;
   RigidWorld& operator=(const RigidWorld&) = delete;
