@@ -2,7 +2,8 @@
 """Penetration figure of a water_entry run.
 
 usage: plot_water_entry.py OUT_DIR [D] [OTHER_OUT_DIR LABEL]...
-Writes OUT_DIR/penetration.png: depth/D of the cylinder's centre against t* = t sqrt(g/D), beside
+Writes OUT_DIR/penetration.png: depth/D of the cylinder's lowest point below the undisturbed
+surface against t* = (t - t_contact) sqrt(g/D), time from first contact, beside
 Greenhow & Lin (1983) as re-plotted by Sun et al. (2018), and Sun et al.'s delta+-SPH (D/dx = 200)
 and BEM curves. Two experiment points (t* = 0.28 and 0.37) lie beyond free flight,
 depth* <= 2.845 t* + t*^2 / 2, so they are digitising errors: they are drawn hollow and labelled.
@@ -16,7 +17,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-from sph_data import DATA, G, read_csv  # noqa: E402
+from sph_data import DATA, G, contact_time, read_csv  # noqa: E402
 
 V0 = 2.955
 
@@ -30,7 +31,8 @@ def curve(name):
 def run(out, D):
     d = read_csv(os.path.join(out, "penetration.csv"))
     s = (G / D) ** 0.5
-    return [t * s for t in d["t"]], [x / D for x in d["depth"]]
+    t0 = contact_time(d["t"], d["depth"])
+    return [(t - t0) * s for t in d["t"]], [x / D for x in d["depth"]]
 
 
 def main():

@@ -1,5 +1,6 @@
 """Shared helpers of the plot scripts: the experiment folder, a CSV reader that skips the
-'# source:' lines of the data files, and the peer code's dam-break P1 series."""
+'# source:' lines of the data files, the peer code's dam-break P1 series, and a water entry's
+time of first contact."""
 import csv
 import os
 
@@ -25,3 +26,17 @@ def read_peer_p1():
     """The peer's P1 series as (t*, p*) lists."""
     p = read_csv(os.path.join(DATA, PEER_P1))
     return p["time"], p["p"]
+
+
+def contact_time(t, depth):
+    """When a water entry's lowest point reaches the undisturbed surface (penetration.csv: depth
+    0), interpolated linearly between the samples around it; the first sample's time when the
+    series starts at depth 0 (body.gap = 0). As app::contact_time (apps/case/water_entry_case)."""
+    if not t or depth[0] > 0:
+        raise ValueError("penetration series starts below the surface (body.gap < 0) or is empty")
+    for k, d in enumerate(depth):
+        if d >= 0:
+            if k == 0:
+                return t[0]
+            return t[k - 1] + (t[k] - t[k - 1]) * (-depth[k - 1]) / (d - depth[k - 1])
+    raise ValueError("the body never reaches the surface")

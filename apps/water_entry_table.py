@@ -3,7 +3,8 @@
 
 usage: water_entry_table.py OUT_DIR [OUT_DIR ...] [--png FILE]
 Prints a Markdown table, one row per run: dx, D/dx, particles, steps, wall seconds and threads
-(summary.toml), depth/D at t sqrt(g/D) = 0.5, 1.0, 1.5, 1.9 (penetration.csv, interpolated), and
+(summary.toml), depth/D at t sqrt(g/D) = 0.5, 1.0, 1.5, 1.9 from first contact (penetration.csv,
+interpolated), and
 the RMS error against Sun et al. 2018's SPH (validation.toml: over t* in [0, 1.9], divided by
 their depth at 1.9) and the same over t* in [0, 1.0] (divided by their depth at 1.0); then Sun's
 own values. With --png,
@@ -12,7 +13,7 @@ draws every run's depth/D on one figure beside the references.
 import os
 import sys
 
-from sph_data import DATA, G, read_csv
+from sph_data import DATA, G, contact_time, read_csv
 
 T_STARS = (0.5, 1.0, 1.5, 1.9)
 
@@ -59,7 +60,8 @@ def main():
         dx = float(case["dx"])
         pen = read_csv(os.path.join(out, "penetration.csv"))
         s = (G / D) ** 0.5
-        ts = [t * s for t in pen["t"]]
+        t0 = contact_time(pen["t"], pen["depth"])  # time from first contact, as validation.toml
+        ts = [(t - t0) * s for t in pen["t"]]
         ds = [x / D for x in pen["depth"]]
         runs.append((dx, ts, ds))
         vals = " | ".join("%.3f" % interp(ts, ds, t) for t in T_STARS)

@@ -112,7 +112,7 @@ CaseDefinition<2> water_entry_case() {
     set_hydrostatic<2>(sim->particles(), s, Real(H));
     return sim;
   };
-  def.series = [](const ParameterSet&) {
+  def.series = [](const ParameterSet& p) {
     TimeSeriesSpec<2> bodies{"bodies.csv",
                              {"body", "x", "y", "angle", "vx", "vy", "omega", "fx", "fy", "torque"},
                              nullptr,
@@ -129,9 +129,14 @@ CaseDefinition<2> water_entry_case() {
                                }
                                return rows;
                              }};
-    TimeSeriesSpec<2> depth{"penetration.csv", {"depth"}, [](const Simulation<2>& sim) {
+    // The depth of the cylinder's lowest point below the undisturbed free surface y = H:
+    // H - (y_c - r), evaluated as (H + r) - y_c because the build starts the centre at
+    // (H + r) + gap: with body.gap = 0 the depth is exactly 0 at t = 0 and the series is the
+    // centre's displacement bit for bit. Negative while the body is still above the water.
+    const Real surface_to_centre = Real(p.real("water.depth") + p.real("body.diameter") / 2);
+    TimeSeriesSpec<2> depth{"penetration.csv", {"depth"}, [surface_to_centre](const Simulation<2>& sim) {
                               for (const auto& b : sim.boundaries())
-                                if (b.rigid) return std::vector<double>{b.initial_pose.centre.y() - b.pose.centre.y()};
+                                if (b.rigid) return std::vector<double>{surface_to_centre - b.pose.centre.y()};
                               return std::vector<double>{0.0};
                             }};
     TimeSeriesSpec<2> walls{"walls.csv", {"inside_solids"}, [](const Simulation<2>& sim) {
@@ -149,7 +154,10 @@ CaseDefinition<2> water_entry_case() {
         depth.push_back(row[1]);
       }
       const double D = p.real("body.diameter");
-      const double t_end = t.empty() ? 0 : t.back() * std::sqrt(9.81 / D);
+      // Times from the first contact, as penetration_rms_error measures them (throws for a series
+      // without one).
+      const double t_contact = contact_time(t, depth);
+      const double t_end = (t.back() - t_contact) * std::sqrt(9.81 / D);
       const double t_max = std::min(1.9, t_end);
       const double rms = penetration_rms_error(t, depth, D, sun2018_sph_curve(data), t_max);
       std::fprintf(stderr, "[water_entry] RMS of depth/D against Sun et al. 2018 SPH over t* in [0, %.2f]: %.4f of "
@@ -198,13 +206,29 @@ PenetrationCurve sun2018_sph_curve(const std::filesystem::path& data_dir) {
   return c;
 }
 
+double contact_time(const std::vector<double>& t, const std::vector<double>& depth) {
+  if (t.empty() || t.size() != depth.size()) throw std::invalid_argument("contact_time: no samples, or t and depth differ in length");
+  if (depth.front() > 0)
+    throw std::invalid_argument("contact_time: the body starts below the surface (depth " + number_text(depth.front()) +
+                                " m at t = " + number_text(t.front()) + " s, body.gap < 0): no contact in the series");
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    if (depth[k] < 0) continue;
+    if (k == 0) return t[0];  // touching at the start (body.gap = 0)
+    // The surface lies between the samples k - 1 (above) and k: linear in between.
+    return t[k - 1] + (t[k] - t[k - 1]) * (-depth[k - 1]) / (depth[k] - depth[k - 1]);
+  }
+  throw std::invalid_argument("contact_time: the body never reaches the surface (largest depth " +
+                              number_text(*std::max_element(depth.begin(), depth.end())) + " m)");
+}
+
 double penetration_rms_error(const std::vector<double>& t, const std::vector<double>& depth, double diameter,
                              const PenetrationCurve& reference, double t_star_max, double g) {
   const double scale = std::sqrt(g / diameter);
+  const double t_contact = contact_time(t, depth);
   double sum = 0;
   int n = 0;
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const double ts = t[k] * scale;
+    const double ts = (t[k] - t_contact) * scale;
     if (ts < 0 || ts > t_star_max + 1e-9) continue;
     const double e = depth[k] / diameter - reference.at(ts);
     sum += e * e;

@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -99,4 +100,86 @@ TEST_CASE("water entry: Bullet falls with the case's gravity, none leaves a body
     CHECK(row[3] == y0);   // y
     CHECK(row[6] == 0);    // vy
   }
+}
+
+TEST_CASE("water entry: penetration.csv is the lowest point's depth below the surface, from first contact",
+          "[runner][coupling]") {
+  // Released 2 cm above the water at 2.955 m/s: the depth starts at -gap, and the lowest point
+  // reaches the surface a little after free flight would, t_free = (sqrt(V0^2 + 2 g gap) - V0) / g
+  // = 6.69 ms: the fluid pushes on the body from 2h = 2.7 cm off (its virtual particles reach
+  // that far), and at dx = 2 cm it slows it from 2.955 to 2.36 m/s before contact (measured:
+  // contact at 7.28 ms).
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const double gap = 0.02, H = 0.3, r = 0.055, V0 = 2.955, g = 9.81;
+  const auto out = scratch("gap");
+  auto args = coarse(out, 0.03);
+  args.insert(args.end(), {"--set", "body.gap=" + std::to_string(gap)});
+  REQUIRE(run(args) == 0);
+  omp_set_num_threads(threads);
+  const auto pen = io::TimeSeries::load(out / "penetration.csv");
+  const auto bodies = io::TimeSeries::load(out / "bodies.csv");
+  REQUIRE(pen.rows().size() == bodies.rows().size());
+  REQUIRE(pen.rows().size() > 10);
+  CHECK(pen.rows().front()[1] == Approx(-gap).margin(1e-15));
+  for (std::size_t k = 0; k < pen.rows().size(); ++k)
+    CHECK(pen.rows()[k][1] == (H + r) - bodies.rows()[k][3]);  // H - (y_c - r), y from bodies.csv
+  std::vector<double> t, depth;
+  for (const auto& row : pen.rows()) {
+    t.push_back(row[0]);
+    depth.push_back(row[1]);
+  }
+  const double t_free = (std::sqrt(V0 * V0 + 2 * g * gap) - V0) / g;
+  const double t_contact = app::contact_time(t, depth);
+  INFO("contact at " << t_contact << " s, free flight " << t_free << " s");
+  CHECK(t_contact > t_free);
+  CHECK(t_contact < t_free + 1e-3);
+  // Between the samples around it the lowest point crosses y = H.
+  std::size_t k = 0;
+  while (t[k] < t_contact) ++k;
+  CHECK(bodies.rows()[k - 1][3] - r > H);
+  CHECK(bodies.rows()[k][3] - r <= H);
+  CHECK(depth.back() > 0.03);  // it went in
+}
+
+TEST_CASE("water entry: the RMS against Sun et al. counts time from first contact", "[coupling]") {
+  const auto sun = app::sun2018_sph_curve(SPH_TEST_DATA_DIR);
+  const double D = 0.11, scale = std::sqrt(9.81 / D);
+  // Touching at the start (body.gap = 0): the contact time is 0 and the RMS the plain one over
+  // t* = t sqrt(g/D), bit for bit (a penetration 10% deeper than Sun's, sampled every 0.5 ms).
+  std::vector<double> t0, depth0;
+  for (int k = 0; k * 5e-4 <= 0.21; ++k) {
+    t0.push_back(k * 5e-4);
+    depth0.push_back(k == 0 ? 0 : 1.1 * D * sun.at(k * 5e-4 * scale));
+  }
+  CHECK(app::contact_time(t0, depth0) == 0);
+  double sum = 0;
+  int n = 0;
+  for (std::size_t k = 0; k < t0.size(); ++k) {
+    const double ts = t0[k] * scale;
+    if (ts > 1.9 + 1e-9) continue;
+    const double e = depth0[k] / D - sun.at(ts);
+    sum += e * e;
+    ++n;
+  }
+  const double rms0 = app::penetration_rms_error(t0, depth0, D, sun, 1.9);
+  CHECK(rms0 == std::sqrt(sum / n) / sun.at(1.9));
+  // The same entry after 15 samples (7.5 ms) of flight above the water, depth < 0: it is
+  // compared from its contact on, so the RMS is the same (to the round-off of shifting t).
+  const double t_c = 15 * 5e-4;
+  std::vector<double> t, depth;
+  for (int k = 0; k < 15; ++k) {
+    t.push_back(k * 5e-4);
+    depth.push_back(-2.955 * (t_c - k * 5e-4));
+  }
+  for (std::size_t k = 0; k < t0.size(); ++k) {
+    t.push_back(t_c + t0[k]);
+    depth.push_back(depth0[k]);
+  }
+  CHECK(app::contact_time(t, depth) == Approx(t_c).margin(1e-15));
+  const double rms = app::penetration_rms_error(t, depth, D, sun, 1.9);
+  INFO("RMS from contact " << rms << ", touching at the start " << rms0);
+  CHECK(rms == Approx(rms0).epsilon(1e-12));
+  // A body that starts under water has no contact in its series.
+  CHECK_THROWS_AS(app::contact_time({0, 1e-3}, {0.01, 0.02}), std::invalid_argument);
 }
