@@ -19,12 +19,20 @@ CaseDefinition<2> dam_break_case() {
   def.defaults.end_time = 2.5;
   def.defaults.snapshot_interval = 0.05;
   def.defaults.lj_strength = 5 * 9.81 * 0.6;  // 5 g H (DESIGN.md)
+  // Buchner's sensors on the right wall (declared at the default tank.length; `derive` moves them
+  // onto the wall of the tank actually built).
   def.defaults.probes = {{"P1", {3.22, 0.16}, {-1.0, 0.0}}, {"P2", {3.22, 0.584}, {-1.0, 0.0}}};
   def.declare = [](ParameterSet& p) {
     p.declare_real("tank.length", 3.22, "m", "tank length (inner)", 0.01, 1e3);
     p.declare_real("tank.height", 1.8, "m", "tank height (inner; the tank is closed)", 0.01, 1e3);
     p.declare_real("column.length", 1.2, "m", "water column length, against the left wall", 0.001, 1e3);
     p.declare_real("column.height", 0.6, "m", "water column height H", 0.001, 1e3);
+  };
+  def.derive = [](ParameterSet& p) {
+    // The default probes follow the right wall, x = tank.length, at Buchner's heights.
+    std::vector<Probe> probes = p.probes("probes");
+    for (Probe& q : probes) q.at[0] = p.real("tank.length");
+    p.derive_default("probes", probes);
   };
   def.build = [](const ParameterSet& p) {
     Settings<2> s = settings_from<2>(p);

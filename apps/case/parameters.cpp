@@ -617,6 +617,13 @@ bool ParameterSet::is_set(const std::string& key) const {
   return set_.at(key);
 }
 
+void ParameterSet::derive_default(const std::string& key, ParamValue value) {
+  const ParamSpec& s = spec(key);
+  if (set_.at(key)) return;
+  set_value(s, std::move(value), "default of '" + key + "'");
+  set_[key] = false;
+}
+
 // Documents ----------------------------------------------------------------------------------------
 
 std::string ParameterSet::help() const {

@@ -83,6 +83,10 @@ class ParameterSet {
   const std::vector<Probe>& probes(const std::string& key) const;
   /// True when the value came from a file or an override rather than the default.
   bool is_set(const std::string& key) const;
+  /// A default that follows other keys (e.g. probes on a wall at x = tank.length): replaces the
+  /// value of `key` when no file or override set it, checked as any value, and leaves is_set()
+  /// false. Does nothing when the key was set.
+  void derive_default(const std::string& key, ParamValue value);
 
   /// Every declared key with type, default, unit, range/choices and description (for --help).
   std::string help() const;

@@ -376,6 +376,7 @@ int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
       params.load_file(dir / "case.toml");
       for (const auto& s : cli.options.sets) params.set_override(s);
     }
+    if (def.derive) def.derive(params);
     if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);
     Run<D> run(def, std::move(params), cli.options);
     return run.execute();

@@ -43,6 +43,10 @@ struct CaseDefinition {
   SolverDefaults defaults;
   /// Declares the case's own keys (geometry, probes, ...).
   std::function<void(ParameterSet&)> declare;
+  /// Defaults that follow other keys (optional): called once the case file and the overrides are
+  /// read, it sets what the user left unset through ParameterSet::derive_default (the dam break's
+  /// probes on the right wall at x = tank.length). case.toml then holds the derived values.
+  std::function<void(ParameterSet&)> derive;
   /// Builds the simulation from the parameters: particles laid, initial state set, domain set;
   /// not yet initialized. Throws CaseError for inconsistent input.
   std::function<std::unique_ptr<Simulation<D>>(const ParameterSet&)> build;

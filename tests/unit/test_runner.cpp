@@ -161,3 +161,28 @@ TEST_CASE("runner: a probe with a sensor face samples the face at spacing <= dx"
   params.set_override("probes=[{name=\"S\", at=[3.22, 0.16], size=0.09}]");
   CHECK_THROWS_WITH(app::probe_points<2>(params), Catch::Contains("'S'") && Catch::Contains("normal"));
 }
+
+TEST_CASE("runner: the dam break's default probes stay on the right wall, x = tank.length", "[runner]") {
+  const auto out = scratch("short_tank");
+  auto args = coarse(out, 0.01);
+  args.insert(args.end(), {"--set", "tank.length=2.0"});
+  REQUIRE(run(args) == 0);
+  // The effective case (what a restart reads back) holds the probes where they were read.
+  auto params = app::case_parameters(app::dam_break_case());
+  params.load_file(out / "case.toml");
+  const auto& probes = params.probes("probes");
+  REQUIRE(probes.size() == 2);
+  CHECK(probes[0].name == "P1");
+  CHECK(probes[0].at == std::vector<double>{2.0, 0.16});
+  CHECK(probes[1].at == std::vector<double>{2.0, 0.584});
+  CHECK(probes[0].normal == std::vector<double>{-1.0, 0.0});
+  // Probes given in the case are left where they are.
+  const auto own = scratch("own_probes");
+  args = coarse(own, 0.01);
+  args.insert(args.end(), {"--set", "tank.length=2.0", "--set", "probes=[{name=\"Q\", at=[1.5, 0.1]}]"});
+  REQUIRE(run(args) == 0);
+  auto own_params = app::case_parameters(app::dam_break_case());
+  own_params.load_file(own / "case.toml");
+  REQUIRE(own_params.probes("probes").size() == 1);
+  CHECK(own_params.probes("probes")[0].at == std::vector<double>{1.5, 0.1});
+}
