@@ -169,9 +169,15 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
     return;
   }
   std::vector<Rates> rates(bodies_.size());
+  struct Start {
+    btTransform T;
+    btVector3 v, w;
+  };
+  std::vector<Start> start(bodies_.size());
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const auto& c = bodies_[k];
     btRigidBody& b = *c.body;
+    start[k] = {b.getCenterOfMassTransform(), b.getLinearVelocity(), b.getAngularVelocity()};
     if (c.motion) {
       // Kinematic: Bullet reads the new transform and derives the velocity it pushes with.
       b.setWorldTransform(transform_of<D>(c.motion(t0 + dt)));
@@ -191,7 +197,20 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
       sim.place_body(c.boundary, prescribed<D>(c.motion, t0 + dt));
       continue;
     }
-    auto pose = pose_of<D>(*c.body);
+    btRigidBody& b = *c.body;
+    if (!world_->in_contact(b)) {
+      // Bullet's semi-implicit Euler moved the body by dt v_new, first order in dt. Without
+      // contact points the velocities changed over the step by the midpoint load and gravity
+      // alone, so the trapezoidal rule x_new = x_old + dt (v_old + v_new) / 2 (and the rotation
+      // by the mean angular velocity, Bullet's exponential map) is second order like the fluid's
+      // scheme, and exact for a constant acceleration: y0 - g t^2 / 2 in free fall. With contacts
+      // Bullet's position is kept: its impulses are meant for x_old + dt v_new.
+      btTransform T;
+      btTransformUtil::integrateTransform(start[k].T, (start[k].v + b.getLinearVelocity()) * btScalar(0.5),
+                                          (start[k].w + b.getAngularVelocity()) * btScalar(0.5), dt, T);
+      b.proceedToTransform(T);
+    }
+    auto pose = pose_of<D>(b);
     set_rates<D>(pose, rates[k]);
     sim.place_body(c.boundary, pose);
   }

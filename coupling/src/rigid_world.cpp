@@ -84,6 +84,15 @@ void RigidWorld::add_static_box(const std::array<double, 3>& lo, const std::arra
 
 void RigidWorld::step(double dt) { impl_->world.stepSimulation(dt, 0); }
 
+bool RigidWorld::in_contact(const btRigidBody& body) const {
+  btCollisionDispatcher& d = impl_->dispatcher;  // Bullet's accessors are not const
+  for (int i = 0; i < d.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = d.getManifoldByIndexInternal(i);
+    if ((m->getBody0() == &body || m->getBody1() == &body) && m->getNumContacts() > 0) return true;
+  }
+  return false;
+}
+
 btDiscreteDynamicsWorld& RigidWorld::world() { return impl_->world; }
 
 }  // namespace coupling

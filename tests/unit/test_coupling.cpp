@@ -68,10 +68,12 @@ TEST_CASE("a coupled body alone falls as g t^2 / 2 and carries its particles", "
   const double t = sim.time();
   REQUIRE(t == Approx(steps * s.dt));
   const auto pose = coupling::pose_of<2>(body);
-  // Bullet's semi-implicit Euler: y_n = y0 - g dt^2 n (n + 1) / 2 = y0 - g t^2 / 2 - g t dt / 2.
-  // The bound g t dt is that first-order error with a factor 2 to spare.
+  // Without contacts the pose follows the mean of the old and new velocities (trapezoidal
+  // rule), exact for a constant acceleration: y0 - g t^2 / 2 to round-off. Bullet's
+  // semi-implicit Euler alone, y_n = y0 - g t^2 / 2 - g t dt / 2, is 4.9e-5 m off here.
   const double exact = 1.0 - 9.81 * t * t / 2;
-  CHECK(std::abs(pose.centre.y() - exact) < 9.81 * t * s.dt);
+  INFO("y - (y0 - g t^2 / 2) = " << pose.centre.y() - exact << " m");
+  CHECK(std::abs(pose.centre.y() - exact) < 2e-12);
   CHECK(pose.velocity.y() == Approx(-9.81 * t).epsilon(1e-9));
   CHECK(pose.centre.x() == 0.5);
   CHECK(sim.boundaries()[index].pose.centre.y() == pose.centre.y());

@@ -10,7 +10,9 @@
 ///     the first stage (constant acceleration), without touching Bullet;
 ///   - after the full stage, applies the midpoint load (applyCentralForce/applyTorque), advances
 ///     the world by exactly dt (stepSimulation(dt, 0): contacts with walls and other bodies are
-///     resolved there) and reads the new centre-of-mass transform and velocities;
+///     resolved there) and reads the new centre-of-mass transform and velocities; a body without
+///     contact points is then moved from its start by the mean of its old and new velocities
+///     (trapezoidal rule, second order like the fluid) instead of Bullet's dt v_new;
 /// and moves the body's particles: x_k = x_c + R r_k, v_k = v_c + omega x (x_k - x_c).
 /// Kinematic bodies follow a prescribed motion and push the others through Bullet's contacts.
 ///

@@ -51,6 +51,11 @@ class RigidWorld {
   /// interpolation). Forces must be applied before every call: Bullet clears them.
   void step(double dt);
 
+  /// Whether the last step had contact points on the body: a persistent manifold of Bullet's
+  /// dispatcher between it and another body holds at least one point (within Bullet's contact
+  /// breaking threshold, so touching or about to).
+  bool in_contact(const btRigidBody& body) const;
+
   int dimension() const { return dimension_; }
   btDiscreteDynamicsWorld& world();
 
