@@ -27,6 +27,7 @@ std::size_t ParticleSet<D>::add(const Vec<D>& pos, const Vec<D>& vel, Real densi
   body.push_back(owner);
   id.push_back(static_cast<std::uint32_t>(id.size()));
   normal.push_back(wall_normal);
+  normal_body.push_back(wall_normal);
   x_body.push_back(pos);
   v_wall.push_back(k == Kind::fluid ? Vec<D>::Zero() : vel);
   return x.size() - 1;
@@ -49,6 +50,7 @@ void ParticleSet<D>::permute(const std::vector<std::uint32_t>& order) {
   apply_order(x, order, sv);
   apply_order(v, order, sv);
   apply_order(normal, order, sv);
+  apply_order(normal_body, order, sv);
   apply_order(x_body, order, sv);
   apply_order(v_wall, order, sv);
   apply_order(rho, order, sr);

@@ -45,6 +45,7 @@ std::int32_t Simulation<D>::add_body(const std::string& name, std::unique_ptr<Bo
   auto& P = particles_;
   for (std::size_t i = first; i < P.size(); ++i) {
     P.x_body[i] = pose.to_body(P.x[i]);
+    P.normal_body[i] = pose.rotation.transpose() * P.normal[i];
     P.v_wall[i] = pose.velocity_at(P.x[i]);
     P.v[i] = P.v_wall[i];
   }
@@ -62,6 +63,7 @@ std::int32_t Simulation<D>::add_body(const std::string& name, std::unique_ptr<Bo
     if (q.kind == Kind::fluid) throw std::invalid_argument("add_body '" + name + "': a fluid particle in the set");
     const std::size_t i = P.add(q.x, pose.velocity_at(q.x), rho0, mass, q.kind, body, q.normal);
     P.x_body[i] = pose.to_body(q.x);
+    P.normal_body[i] = pose.rotation.transpose() * q.normal;
     P.v_wall[i] = P.v[i];
   }
   Boundary<D> b;
@@ -78,15 +80,13 @@ template <int D>
 void Simulation<D>::place_body(std::int32_t body, const RigidPose<D>& pose) {
   auto& b = boundaries_.at(static_cast<std::size_t>(body));
   if (!b.rigid) throw std::logic_error("place_body: boundary '" + b.name + "' is not a rigid body");
-  // Normals turn with the body: n_new = R_new R_old^T n_old (renormalised against round-off).
-  const Mat<D> turn = pose.rotation * b.pose.rotation.transpose();
+  // Normals from the pose, n = R n_body, like the positions: turned step by step
+  // (n_new = R_new R_old^T n_old) they would gather the round-off of every step.
   auto& P = particles_;
   auto place = [&](std::size_t i) {
     P.x[i] = pose.to_lab(P.x_body[i]);
     P.v_wall[i] = pose.velocity_at(P.x[i]);
-    const Vec<D> n = turn * P.normal[i];
-    const Real len = n.norm();
-    P.normal[i] = len > 0 ? Vec<D>(n / len) : n;
+    P.normal[i] = pose.rotation * P.normal_body[i];
   };
   // Before the first neighbour search the member lists are not built yet.
   if (initialized_) {

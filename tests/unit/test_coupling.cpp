@@ -13,7 +13,9 @@
 #include <sph/geometry.hpp>
 #include <sph/simulation.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -340,3 +342,42 @@ TEST_CASE("a prescribed motion's pose carries its acceleration, and acceleration
   CHECK((pose.acceleration_at(x) - expected).norm() < 1e-5);
 }
 
+
+TEST_CASE("a body's normals are R n_body at every pose, not turned step by step", "[coupling]") {
+  auto s = settings_fixed_dt();
+  Simulation<2> sim(s);
+  const sph::Polygon square{Vec<2>(0.45, 0.45), Vec<2>(0.55, 0.45), Vec<2>(0.55, 0.55), Vec<2>(0.45, 0.55)};
+  sph::RigidPose<2> pose;
+  pose.centre = Vec<2>(0.5, 0.5);
+  const auto b = sim.add_body("square", sph::make_boundary_treatment<2>("coupled_dynamic"), sph::polygon_solid(square),
+                              pose);
+  const auto& P = sim.particles();
+  const std::vector<Vec<2>> n0 = P.normal;  // as laid, the body at rest (not initialized: no reordering)
+  // 10^5 small turns summing to 1 rad.
+  const int steps = 100000;
+  const double total = 1.0;
+  // The step-by-step rule on the first particle with a normal, for comparison.
+  std::size_t probe = 0;
+  while (P.body[probe] != b || n0[probe].norm() == 0) ++probe;
+  Vec<2> turned = n0[probe];
+  sph::Mat<2> previous = pose.rotation;
+  for (int k = 1; k <= steps; ++k) {
+    pose.rotation = sph::rotation_2d(Real(total * k / steps));
+    sim.place_body(b, pose);
+    turned = pose.rotation * previous.transpose() * turned;
+    turned /= turned.norm();
+    previous = pose.rotation;
+  }
+  const sph::Mat<2> R = sph::rotation_2d(Real(total));
+  double worst = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.body[i] != b || n0[i].norm() == 0) continue;
+    worst = std::max(worst, double((P.normal[i] - R * n0[i]).norm()));
+    ++count;
+  }
+  REQUIRE(count > 10);
+  INFO("largest |n - R n0| over " << count << " normals: " << worst << "; turned step by step: "
+                                  << (turned - R * n0[probe]).norm());
+  CHECK(worst <= 4 * std::numeric_limits<Real>::epsilon());
+}

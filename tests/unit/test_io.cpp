@@ -89,6 +89,7 @@ ParticleSet<D> random_particles(std::size_t n, unsigned seed) {
            owner, vec().normalized());
     ps.p.back() = static_cast<Real>(u(rng) * 1e4);
     ps.x_body.back() = vec();
+    ps.normal_body.back() = vec().normalized();
     ps.v_wall.back() = vec();
     ps.id.back() = static_cast<std::uint32_t>(rng());
   }
@@ -127,6 +128,7 @@ void check_checkpoint_round_trip() {
   CHECK(same_bits(read.v, written.v));
   CHECK(same_bits(read.normal, written.normal));
   CHECK(same_bits(read.x_body, written.x_body));
+  CHECK(same_bits(read.normal_body, written.normal_body));
   CHECK(same_bits(read.v_wall, written.v_wall));
   CHECK(same_bits(read.rho, written.rho));
   CHECK(same_bits(read.p, written.p));

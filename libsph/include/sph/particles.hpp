@@ -42,6 +42,10 @@ struct ParticleSet {
   /// Position in the owner's frame at creation (body coordinates for rigid bodies, lab frame for
   /// fixed walls). Treatments and the coupling move virtual particles from it.
   std::vector<Vec<D>> x_body;
+  /// `normal` in the owner's frame at creation, like x_body. A rigid body's normals are
+  /// R normal_body at every pose (Simulation::place_body), so they do not drift as normals turned
+  /// step by step (R_new R_old^T n_old) would.
+  std::vector<Vec<D>> normal_body;
   /// Velocity of the solid itself at a virtual particle (zero for fixed walls, set by the body's
   /// motion). `v` is what the particle shows the fluid, which a treatment may mirror (eq 20).
   std::vector<Vec<D>> v_wall;

@@ -86,7 +86,8 @@ class Simulation {
   /// cannot check this body.
   std::int32_t add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
                         const std::vector<VirtualParticle<D>>& own, const RigidPose<D>& pose);
-  /// Moves a body's virtual particles rigidly to `pose` (position, normal, wall velocity).
+  /// Moves a body's virtual particles rigidly to `pose` (position R x_body, normal R normal_body,
+  /// wall velocity).
   void place_body(std::int32_t body, const RigidPose<D>& pose);
   /// After reading a checkpoint: a body's pose as laid and its pose now (particles not moved).
   void restore_body(std::int32_t body, const RigidPose<D>& initial, const RigidPose<D>& pose);

@@ -17,7 +17,8 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bumped whenever the layout changes, so an old file fails loudly instead of loading wrongly.
-constexpr int checkpoint_version = 1;
+// 2: normal_body (body-frame normals) added.
+constexpr int checkpoint_version = 2;
 
 using detail::Handle;
 
@@ -170,7 +171,8 @@ void write_checkpoint(const fs::path& file, const ParticleSet<D>& particles,
   const bool same =
       particles.v.size() == n && particles.rho.size() == n && particles.p.size() == n &&
       particles.m.size() == n && particles.kind.size() == n && particles.body.size() == n &&
-      particles.id.size() == n && particles.normal.size() == n && particles.x_body.size() == n &&
+      particles.id.size() == n && particles.normal.size() == n && particles.normal_body.size() == n &&
+      particles.x_body.size() == n &&
       particles.v_wall.size() == n;
   if (!same) throw std::invalid_argument("write_checkpoint: particle fields differ in length");
   for (const auto& entry : meta.scalars) check_key(entry.first);
@@ -187,6 +189,8 @@ void write_checkpoint(const fs::path& file, const ParticleSet<D>& particles,
     ctx.write_dataset(root, "x", file_real(), native_real(), raw<D>(particles.x), rows, D);
     ctx.write_dataset(root, "v", file_real(), native_real(), raw<D>(particles.v), rows, D);
     ctx.write_dataset(root, "normal", file_real(), native_real(), raw<D>(particles.normal), rows,
+                      D);
+    ctx.write_dataset(root, "normal_body", file_real(), native_real(), raw<D>(particles.normal_body), rows,
                       D);
     ctx.write_dataset(root, "v_wall", file_real(), native_real(), raw<D>(particles.v_wall), rows,
                       D);
@@ -260,6 +264,7 @@ void read_checkpoint(const fs::path& file, ParticleSet<D>& particles, Checkpoint
   ps.x.resize(count);
   ps.v.resize(count);
   ps.normal.resize(count);
+  ps.normal_body.resize(count);
   ps.x_body.resize(count);
   ps.v_wall.resize(count);
   ps.rho.resize(count);
@@ -271,6 +276,7 @@ void read_checkpoint(const fs::path& file, ParticleSet<D>& particles, Checkpoint
   ctx.read_dataset(root, "x", native_real(), raw<D>(ps.x), n, D);
   ctx.read_dataset(root, "v", native_real(), raw<D>(ps.v), n, D);
   ctx.read_dataset(root, "normal", native_real(), raw<D>(ps.normal), n, D);
+  ctx.read_dataset(root, "normal_body", native_real(), raw<D>(ps.normal_body), n, D);
   ctx.read_dataset(root, "x_body", native_real(), raw<D>(ps.x_body), n, D);
   ctx.read_dataset(root, "v_wall", native_real(), raw<D>(ps.v_wall), n, D);
   ctx.read_dataset(root, "rho", native_real(), ps.rho.data(), n);
