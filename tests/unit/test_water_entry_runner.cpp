@@ -87,10 +87,13 @@ TEST_CASE("water entry: Bullet falls with the case's gravity, none leaves a body
   // gravity = [0, 0] and a body at rest 5 cm above the water (beyond the kernel's reach, 2h =
   // 2.7 cm): nothing acts on it, so it must not move at all. With Bullet's gravity fixed at
   // -9.81 m/s^2 it would fall 9.81 * 0.03^2 / 2 = 4.4 mm in 0.03 s.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
   const auto out = scratch("no_gravity");
   auto args = coarse(out, 0.03);
   args.insert(args.end(), {"--set", "gravity=[0, 0]", "--set", "body.velocity=0", "--set", "body.gap=0.05"});
   REQUIRE(run(args) == 0);
+  omp_set_num_threads(threads);
   const double y0 = 0.3 + 0.055 + 0.05;  // water.depth + D / 2 + gap
   const auto bodies = io::TimeSeries::load(out / "bodies.csv");
   REQUIRE(bodies.rows().size() > 10);
