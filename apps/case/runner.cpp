@@ -267,6 +267,11 @@ class Run {
       const RigidPose<D> pose = read_pose<D>(it->second, at);
       sim_->restore_body(static_cast<std::int32_t>(b), initial, pose);
     }
+    // A checkpoint written before drivers kept a state has none: they start from the poses alone.
+    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
+      const auto it = meta.arrays.find("driver_" + std::to_string(k));
+      if (it != meta.arrays.end()) sim_->drivers()[k]->restore_state(it->second);
+    }
     sim_->initialize(true);
     const double t = meta.time;
     if (fs::exists(dir_ / "probes.csv")) {
@@ -333,6 +338,12 @@ class Run {
       append_pose(a, B.initial_pose);
       append_pose(a, B.pose);
       meta.arrays["body_" + std::to_string(b)] = a;
+    }
+    // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
+    // start its solver): without it a restart in contact would not continue bit for bit.
+    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
+      auto state = sim_->drivers()[k]->state();
+      if (!state.empty()) meta.arrays["driver_" + std::to_string(k)] = std::move(state);
     }
     io::write_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
     flush();

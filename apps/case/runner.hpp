@@ -9,7 +9,8 @@
 ///   DIR/<series>.csv        case-specific time series (e.g. front.csv)
 ///   DIR/particles.xdmf      the snapshot series for ParaView
 ///   DIR/snapshots/*.h5      one HDF5 file per snapshot
-///   DIR/checkpoint.h5       the latest checkpoint (particles, clock, rigid bodies' poses)
+///   DIR/checkpoint.h5       the latest checkpoint (particles, clock, rigid bodies' poses, what
+///                           the body drivers keep: Bullet's contact points)
 ///   DIR/summary.toml        particles, steps and wall seconds of the run
 /// Exit codes: 0 done, 1 unexpected error, 2 bad input, 3 the simulation failed (message says why).
 #include "case/command_line.hpp"

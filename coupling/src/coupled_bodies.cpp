@@ -218,7 +218,28 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
 
 template <int D>
 void CoupledBodies<D>::restored(sph::Simulation<D>& sim) {
-  for (const auto& c : bodies_) set_pose<D>(*c.body, sim.boundaries().at(static_cast<std::size_t>(c.boundary)).pose);
+  for (const auto& c : bodies_) {
+    btRigidBody& b = *c.body;
+    set_pose<D>(b, sim.boundaries().at(static_cast<std::size_t>(c.boundary)).pose);
+    // What a step leaves in Bullet besides the pose: the interpolation transform, from which a
+    // kinematic body's velocity is derived at the next step (saveKinematicState), and the
+    // interpolation velocities.
+    b.setInterpolationWorldTransform(b.getCenterOfMassTransform());
+    b.setInterpolationLinearVelocity(b.getLinearVelocity());
+    b.setInterpolationAngularVelocity(b.getAngularVelocity());
+  }
+  world_->restore_contacts(restored_contacts_);
+  restored_contacts_.clear();
+}
+
+template <int D>
+std::vector<double> CoupledBodies<D>::state() const {
+  return world_->contact_state();
+}
+
+template <int D>
+void CoupledBodies<D>::restore_state(const std::vector<double>& state) {
+  restored_contacts_ = state;
 }
 
 template sph::RigidPose<2> pose_of<2>(const btRigidBody&);

@@ -381,3 +381,93 @@ TEST_CASE("a body's normals are R n_body at every pose, not turned step by step"
                                   << (turned - R * n0[probe]).norm());
   CHECK(worst <= 4 * std::numeric_limits<Real>::epsilon());
 }
+
+namespace {
+
+// A disc and a box dropped on a floor from 1 cm and 5 mm, no fluid: both rest on it through
+// Bullet's contact, the box on its face with four contact points (two corners at either end of
+// the unit depth), whose impulses the solver shares out iteratively from the cached ones.
+struct Resting {
+  std::unique_ptr<Simulation<2>> sim;
+  std::shared_ptr<coupling::RigidWorld> world;
+  std::shared_ptr<coupling::CoupledBodies<2>> bodies;
+  btRigidBody* disc = nullptr;
+  btRigidBody* box = nullptr;
+};
+
+Resting resting_bodies() {
+  const auto s = settings_fixed_dt();
+  Resting r;
+  r.sim = std::make_unique<Simulation<2>>(s);
+  r.world = std::make_shared<coupling::RigidWorld>(s.gravity);
+  r.world->add_static_box({0, -0.1, 0}, {1, 0, 0});  // top at y = 0
+  r.bodies = std::make_shared<coupling::CoupledBodies<2>>(r.world);
+  const double radius = 0.05;
+  r.disc = &r.world->create_body(coupling::circle_shape(radius), 1.0, at(0.3, 0.06));
+  r.bodies->attach(*r.sim, *r.disc, "disc", sph::make_boundary_treatment<2>("dynamic"),
+                   sph::circle_solid(Vec<2>(0.3, 0.06), Real(radius), s.dx));
+  const sph::Polygon square{Vec<2>(-0.04, -0.04), Vec<2>(0.04, -0.04), Vec<2>(0.04, 0.04), Vec<2>(-0.04, 0.04)};
+  r.box = &r.world->create_body(coupling::polygon_shape(square), 1.0, at(0.7, 0.045));
+  sph::Polygon placed;
+  for (const auto& v : square) placed.push_back(Vec<2>(0.7, 0.045) + v);
+  r.bodies->attach(*r.sim, *r.box, "box", sph::make_boundary_treatment<2>("dynamic"), sph::polygon_solid(placed));
+  r.sim->initialize();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("a restart in Bullet's contact continues bit for bit: the contact points go through the checkpoint",
+          "[coupling]") {
+  constexpr int before = 1500, after = 500;  // restarted at 0.15 s, compared at 0.2 s
+  auto whole = resting_bodies();
+  for (int n = 0; n < before + after; ++n) whole.sim->step();
+  auto first = resting_bodies();
+  for (int n = 0; n < before; ++n) first.sim->step();
+  REQUIRE(first.world->in_contact(*first.disc));
+  REQUIRE(first.world->in_contact(*first.box));
+  // The box rests on its face: several points share its weight.
+  int box_points = 0;
+  auto& dispatcher = *first.world->world().getDispatcher();
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    if (m->getBody0() == first.box || m->getBody1() == first.box) box_points += m->getNumContacts();
+  }
+  CHECK(box_points == 4);
+  // What the runner's checkpoint keeps (tests/unit/test_io: its round trip is bit-exact): the
+  // particles, the clock, the bodies' poses and the driver's state, into the case built afresh.
+  auto restart = [&](bool with_contacts) {
+    auto second = resting_bodies();
+    second.sim->particles() = first.sim->particles();
+    second.sim->restore(first.sim->time(), first.sim->step_count());
+    for (std::int32_t b : {0, 1}) {
+      const auto& B = first.sim->boundaries()[static_cast<std::size_t>(b)];
+      second.sim->restore_body(b, B.initial_pose, B.pose);
+    }
+    if (with_contacts) second.bodies->restore_state(first.bodies->state());
+    second.sim->initialize(true);
+    for (int n = 0; n < after; ++n) second.sim->step();
+    return second;
+  };
+  auto same = [](const btRigidBody& a, const btRigidBody& b) {
+    const auto p = coupling::pose_of<2>(a), q = coupling::pose_of<2>(b);
+    return p.centre == q.centre && p.rotation == q.rotation && p.velocity == q.velocity && p.omega == q.omega;
+  };
+  auto off = [](const btRigidBody& a, const btRigidBody& b) {
+    return double((coupling::pose_of<2>(a).centre - coupling::pose_of<2>(b).centre).norm());
+  };
+  const auto split = restart(true);
+  CHECK(same(*split.disc, *whole.disc));
+  CHECK(same(*split.box, *whole.box));
+  CHECK(split.sim->particles().x == whole.sim->particles().x);
+  // The poses alone do not (the manifolds rebuilt fresh: one point, no cached impulse, at the
+  // first step; measured 1.5e-8 m off after one step, 5.4e-11 m after 500): the test sees it.
+  const auto poses_only = restart(false);
+  INFO("restarted from the poses alone, 0.05 s later: disc " << off(*poses_only.disc, *whole.disc) << " m, box "
+                                                             << off(*poses_only.box, *whole.box) << " m off");
+  CHECK_FALSE((same(*poses_only.disc, *whole.disc) && same(*poses_only.box, *whole.box)));
+  // Both rest on the floor (centre about one radius, half a side up) and touch it.
+  CHECK(std::abs(coupling::pose_of<2>(*whole.disc).centre.y() - 0.05) < 0.005);
+  CHECK(std::abs(coupling::pose_of<2>(*whole.box).centre.y() - 0.04) < 0.005);
+  CHECK(whole.world->in_contact(*whole.box));
+}

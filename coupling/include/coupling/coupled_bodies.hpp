@@ -86,8 +86,13 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
                       const std::vector<sph::VirtualParticle<D>>& particles, Motion motion = {});
 
   void advance(sph::Simulation<D>& sim, double t0, double dt, bool final) override;
-  /// After a restart: sets every Bullet body from the pose the simulation restored.
+  /// After a restart: sets every Bullet body from the pose the simulation restored, and Bullet's
+  /// contact points from restore_state().
   void restored(sph::Simulation<D>& sim) override;
+  /// Bullet's contact points (RigidWorld::contact_state), for the checkpoint.
+  std::vector<double> state() const override;
+  /// Keeps them for restored().
+  void restore_state(const std::vector<double>& state) override;
 
   struct Coupled {
     btRigidBody* body;
@@ -102,6 +107,7 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
   std::shared_ptr<RigidWorld> world_;
   std::vector<Coupled> bodies_;
   bool registered_ = false;
+  std::vector<double> restored_contacts_;
   std::int32_t add(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name, Motion motion,
                    const std::function<std::int32_t(const sph::RigidPose<D>&)>& lay);
 };

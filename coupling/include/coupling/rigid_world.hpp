@@ -56,6 +56,21 @@ class RigidWorld {
   /// breaking threshold, so touching or about to).
   bool in_contact(const btRigidBody& body) const;
 
+  /// Bullet's contact cache as numbers: every persistent manifold of the dispatcher, in its order,
+  /// by the indices of its two bodies in the world, with every field of its contact points (the
+  /// impulses cached for warm starting, lifetimes, friction directions). A restart needs it to
+  /// continue a body in contact bit for bit: the solver starts from the cached impulses, and a
+  /// manifold gathers its points (up to 4) over several steps.
+  std::vector<double> contact_state() const;
+  /// After a restart, with every body back at its pose: finds the colliding pairs at these poses
+  /// (Bullet's collision detection, which creates the pairs' manifolds), puts back the points of
+  /// contact_state() into the manifolds of the same pairs, empties the others, and orders the
+  /// dispatcher's manifolds as they were. Nothing for an empty state (an older checkpoint).
+  /// Bit for bit as long as the broadphase tracks the same pairs as before the restart (pairs of
+  /// bodies whose boxes separated may linger in the uninterrupted run, empty; their place in the
+  /// order is then lost). Throws std::runtime_error for a state that does not fit this world.
+  void restore_contacts(const std::vector<double>& state);
+
   int dimension() const { return dimension_; }
   btDiscreteDynamicsWorld& world();
 

@@ -32,6 +32,12 @@ class BodyDriver {
   virtual void advance(Simulation<D>& sim, double t0, double dt, bool final) = 0;
   /// Called by initialize(true) after a restart restored the bodies' poses (restore_body).
   virtual void restored(Simulation<D>& /*sim*/) {}
+  /// What a restart needs beyond the bodies' poses to continue bit for bit (a rigid-body solver's
+  /// contact cache), as numbers for the checkpoint; empty when there is nothing.
+  virtual std::vector<double> state() const { return {}; }
+  /// After a restart, what state() returned when the checkpoint was written; called before
+  /// initialize(true) calls restored().
+  virtual void restore_state(const std::vector<double>& /*state*/) {}
 };
 
 /// A virtual particle you lay yourself (Simulation::add_body from a particle set).
@@ -95,6 +101,7 @@ class Simulation {
   const RigidLoad<D>& load(std::int32_t body) const;
   /// Adds something that moves bodies between stages (called in the order added).
   void add_driver(std::shared_ptr<BodyDriver<D>> driver);
+  const std::vector<std::shared_ptr<BodyDriver<D>>>& drivers() const { return drivers_; }
   /// Force on every virtual particle of a rigid body from the fluid at the last stage (zero
   /// elsewhere), indexed like the particles.
   const std::vector<Vec<D>>& wall_force() const { return wall_force_; }
