@@ -77,6 +77,9 @@ TEST_CASE("water entry: outputs, and a restart continues the cylinder exactly", 
   CHECK(ma.step == mb.step);
   REQUIRE(ma.arrays.count("body_1") == 1);
   CHECK(ma.arrays.at("body_1") == mb.arrays.at("body_1"));
+  // Bullet's contact cache goes with it (RigidWorld::contact_state; no contact here: no manifold).
+  REQUIRE(mb.arrays.count("driver_0") == 1);
+  CHECK(mb.arrays.at("driver_0") == ma.arrays.at("driver_0"));
   const auto pen_split = io::TimeSeries::load(split / "penetration.csv");
   CHECK(pen_split.rows().size() == pen.rows().size());
   CHECK(pen_split.rows().back() == pen.rows().back());

@@ -35,8 +35,9 @@ TEST_CASE("water entry at D/dx = 11 follows Sun et al. 2018 to t sqrt(g/D) = 1.9
   INFO("RMS of depth/D against Sun et al. 2018 SPH over t* in [0, 1.9]: " << rms << " of their depth at 1.9");
   // The issue's aim, 5% of the final depth (0.13 D, 1.4 dx here): the reference is a digitised
   // curve (about 1% of the depth) from a run 18 times finer, and at D/dx = 11 the cylinder's
-  // outline and the free surface are resolved to about dx. Measured: 0.012 at this resolution
-  // with the case defaults (0.022 with the paper-strict repulsion and virtual pressure).
+  // outline and the free surface are resolved to about dx. Measured: 0.011 at this resolution
+  // with the case defaults (0.012 before bodies out of contact moved by the trapezoidal rule;
+  // 0.022 with the paper-strict repulsion and virtual pressure).
   CHECK(rms < 0.05);
   const auto walls = io::TimeSeries::load(out / "walls.csv");
   double inside = 0;
