@@ -272,6 +272,11 @@ class Run {
     }
     if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
       sim_->set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
+    // A checkpoint written before drivers kept a state has none: they start from the poses alone.
+    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
+      const auto it = meta.arrays.find("driver_" + std::to_string(k));
+      if (it != meta.arrays.end()) sim_->drivers()[k]->restore_state(it->second);
+    }
     sim_->initialize(true);
     const double t = meta.time;
     if (fs::exists(dir_ / "probes.csv")) {
@@ -343,6 +348,12 @@ class Run {
     }
     const auto flags = sim_->crossing_flags();
     meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
+    // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
+    // start its solver): without it a restart in contact would not continue bit for bit.
+    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
+      auto state = sim_->drivers()[k]->state();
+      if (!state.empty()) meta.arrays["driver_" + std::to_string(k)] = std::move(state);
+    }
     io::write_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
     flush();
   }
@@ -385,6 +396,7 @@ int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
       params.load_file(dir / "case.toml");
       for (const auto& s : cli.options.sets) params.set_override(s);
     }
+    if (def.derive) def.derive(params);
     if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);
     Run<D> run(def, std::move(params), cli.options);
     return run.execute();

@@ -9,7 +9,8 @@
 ///   DIR/<series>.csv        case-specific time series (e.g. front.csv)
 ///   DIR/particles.xdmf      the snapshot series for ParaView
 ///   DIR/snapshots/*.h5      one HDF5 file per snapshot
-///   DIR/checkpoint.h5       the latest checkpoint (particles, clock, rigid bodies' poses)
+///   DIR/checkpoint.h5       the latest checkpoint (particles, clock, rigid bodies' poses, what
+///                           the body drivers keep: Bullet's contact points)
 ///   DIR/summary.toml        particles, steps and wall seconds of the run
 /// Exit codes: 0 done, 1 unexpected error, 2 bad input, 3 the simulation failed (message says why).
 #include "case/command_line.hpp"
@@ -43,6 +44,10 @@ struct CaseDefinition {
   SolverDefaults defaults;
   /// Declares the case's own keys (geometry, probes, ...).
   std::function<void(ParameterSet&)> declare;
+  /// Defaults that follow other keys (optional): called once the case file and the overrides are
+  /// read, it sets what the user left unset through ParameterSet::derive_default (the dam break's
+  /// probes on the right wall at x = tank.length). case.toml then holds the derived values.
+  std::function<void(ParameterSet&)> derive;
   /// Builds the simulation from the parameters: particles laid, initial state set, domain set;
   /// not yet initialized. Throws CaseError for inconsistent input.
   std::function<std::unique_ptr<Simulation<D>>(const ParameterSet&)> build;

@@ -169,9 +169,15 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
     return;
   }
   std::vector<Rates> rates(bodies_.size());
+  struct Start {
+    btTransform T;
+    btVector3 v, w;
+  };
+  std::vector<Start> start(bodies_.size());
   for (std::size_t k = 0; k < bodies_.size(); ++k) {
     const auto& c = bodies_[k];
     btRigidBody& b = *c.body;
+    start[k] = {b.getCenterOfMassTransform(), b.getLinearVelocity(), b.getAngularVelocity()};
     if (c.motion) {
       // Kinematic: Bullet reads the new transform and derives the velocity it pushes with.
       b.setWorldTransform(transform_of<D>(c.motion(t0 + dt)));
@@ -191,7 +197,20 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
       sim.place_body(c.boundary, prescribed<D>(c.motion, t0 + dt));
       continue;
     }
-    auto pose = pose_of<D>(*c.body);
+    btRigidBody& b = *c.body;
+    if (!world_->in_contact(b)) {
+      // Bullet's semi-implicit Euler moved the body by dt v_new, first order in dt. Without
+      // contact points the velocities changed over the step by the midpoint load and gravity
+      // alone, so the trapezoidal rule x_new = x_old + dt (v_old + v_new) / 2 (and the rotation
+      // by the mean angular velocity, Bullet's exponential map) is second order like the fluid's
+      // scheme, and exact for a constant acceleration: y0 - g t^2 / 2 in free fall. With contacts
+      // Bullet's position is kept: its impulses are meant for x_old + dt v_new.
+      btTransform T;
+      btTransformUtil::integrateTransform(start[k].T, (start[k].v + b.getLinearVelocity()) * btScalar(0.5),
+                                          (start[k].w + b.getAngularVelocity()) * btScalar(0.5), dt, T);
+      b.proceedToTransform(T);
+    }
+    auto pose = pose_of<D>(b);
     set_rates<D>(pose, rates[k]);
     sim.place_body(c.boundary, pose);
   }
@@ -199,7 +218,28 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
 
 template <int D>
 void CoupledBodies<D>::restored(sph::Simulation<D>& sim) {
-  for (const auto& c : bodies_) set_pose<D>(*c.body, sim.boundaries().at(static_cast<std::size_t>(c.boundary)).pose);
+  for (const auto& c : bodies_) {
+    btRigidBody& b = *c.body;
+    set_pose<D>(b, sim.boundaries().at(static_cast<std::size_t>(c.boundary)).pose);
+    // What a step leaves in Bullet besides the pose: the interpolation transform, from which a
+    // kinematic body's velocity is derived at the next step (saveKinematicState), and the
+    // interpolation velocities.
+    b.setInterpolationWorldTransform(b.getCenterOfMassTransform());
+    b.setInterpolationLinearVelocity(b.getLinearVelocity());
+    b.setInterpolationAngularVelocity(b.getAngularVelocity());
+  }
+  world_->restore_contacts(restored_contacts_);
+  restored_contacts_.clear();
+}
+
+template <int D>
+std::vector<double> CoupledBodies<D>::state() const {
+  return world_->contact_state();
+}
+
+template <int D>
+void CoupledBodies<D>::restore_state(const std::vector<double>& state) {
+  restored_contacts_ = state;
 }
 
 template sph::RigidPose<2> pose_of<2>(const btRigidBody&);

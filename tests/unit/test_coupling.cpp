@@ -13,7 +13,9 @@
 #include <sph/geometry.hpp>
 #include <sph/simulation.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -68,10 +70,12 @@ TEST_CASE("a coupled body alone falls as g t^2 / 2 and carries its particles", "
   const double t = sim.time();
   REQUIRE(t == Approx(steps * s.dt));
   const auto pose = coupling::pose_of<2>(body);
-  // Bullet's semi-implicit Euler: y_n = y0 - g dt^2 n (n + 1) / 2 = y0 - g t^2 / 2 - g t dt / 2.
-  // The bound g t dt is that first-order error with a factor 2 to spare.
+  // Without contacts the pose follows the mean of the old and new velocities (trapezoidal
+  // rule), exact for a constant acceleration: y0 - g t^2 / 2 to round-off. Bullet's
+  // semi-implicit Euler alone, y_n = y0 - g t^2 / 2 - g t dt / 2, is 4.9e-5 m off here.
   const double exact = 1.0 - 9.81 * t * t / 2;
-  CHECK(std::abs(pose.centre.y() - exact) < 9.81 * t * s.dt);
+  INFO("y - (y0 - g t^2 / 2) = " << pose.centre.y() - exact << " m");
+  CHECK(std::abs(pose.centre.y() - exact) < 2e-12);
   CHECK(pose.velocity.y() == Approx(-9.81 * t).epsilon(1e-9));
   CHECK(pose.centre.x() == 0.5);
   CHECK(sim.boundaries()[index].pose.centre.y() == pose.centre.y());
@@ -338,3 +342,132 @@ TEST_CASE("a prescribed motion's pose carries its acceleration, and acceleration
   CHECK((pose.acceleration_at(x) - expected).norm() < 1e-5);
 }
 
+
+TEST_CASE("a body's normals are R n_body at every pose, not turned step by step", "[coupling]") {
+  auto s = settings_fixed_dt();
+  Simulation<2> sim(s);
+  const sph::Polygon square{Vec<2>(0.45, 0.45), Vec<2>(0.55, 0.45), Vec<2>(0.55, 0.55), Vec<2>(0.45, 0.55)};
+  sph::RigidPose<2> pose;
+  pose.centre = Vec<2>(0.5, 0.5);
+  const auto b = sim.add_body("square", sph::make_boundary_treatment<2>("coupled_dynamic"), sph::polygon_solid(square),
+                              pose);
+  const auto& P = sim.particles();
+  const std::vector<Vec<2>> n0 = P.normal;  // as laid, the body at rest (not initialized: no reordering)
+  // 10^5 small turns summing to 1 rad.
+  const int steps = 100000;
+  const double total = 1.0;
+  // The step-by-step rule on the first particle with a normal, for comparison.
+  std::size_t probe = 0;
+  while (P.body[probe] != b || n0[probe].norm() == 0) ++probe;
+  Vec<2> turned = n0[probe];
+  sph::Mat<2> previous = pose.rotation;
+  for (int k = 1; k <= steps; ++k) {
+    pose.rotation = sph::rotation_2d(Real(total * k / steps));
+    sim.place_body(b, pose);
+    turned = pose.rotation * previous.transpose() * turned;
+    turned /= turned.norm();
+    previous = pose.rotation;
+  }
+  const sph::Mat<2> R = sph::rotation_2d(Real(total));
+  double worst = 0;
+  std::size_t count = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.body[i] != b || n0[i].norm() == 0) continue;
+    worst = std::max(worst, double((P.normal[i] - R * n0[i]).norm()));
+    ++count;
+  }
+  REQUIRE(count > 10);
+  INFO("largest |n - R n0| over " << count << " normals: " << worst << "; turned step by step: "
+                                  << (turned - R * n0[probe]).norm());
+  CHECK(worst <= 4 * std::numeric_limits<Real>::epsilon());
+}
+
+namespace {
+
+// A disc and a box dropped on a floor from 1 cm and 5 mm, no fluid: both rest on it through
+// Bullet's contact, the box on its face with four contact points (two corners at either end of
+// the unit depth), whose impulses the solver shares out iteratively from the cached ones.
+struct Resting {
+  std::unique_ptr<Simulation<2>> sim;
+  std::shared_ptr<coupling::RigidWorld> world;
+  std::shared_ptr<coupling::CoupledBodies<2>> bodies;
+  btRigidBody* disc = nullptr;
+  btRigidBody* box = nullptr;
+};
+
+Resting resting_bodies() {
+  const auto s = settings_fixed_dt();
+  Resting r;
+  r.sim = std::make_unique<Simulation<2>>(s);
+  r.world = std::make_shared<coupling::RigidWorld>(s.gravity);
+  r.world->add_static_box({0, -0.1, 0}, {1, 0, 0});  // top at y = 0
+  r.bodies = std::make_shared<coupling::CoupledBodies<2>>(r.world);
+  const double radius = 0.05;
+  r.disc = &r.world->create_body(coupling::circle_shape(radius), 1.0, at(0.3, 0.06));
+  r.bodies->attach(*r.sim, *r.disc, "disc", sph::make_boundary_treatment<2>("dynamic"),
+                   sph::circle_solid(Vec<2>(0.3, 0.06), Real(radius), s.dx));
+  const sph::Polygon square{Vec<2>(-0.04, -0.04), Vec<2>(0.04, -0.04), Vec<2>(0.04, 0.04), Vec<2>(-0.04, 0.04)};
+  r.box = &r.world->create_body(coupling::polygon_shape(square), 1.0, at(0.7, 0.045));
+  sph::Polygon placed;
+  for (const auto& v : square) placed.push_back(Vec<2>(0.7, 0.045) + v);
+  r.bodies->attach(*r.sim, *r.box, "box", sph::make_boundary_treatment<2>("dynamic"), sph::polygon_solid(placed));
+  r.sim->initialize();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("a restart in Bullet's contact continues bit for bit: the contact points go through the checkpoint",
+          "[coupling]") {
+  constexpr int before = 1500, after = 500;  // restarted at 0.15 s, compared at 0.2 s
+  auto whole = resting_bodies();
+  for (int n = 0; n < before + after; ++n) whole.sim->step();
+  auto first = resting_bodies();
+  for (int n = 0; n < before; ++n) first.sim->step();
+  REQUIRE(first.world->in_contact(*first.disc));
+  REQUIRE(first.world->in_contact(*first.box));
+  // The box rests on its face: several points share its weight.
+  int box_points = 0;
+  auto& dispatcher = *first.world->world().getDispatcher();
+  for (int i = 0; i < dispatcher.getNumManifolds(); ++i) {
+    const btPersistentManifold* m = dispatcher.getManifoldByIndexInternal(i);
+    if (m->getBody0() == first.box || m->getBody1() == first.box) box_points += m->getNumContacts();
+  }
+  CHECK(box_points == 4);
+  // What the runner's checkpoint keeps (tests/unit/test_io: its round trip is bit-exact): the
+  // particles, the clock, the bodies' poses and the driver's state, into the case built afresh.
+  auto restart = [&](bool with_contacts) {
+    auto second = resting_bodies();
+    second.sim->particles() = first.sim->particles();
+    second.sim->restore(first.sim->time(), first.sim->step_count());
+    for (std::int32_t b : {0, 1}) {
+      const auto& B = first.sim->boundaries()[static_cast<std::size_t>(b)];
+      second.sim->restore_body(b, B.initial_pose, B.pose);
+    }
+    if (with_contacts) second.bodies->restore_state(first.bodies->state());
+    second.sim->initialize(true);
+    for (int n = 0; n < after; ++n) second.sim->step();
+    return second;
+  };
+  auto same = [](const btRigidBody& a, const btRigidBody& b) {
+    const auto p = coupling::pose_of<2>(a), q = coupling::pose_of<2>(b);
+    return p.centre == q.centre && p.rotation == q.rotation && p.velocity == q.velocity && p.omega == q.omega;
+  };
+  auto off = [](const btRigidBody& a, const btRigidBody& b) {
+    return double((coupling::pose_of<2>(a).centre - coupling::pose_of<2>(b).centre).norm());
+  };
+  const auto split = restart(true);
+  CHECK(same(*split.disc, *whole.disc));
+  CHECK(same(*split.box, *whole.box));
+  CHECK(split.sim->particles().x == whole.sim->particles().x);
+  // The poses alone do not (the manifolds rebuilt fresh: one point, no cached impulse, at the
+  // first step; measured 1.5e-8 m off after one step, 5.4e-11 m after 500): the test sees it.
+  const auto poses_only = restart(false);
+  INFO("restarted from the poses alone, 0.05 s later: disc " << off(*poses_only.disc, *whole.disc) << " m, box "
+                                                             << off(*poses_only.box, *whole.box) << " m off");
+  CHECK_FALSE((same(*poses_only.disc, *whole.disc) && same(*poses_only.box, *whole.box)));
+  // Both rest on the floor (centre about one radius, half a side up) and touch it.
+  CHECK(std::abs(coupling::pose_of<2>(*whole.disc).centre.y() - 0.05) < 0.005);
+  CHECK(std::abs(coupling::pose_of<2>(*whole.box).centre.y() - 0.04) < 0.005);
+  CHECK(whole.world->in_contact(*whole.box));
+}

@@ -10,12 +10,14 @@
 ///     the first stage (constant acceleration), without touching Bullet;
 ///   - after the full stage, applies the midpoint load (applyCentralForce/applyTorque), advances
 ///     the world by exactly dt (stepSimulation(dt, 0): contacts with walls and other bodies are
-///     resolved there) and reads the new centre-of-mass transform and velocities;
+///     resolved there) and reads the new centre-of-mass transform and velocities; a body without
+///     contact points is then moved from its start by the mean of its old and new velocities
+///     (trapezoidal rule, second order like the fluid) instead of Bullet's dt v_new;
 /// and moves the body's particles: x_k = x_c + R r_k, v_k = v_c + omega x (x_k - x_c).
 /// Kinematic bodies follow a prescribed motion and push the others through Bullet's contacts.
 ///
 /// Usage (2D):
-///   auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
+///   auto world = std::make_shared<coupling::RigidWorld>(settings.gravity);  // the fluid's gravity
 ///   btRigidBody& box = world->create_body(coupling::polygon_shape(outline), mass, start);
 ///   auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
 ///   bodies->attach(sim, box, "box", sph::make_boundary_treatment<2>("coupled_dynamic"), solid);
@@ -84,8 +86,13 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
                       const std::vector<sph::VirtualParticle<D>>& particles, Motion motion = {});
 
   void advance(sph::Simulation<D>& sim, double t0, double dt, bool final) override;
-  /// After a restart: sets every Bullet body from the pose the simulation restored.
+  /// After a restart: sets every Bullet body from the pose the simulation restored, and Bullet's
+  /// contact points from restore_state().
   void restored(sph::Simulation<D>& sim) override;
+  /// Bullet's contact points (RigidWorld::contact_state), for the checkpoint.
+  std::vector<double> state() const override;
+  /// Keeps them for restored().
+  void restore_state(const std::vector<double>& state) override;
 
   struct Coupled {
     btRigidBody* body;
@@ -100,6 +107,7 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
   std::shared_ptr<RigidWorld> world_;
   std::vector<Coupled> bodies_;
   bool registered_ = false;
+  std::vector<double> restored_contacts_;
   std::int32_t add(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name, Motion motion,
                    const std::function<std::int32_t(const sph::RigidPose<D>&)>& lay);
 };
