@@ -19,9 +19,22 @@ CaseDefinition<2> dam_break_case() {
   def.defaults.end_time = 2.5;
   def.defaults.snapshot_interval = 0.05;
   def.defaults.lj_strength = 5 * 9.81 * 0.6;  // 5 g H (DESIGN.md)
+  // The fixed-wall default: Adami et al.'s generalized wall without the kernel gradient correction.
+  // With KGC on, every pressure-carrying treatment reads the wall low near the floor after the
+  // surge (p* 0.1-0.3 at 6-30 mm where the converged solution has 0.8-0.9) and generalized_wall
+  // lets fluid into the floor; without it generalized_wall is leak-free at dx = 0.02 m, its floor
+  // carries the water column above it and the wall pressure grows toward the floor
+  // (docs/boundary_treatments.md, "Near the floor after the surge"; studies/near_wall).
+  def.defaults.boundary = "generalized_wall";
+  def.defaults.kgc = false;
   // Buchner's sensors on the right wall (declared at the default tank.length; `derive` moves them
   // onto the wall of the tank actually built).
-  def.defaults.probes = {{"P1", {3.22, 0.16}, {-1.0, 0.0}}, {"P2", {3.22, 0.584}, {-1.0, 0.0}}};
+  // P1_buchner at 0.2 H = 0.12 m is where PySPH and SPHinXsys read Buchner's P1 curve; W6, W30, W60
+  // are low on the wall (6, 30, 60 mm: De Courcy et al. 2024's and TrixiParticles' sensors), where
+  // a wall load must be right too.
+  def.defaults.probes = {{"P1", {3.22, 0.16}, {-1.0, 0.0}},       {"P2", {3.22, 0.584}, {-1.0, 0.0}},
+                         {"P1_buchner", {3.22, 0.12}, {-1.0, 0.0}}, {"W6", {3.22, 0.006}, {-1.0, 0.0}},
+                         {"W30", {3.22, 0.03}, {-1.0, 0.0}},        {"W60", {3.22, 0.06}, {-1.0, 0.0}}};
   def.declare = [](ParameterSet& p) {
     p.declare_real("tank.length", 3.22, "m", "tank length (inner)", 0.01, 1e3);
     p.declare_real("tank.height", 1.8, "m", "tank height (inner; the tank is closed)", 0.01, 1e3);

@@ -23,7 +23,9 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                  "artificial viscosity also between fluid and wall particles (with no-slip walls it acts as friction)");
   p.declare_bool("wall_tension", true,
                  "fluid in tension (p < 0) pulls on wall particles (false: a wall only pushes, the fluid's own p enters fluid-wall pairs as max(p, 0))");
-  p.declare_bool("kgc", true, "kernel gradient correction of the pressure and continuity terms (the paper uses it)");
+  p.declare_bool("kgc", d.kgc, "kernel gradient correction of the pressure and continuity terms (the paper uses it)");
+  p.declare_bool("kgc_walls", d.kgc_walls,
+                 "kgc also in the fluid's pairs with wall and body particles (false: between fluid particles only)");
   p.declare_real("kgc_min_determinant", 0.5, "",
                  "KGC falls back to the plain gradient where the correction matrix's determinant is smaller", 0, 1);
   p.declare_choice("density_diffusion", "fourtakas", {"none", "molteni", "fourtakas"},
@@ -85,6 +87,7 @@ Settings<D> settings_from(const ParameterSet& p) {
   s.wall_artificial_viscosity = p.boolean("wall_artificial_viscosity");
   s.wall_tension = p.boolean("wall_tension");
   s.kernel_gradient_correction = p.boolean("kgc");
+  s.kgc_walls = p.boolean("kgc_walls");
   s.kgc_min_determinant = Real(p.real("kgc_min_determinant"));
   s.diffusion = parse_diffusion(p.string("density_diffusion"));
   s.delta = Real(p.real("delta"));

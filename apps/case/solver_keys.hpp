@@ -20,6 +20,8 @@ struct SolverDefaults {
   std::string slip = "no_slip";  ///< coupled_dynamic and generalized_wall: no_slip or free_slip
   std::string repulsion = "always";               ///< coupled_dynamic: always, approaching, contact or approaching_contact
   std::string virtual_pressure = "interpolated";  ///< coupled_dynamic: interpolated or hydrostatic
+  bool kgc = true;        ///< kernel gradient correction
+  bool kgc_walls = true;  ///< KGC also in fluid-wall pairs
   std::string wall_diffusion = "off";  ///< dynamic: density diffusion on the wall particles (off, on)
   double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
   std::vector<Probe> probes;

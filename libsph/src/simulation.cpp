@@ -250,6 +250,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
   // Hydrostatic density difference rho_j - rho_i of still water: rho0 g . (x_j - x_i) / c0^2.
   const Vec<D> g_rho_c2 = settings.gravity * (settings.eos.rho0 / (settings.eos.c0 * settings.eos.c0));
   const Vec<D> gravity = settings.gravity;
+  const bool kgc_walls = settings.kgc_walls;
 
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -265,11 +266,13 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       const Real r2 = xij.squaredNorm();
       const Real F = kernel.template F_of<K>(std::sqrt(r2));
       Vec<D> grad = F * xij;
-      if constexpr (KGC) grad = kgc[i] * grad;
+      const bool fluid_j = P.kind[j] == Kind::fluid;
+      if constexpr (KGC) {
+        if (fluid_j || kgc_walls) grad = kgc[i] * grad;
+      }
       const Vec<D> vij = vi - P.v[j];
       const Real mj = P.m[j];
       dr += mj * vij.dot(grad);  // eq (5)
-      const bool fluid_j = P.kind[j] == Kind::fluid;
       a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j],
                                 fluid_j ? pri : pri_wall, p_rho2[j], mj);
       if constexpr (DIFFUSION) {
@@ -366,7 +369,7 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
   // the sum is thread-count independent.
   const auto& P = particles_;
   const PairConstants k_wall = wall_pair_constants(settings_, kernel_);
-  const bool kgc = settings_.kernel_gradient_correction;
+  const bool kgc = settings_.kernel_gradient_correction && settings_.kgc_walls;
   const auto& members = b.members;
   const std::size_t n = members.size();
 #pragma omp parallel for schedule(static)

@@ -12,7 +12,7 @@ set -euo pipefail
 build=${1:-build}
 PY=${PY:-/usr/bin/python3}
 TREATMENTS=${TREATMENTS:-"gw dyn"}
-VARIANTS=${VARIANTS:-"default free_slip no_wall_av no_kgc molteni h2 trixi"}
+VARIANTS=${VARIANTS:-"default free_slip no_wall_av no_kgc molteni h2 trixi"}  # free_slip is a no-op for dynamic
 # shellcheck source=apps/study_lib.sh
 . apps/study_lib.sh
 PROBES='probes=[{name="P1", at=[3.22, 0.16], normal=[-1.0, 0.0]}, {name="P2", at=[3.22, 0.584], normal=[-1.0, 0.0]},
@@ -23,13 +23,13 @@ PROBES='probes=[{name="P1", at=[3.22, 0.16], normal=[-1.0, 0.0]}, {name="P2", at
 treatment() { case "$1" in gw) echo generalized_wall ;; dyn) echo dynamic ;; cd) echo coupled_dynamic ;; esac; }
 variant() {  # the one change, as --set arguments
   case "$1" in
-    default) ;;
-    free_slip) echo "--set slip=free_slip" ;;
-    no_wall_av) echo "--set wall_artificial_viscosity=false" ;;
+    default) echo "--set kgc=true" ;;  # the defaults before this study (KGC on)
+    free_slip) echo "--set kgc=true --set slip=free_slip" ;;
+    no_wall_av) echo "--set kgc=true --set wall_artificial_viscosity=false" ;;
     no_kgc) echo "--set kgc=false" ;;
-    molteni) echo "--set density_diffusion=molteni" ;;
-    h2) echo "--set h_over_dx=2.0" ;;
-    trixi) echo "--set slip=free_slip --set wall_artificial_viscosity=false --set kgc=false --set density_diffusion=molteni --set h_over_dx=2.0 --set c0=48.5 --set alpha=0.02" ;;
+    molteni) echo "--set kgc=true --set density_diffusion=molteni" ;;
+    h2) echo "--set kgc=true --set h_over_dx=2.0" ;;
+    trixi) echo "--set kgc=false --set slip=free_slip --set wall_artificial_viscosity=false --set density_diffusion=molteni --set h_over_dx=2.0 --set c0=48.5 --set alpha=0.02" ;;
   esac
 }
 runs=()

@@ -143,8 +143,25 @@ TEST_CASE("the loads on the bodies are the exact reaction of what their particle
   // Without the kernel gradient correction every fluid-fluid pair term of eq (6) is antisymmetric,
   // so the fluid's momentum changes only through the walls and bodies: sum_i m_i (a_i - g) over
   // the fluid plus the loads on all bodies (the tank included) must vanish to round-off.
+  // With KGC on, L_i grad W_ij is not antisymmetric in i and j, so the fluid-fluid pairs no longer
+  // cancel: the balance then holds only to the size of the correction, printed here, not asserted.
   for (const std::string treatment : {"coupled_dynamic", "dynamic", "generalized_wall", "ghost_mirror", "repulsive_lj"}) {
     CAPTURE(treatment);
+    {
+      auto f = fluid_with_bodies(treatment, true);
+      for (int k = 0; k < 20; ++k) f.sim->step();
+      const auto& P = f.sim->particles();
+      const auto& a = f.sim->acceleration();
+      Vec<2> sum = Vec<2>::Zero();
+      double scale = 0;
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        if (P.kind[i] != sph::Kind::fluid) continue;
+        sum += P.m[i] * (a[i] - f.sim->settings().gravity);
+        scale += P.m[i] * (a[i] - f.sim->settings().gravity).norm();
+      }
+      for (std::int32_t b = 0; b < 3; ++b) sum += f.sim->load(b).force;
+      WARN(treatment << " with KGC on: momentum residual |sum m a + loads| / sum |m a| = " << sum.norm() / scale);
+    }
     auto f = fluid_with_bodies(treatment, false);
     for (int k = 0; k < 20; ++k) f.sim->step();  // the bodies move, the fluid hits them
     const auto& P = f.sim->particles();

@@ -60,7 +60,7 @@ std::map<std::uint32_t, std::size_t> by_id(const ParticleSet<2>& p) {
 TEST_CASE("runner: a dam break writes probes.csv, front.csv, the XDMF series and case.toml", "[runner]") {
   const auto out = scratch("outputs");
   REQUIRE(run(coarse(out, 0.1)) == 0);
-  CHECK(first_line(out / "probes.csv") == "t,P1,P2");
+  CHECK(first_line(out / "probes.csv") == "t,P1,P2,P1_buchner,W6,W30,W60");
   CHECK(first_line(out / "front.csv") == "t,x_front");
   CHECK(fs::exists(out / "particles.xdmf"));
   CHECK(fs::exists(out / "checkpoint.h5"));
@@ -171,11 +171,12 @@ TEST_CASE("runner: the dam break's default probes stay on the right wall, x = ta
   auto params = app::case_parameters(app::dam_break_case());
   params.load_file(out / "case.toml");
   const auto& probes = params.probes("probes");
-  REQUIRE(probes.size() == 2);
+  REQUIRE(probes.size() == 6);  // P1, P2, P1_buchner, W6, W30, W60
   CHECK(probes[0].name == "P1");
   CHECK(probes[0].at == std::vector<double>{2.0, 0.16});
   CHECK(probes[1].at == std::vector<double>{2.0, 0.584});
   CHECK(probes[0].normal == std::vector<double>{-1.0, 0.0});
+  for (const auto& q : probes) CHECK(q.at[0] == 2.0);
   // Probes given in the case are left where they are.
   const auto own = scratch("own_probes");
   args = coarse(own, 0.01);

@@ -42,6 +42,10 @@ struct Settings {
   /// instead of 0.0057 D (docs/boundary_treatments.md has the commands). So on by default.
   bool wall_tension = true;
   bool kernel_gradient_correction = true;
+  /// Whether the corrected gradient L_i grad W_ij is also used in the fluid's pairs with wall and
+  /// body particles (continuity and momentum), or only between fluid particles, the wall pairs
+  /// then taking the plain gradient (the reactions on bodies follow the same rule).
+  bool kgc_walls = true;
   /// KGC falls back to the plain gradient where |det| of the uncorrected matrix is below this
   /// (free surface, sparse neighbourhoods); for a full neighbourhood det is about 1. At 0.3 the
   /// rows just under a free surface are corrected from a one-sided support and still water ends
