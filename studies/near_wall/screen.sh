@@ -29,6 +29,9 @@ gw_default --set boundary=generalized_wall --set kgc=true
 gw_kgcwalls_off --set boundary=generalized_wall --set kgc=true --set kgc_walls=false
 gw_no_kgc --set boundary=generalized_wall --set kgc=false
 gw_no_kgc_h2 --set boundary=generalized_wall --set kgc=false --set h_over_dx=2.0
+gw_no_kgc_noav --set boundary=generalized_wall --set kgc=false --set wall_artificial_viscosity=false
+gw_no_kgc_fs_noav --set boundary=generalized_wall --set kgc=false --set slip=free_slip --set wall_artificial_viscosity=false
+gw_no_kgc_fs_noav_notension --set boundary=generalized_wall --set kgc=false --set slip=free_slip --set wall_artificial_viscosity=false --set wall_tension=false
 cd_default --set boundary=coupled_dynamic --set kgc=true
 cd_no_kgc --set boundary=coupled_dynamic --set kgc=false
 gm_no_kgc --set boundary=ghost_mirror --set kgc=false
