@@ -27,6 +27,7 @@ dyn_kgcwalls_off_walldiff --set boundary=dynamic --set kgc=true --set kgc_walls=
 dyn_no_kgc --set boundary=dynamic --set kgc=false
 gw_default --set boundary=generalized_wall --set kgc=true
 gw_kgcwalls_off --set boundary=generalized_wall --set kgc=true --set kgc_walls=false
+gw_kgc_det09 --set boundary=generalized_wall --set kgc=true --set kgc_min_determinant=0.9
 gw_no_kgc --set boundary=generalized_wall --set kgc=false
 gw_no_kgc_h2 --set boundary=generalized_wall --set kgc=false --set h_over_dx=2.0
 gw_no_kgc_noav --set boundary=generalized_wall --set kgc=false --set wall_artificial_viscosity=false
