@@ -45,3 +45,7 @@ run_once out/sw02_gw_no_kgc "$build/apps/still_water" --out out/sw02_gw_no_kgc -
   --set tank.height=0.4 --set output.figures=false --set 'probes=[{name="bottom", at=[0.3, 0.0], normal=[0.0, 1.0]}]'
 awk -F, 'NR>1 && $1>=1.5 {s+=$2; n++} END {e=1000*9.81*0.27; printf "still water bottom error %.2f%%\n", 100*(s/n-e)/e}' out/sw02_gw_no_kgc/probes.csv
 awk -F, 'NR>1 && $1>=1.5 {s+=$3; n++} END {printf "still water near-wall noise %.4f\n", s/n}' out/sw02_gw_no_kgc/walls.csv
+run_once out/sw02_cd_no_kgc "$build/apps/still_water" --out out/sw02_cd_no_kgc --overwrite --threads 1 \
+  --set boundary=coupled_dynamic --set kgc=false --set dx=0.02 --set water.depth=0.3 --set tank.length=0.6 \
+  --set tank.height=0.4 --set output.figures=false --set 'probes=[{name="bottom", at=[0.3, 0.0], normal=[0.0, 1.0]}]'
+awk -F, 'NR>1 && $1>=1.5 {s+=$2; n++} END {e=1000*9.81*0.27; printf "coupled_dynamic still water bottom error %.2f%%\n", 100*(s/n-e)/e}' out/sw02_cd_no_kgc/probes.csv
