@@ -31,10 +31,12 @@ CaseDefinition<2> dam_break_case() {
   // onto the wall of the tank actually built).
   // P1_buchner at 0.2 H = 0.12 m is where PySPH and SPHinXsys read Buchner's P1 curve; W6, W30, W60
   // are low on the wall (6, 30, 60 mm: De Courcy et al. 2024's and TrixiParticles' sensors), where
-  // a wall load must be right too.
+  // a wall load must be right too; P1_face90 is P1 read over Buchner's own 90 mm sensor face
+  // centred at 0.16 m, the other candidate for the experiment's early plateau.
   def.defaults.probes = {{"P1", {3.22, 0.16}, {-1.0, 0.0}},       {"P2", {3.22, 0.584}, {-1.0, 0.0}},
                          {"P1_buchner", {3.22, 0.12}, {-1.0, 0.0}}, {"W6", {3.22, 0.006}, {-1.0, 0.0}},
-                         {"W30", {3.22, 0.03}, {-1.0, 0.0}},        {"W60", {3.22, 0.06}, {-1.0, 0.0}}};
+                         {"W30", {3.22, 0.03}, {-1.0, 0.0}},        {"W60", {3.22, 0.06}, {-1.0, 0.0}},
+                         {"P1_face90", {3.22, 0.16}, {-1.0, 0.0}, 0.09}};
   def.declare = [](ParameterSet& p) {
     p.declare_real("tank.length", 3.22, "m", "tank length (inner)", 0.01, 1e3);
     p.declare_real("tank.height", 1.8, "m", "tank height (inner; the tank is closed)", 0.01, 1e3);

@@ -60,7 +60,7 @@ std::map<std::uint32_t, std::size_t> by_id(const ParticleSet<2>& p) {
 TEST_CASE("runner: a dam break writes probes.csv, front.csv, the XDMF series and case.toml", "[runner]") {
   const auto out = scratch("outputs");
   REQUIRE(run(coarse(out, 0.1)) == 0);
-  CHECK(first_line(out / "probes.csv") == "t,P1,P2,P1_buchner,W6,W30,W60");
+  CHECK(first_line(out / "probes.csv") == "t,P1,P2,P1_buchner,W6,W30,W60,P1_face90");
   CHECK(first_line(out / "front.csv") == "t,x_front");
   CHECK(fs::exists(out / "particles.xdmf"));
   CHECK(fs::exists(out / "checkpoint.h5"));
@@ -171,7 +171,8 @@ TEST_CASE("runner: the dam break's default probes stay on the right wall, x = ta
   auto params = app::case_parameters(app::dam_break_case());
   params.load_file(out / "case.toml");
   const auto& probes = params.probes("probes");
-  REQUIRE(probes.size() == 6);  // P1, P2, P1_buchner, W6, W30, W60
+  REQUIRE(probes.size() == 7);  // P1, P2, P1_buchner, W6, W30, W60, P1_face90
+  CHECK(probes[6].size == 0.09);
   CHECK(probes[0].name == "P1");
   CHECK(probes[0].at == std::vector<double>{2.0, 0.16});
   CHECK(probes[1].at == std::vector<double>{2.0, 0.584});
