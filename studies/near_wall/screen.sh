@@ -35,6 +35,7 @@ gw_no_kgc_fs_noav --set boundary=generalized_wall --set kgc=false --set slip=fre
 gw_no_kgc_fs_noav_notension --set boundary=generalized_wall --set kgc=false --set slip=free_slip --set wall_artificial_viscosity=false --set wall_tension=false
 cd_default --set boundary=coupled_dynamic --set kgc=true
 cd_no_kgc --set boundary=coupled_dynamic --set kgc=false
+cd_contact_no_kgc --set boundary=coupled_dynamic --set repulsion=contact --set kgc=false
 gm_no_kgc --set boundary=ghost_mirror --set kgc=false
 lj_no_kgc --set boundary=repulsive_lj --set kgc=false
 LIST
