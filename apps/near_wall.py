@@ -24,6 +24,7 @@ import h5py
 import numpy as np
 
 from plot_fields import snapshots
+from sph_data import DATA, read_csv
 
 HEIGHTS = [0.006, 0.015, 0.03, 0.06, 0.1, 0.16]
 BINS = [(0.3, 1.1), (1.1, 2.0), (2.0, 2.6), (2.6, 3.22)]
@@ -78,10 +79,6 @@ def profile(run, tstar, H, wall, dx, heights, g=9.81, rho=1000.0):
 
 def reference_points(tstar):
     """(height, p*) of the converged references: mean over t* +- 0.1."""
-    sys_path = os.path.join(os.path.dirname(os.path.abspath(__file__)))
-    import sys
-    sys.path.insert(0, sys_path)
-    from sph_data import DATA, read_csv
     pts = []
     for name, h in [("damb_trixiparticles_wcsph_h400_P1.csv", 0.006), ("damb_trixiparticles_wcsph_h400_P2.csv", 0.03),
                     ("damb_trixiparticles_wcsph_h400_P3.csv", 0.06)]:

@@ -14,18 +14,13 @@ import argparse
 import math
 import os
 
-from sph_data import DATA, G, RHO, read_csv, read_peer_p1
+from sph_data import DATA, G, RHO, read_csv, read_peer_p1, window_means
 
 WINDOWS = [(2.6, 2.8), (2.8, 3.0), (3.0, 3.2), (3.2, 3.5), (3.5, 4.5), (4.5, 5.5)]
 
 
-def window_means(ts, ps):
-    out = []
-    for lo, hi in WINDOWS:
-        ys = [p for t, p in zip(ts, ps) if lo <= t < hi]
-        reached = ts and max(ts) >= hi - 0.01
-        out.append(f"{sum(ys) / len(ys):.3f}" if ys and reached else "-")
-    return out
+def formatted_means(ts, ps):
+    return ["-" if m is None else f"{m:.3f}" for m in window_means(ts, ps, WINDOWS)]
 
 
 def main():
@@ -47,7 +42,7 @@ def main():
     print("| t* | " + " | ".join(f"{lo}-{hi}" for lo, hi in WINDOWS) + " |")
     print("|---|" + "---|" * len(WINDOWS))
     for label, ts, ps in rows:
-        print(f"| {label} | " + " | ".join(window_means(ts, ps)) + " |")
+        print(f"| {label} | " + " | ".join(formatted_means(ts, ps)) + " |")
 
 
 if __name__ == "__main__":

@@ -40,3 +40,13 @@ def contact_time(t, depth):
                 return t[0]
             return t[k - 1] + (t[k] - t[k - 1]) * (-depth[k - 1]) / (d - depth[k - 1])
     raise ValueError("the body never reaches the surface")
+
+
+def window_means(ts, ps, windows):
+    """Mean of ps over the samples with lo <= t < hi for each (lo, hi) of windows; None for a window
+    the series does not reach to its end (its last time before hi - 0.01) or has no sample in."""
+    out = []
+    for lo, hi in windows:
+        ys = [p for t, p in zip(ts, ps) if lo <= t < hi]
+        out.append(sum(ys) / len(ys) if ys and max(ts) >= hi - 0.01 else None)
+    return out

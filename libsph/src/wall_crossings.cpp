@@ -40,11 +40,10 @@ template <int D>
 void Simulation<D>::track_crossings() {
   const auto& P = particles_;
   const std::size_t n = P.size();
-  std::uint32_t top = 0;
-  for (std::size_t i = 0; i < n; ++i) top = std::max(top, P.id[i]);
-  if (inside_body_.size() <= top) {
-    inside_body_.resize(std::size_t(top) + 1, 0);
-    inside_recent_.resize(std::size_t(top) + 1, 0);
+  // Ids are 0 .. n-1 (ParticleSet::add numbers particles in order; reordering keeps the set).
+  if (inside_body_.size() < n) {
+    inside_body_.resize(n, 0);
+    inside_recent_.resize(n, 0);
   }
   // Each particle writes only its own id's entries: no race, any thread count gives the same.
 #pragma omp parallel for schedule(static)

@@ -17,18 +17,10 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "apps"))
-from sph_data import DATA, G, RHO, read_csv  # noqa: E402
+from sph_data import DATA, G, RHO, read_csv, window_means  # noqa: E402
 
 WINDOWS = [(2.6, 2.8), (2.8, 3.0), (3.0, 3.5), (3.5, 4.5), (4.5, 5.5)]
 LOW = ["W6", "W30", "W60", "P1_buchner", "P1"]
-
-
-def window_means(ts, ps, windows):
-    out = []
-    for lo, hi in windows:
-        ys = [p for t, p in zip(ts, ps) if lo <= t < hi]
-        out.append(sum(ys) / len(ys) if ys and max(ts) >= hi - 0.01 else None)
-    return out
 
 
 def summary(run):

@@ -15,7 +15,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "apps"))
-from sph_data import DATA, G, RHO, read_csv  # noqa: E402
+from sph_data import DATA, G, RHO, read_csv, window_means  # noqa: E402
 
 H = 0.6
 WINDOWS = [(2.4, 2.6), (2.6, 2.8), (2.8, 3.0), (3.0, 3.5), (3.5, 4.5), (4.5, 5.5)]
@@ -23,11 +23,7 @@ SENSORS = [("W6", "P1", "6 mm"), ("W30", "P2", "30 mm"), ("W60", "P3", "60 mm"),
 
 
 def means(ts, ps):
-    out = []
-    for lo, hi in WINDOWS:
-        ys = [p for t, p in zip(ts, ps) if lo <= t < hi]
-        out.append(sum(ys) / len(ys) if ys and max(ts) >= hi - 0.01 else None)
-    return out
+    return window_means(ts, ps, WINDOWS)
 
 
 def arrival(ts, xs, at):

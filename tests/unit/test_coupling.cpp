@@ -138,6 +138,34 @@ FluidWithBodies fluid_with_bodies(const std::string& treatment, bool kgc, bool d
 
 }  // namespace
 
+namespace {
+
+/// The fluid's momentum balance after 20 steps: |sum_i m_i (a_i - g) over the fluid + the loads
+/// on all bodies| and sum_i |m_i (a_i - g)| (its scale), and the disc's load.
+struct MomentumBalance {
+  double residual = 0, scale = 0, disc_load = 0;
+};
+MomentumBalance momentum_balance(const std::string& treatment, bool kgc) {
+  auto f = fluid_with_bodies(treatment, kgc);
+  for (int k = 0; k < 20; ++k) f.sim->step();  // the bodies move, the fluid hits them
+  const auto& P = f.sim->particles();
+  const auto& a = f.sim->acceleration();
+  const Vec<2> g = f.sim->settings().gravity;
+  Vec<2> sum = Vec<2>::Zero();
+  MomentumBalance out;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != sph::Kind::fluid) continue;
+    sum += P.m[i] * (a[i] - g);
+    out.scale += P.m[i] * (a[i] - g).norm();
+  }
+  for (std::int32_t b = 0; b < 3; ++b) sum += f.sim->load(b).force;
+  out.residual = sum.norm();
+  out.disc_load = f.sim->load(1).force.norm();
+  return out;
+}
+
+}  // namespace
+
 TEST_CASE("the loads on the bodies are the exact reaction of what their particles exert on the fluid",
           "[coupling]") {
   // Without the kernel gradient correction every fluid-fluid pair term of eq (6) is antisymmetric,
@@ -147,38 +175,13 @@ TEST_CASE("the loads on the bodies are the exact reaction of what their particle
   // cancel: the balance then holds only to the size of the correction, printed here, not asserted.
   for (const std::string treatment : {"coupled_dynamic", "dynamic", "generalized_wall", "ghost_mirror", "repulsive_lj"}) {
     CAPTURE(treatment);
-    {
-      auto f = fluid_with_bodies(treatment, true);
-      for (int k = 0; k < 20; ++k) f.sim->step();
-      const auto& P = f.sim->particles();
-      const auto& a = f.sim->acceleration();
-      Vec<2> sum = Vec<2>::Zero();
-      double scale = 0;
-      for (std::size_t i = 0; i < P.size(); ++i) {
-        if (P.kind[i] != sph::Kind::fluid) continue;
-        sum += P.m[i] * (a[i] - f.sim->settings().gravity);
-        scale += P.m[i] * (a[i] - f.sim->settings().gravity).norm();
-      }
-      for (std::int32_t b = 0; b < 3; ++b) sum += f.sim->load(b).force;
-      WARN(treatment << " with KGC on: momentum residual |sum m a + loads| / sum |m a| = " << sum.norm() / scale);
-    }
-    auto f = fluid_with_bodies(treatment, false);
-    for (int k = 0; k < 20; ++k) f.sim->step();  // the bodies move, the fluid hits them
-    const auto& P = f.sim->particles();
-    const auto& a = f.sim->acceleration();
-    const Vec<2> g = f.sim->settings().gravity;
-    Vec<2> fluid = Vec<2>::Zero();
-    double scale = 0;
-    for (std::size_t i = 0; i < P.size(); ++i) {
-      if (P.kind[i] != sph::Kind::fluid) continue;
-      fluid += P.m[i] * (a[i] - g);
-      scale += P.m[i] * (a[i] - g).norm();
-    }
-    Vec<2> loads = Vec<2>::Zero();
-    for (std::int32_t b = 0; b < 3; ++b) loads += f.sim->load(b).force;
-    REQUIRE(scale > 0);
-    CHECK(f.sim->load(1).force.norm() > 1e-3 * scale / 100);  // the disc does feel the fluid
-    CHECK((fluid + loads).norm() < 1e-11 * scale);
+    const MomentumBalance with_kgc = momentum_balance(treatment, true);
+    WARN(treatment << " with KGC on: momentum residual |sum m a + loads| / sum |m a| = "
+                   << with_kgc.residual / with_kgc.scale);
+    const MomentumBalance m = momentum_balance(treatment, false);
+    REQUIRE(m.scale > 0);
+    CHECK(m.disc_load > 1e-3 * m.scale / 100);  // the disc does feel the fluid
+    CHECK(m.residual < 1e-11 * m.scale);
   }
 }
 

@@ -31,14 +31,15 @@ struct DamBreakRun {
   std::vector<double> t_star, p_star;   // the P1 series
 };
 
-/// The dam break at dx = 0.02 m to t* = 6 with the given boundary treatment, one thread.
+/// The dam break at dx = 0.02 m to t* = 6 with the given boundary treatment (empty: the case's
+/// default) and further `key=value` settings, one thread.
 DamBreakRun run_dam_break(const std::string& boundary, const std::vector<std::string>& sets = {}) {
   const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
   const fs::path out = fs::temp_directory_path() / ("sph_dam_break_" + boundary + "_" + stamp);
-  std::vector<std::string> args{"dam_break", "--out", out.string(), "--threads", "1",
-                                "--set", "boundary=" + boundary, "--set", "dx=0.02",
+  std::vector<std::string> args{"dam_break", "--out", out.string(), "--threads", "1", "--set", "dx=0.02",
                                 "--set", "end_time=" + std::to_string(6.0 / std::sqrt(kG / kH)),
                                 "--set", "output.figures=false", "--set", "output.snapshot_interval=0"};
+  if (!boundary.empty()) args.insert(args.end(), {"--set", "boundary=" + boundary});
   for (const auto& kv : sets) args.insert(args.end(), {"--set", kv});
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
@@ -113,7 +114,7 @@ void load_decourcy(std::vector<double>& t, std::vector<double>& p) {
 // difference of the window means over t* 2.6-2.8, 2.8-3.0, 3.0-3.5, 3.5-4.5, 4.5-5.5. It replaces
 // the first-peak test, whose bound at 0.16 m was withdrawn.
 TEST_CASE("dam break at dx = 0.02 m, default walls: P1 follows De Courcy et al.'s converged curve", "[validation]") {
-  static const DamBreakRun r = run_dam_break("generalized_wall", {"kgc=false"});
+  static const DamBreakRun r = run_dam_break("");  // the case's defaults: generalized_wall, kgc = false
   REQUIRE(r.rc == 0);
   std::vector<double> t_ref, p_ref;
   load_decourcy(t_ref, p_ref);
