@@ -27,6 +27,11 @@ CaseDefinition<2> dam_break_case() {
   // (docs/boundary_treatments.md, "Near the floor after the surge"; studies/near_wall).
   def.defaults.boundary = "generalized_wall";
   def.defaults.kgc = false;
+  // With its contact spring (zero for fluid at rest on the wall): without it six particles crept
+  // 0.2-0.7 dx into the floor beside the right wall after the surge at dx = 0.005 m, one at
+  // dx = 0.01 m; with it none at 0.01 m, and P1 at 0.16 m closer to De Courcy et al. (window RMS
+  // 0.089 against 0.116).
+  def.defaults.wall_contact = "on";
   // Buchner's sensors on the right wall (declared at the default tank.length; `derive` moves them
   // onto the wall of the tank actually built).
   // P1_buchner at 0.2 H = 0.12 m is where PySPH and SPHinXsys read Buchner's P1 curve; W6, W30, W60

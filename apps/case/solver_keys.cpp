@@ -51,6 +51,9 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_choice("wall_diffusion", d.wall_diffusion, {"off", "on"},
                    "dynamic: the fluid's density diffusion (density_diffusion, delta) also acts on the wall particles' "
                    "density, which then relaxes toward the water above them instead of keeping an impact's compression");
+  p.declare_choice("wall_contact", d.wall_contact, {"off", "on"},
+                   "generalized_wall: each dummy particle also pushes fluid closer to it than dx with the contact form "
+                   "of the soft repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)");
   p.declare_real("repulsion_scale", 1, "", "coupled_dynamic: factor on the soft repulsive force (1 = the paper, 0 = off)",
                  0, 100);
   p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
@@ -109,6 +112,7 @@ TreatmentOptions treatment_options(const ParameterSet& p) {
   o.numbers["repulsion_scale"] = p.real("repulsion_scale");
   o.words["pressure"] = p.string("virtual_pressure");
   o.words["wall_diffusion"] = p.string("wall_diffusion");
+  o.words["contact"] = p.string("wall_contact");
   return o;
 }
 

@@ -23,6 +23,7 @@ struct SolverDefaults {
   bool kgc = true;        ///< kernel gradient correction
   bool kgc_walls = true;  ///< KGC also in fluid-wall pairs
   std::string wall_diffusion = "off";  ///< dynamic: density diffusion on the wall particles (off, on)
+  std::string wall_contact = "off";    ///< generalized_wall: contact spring on fluid closer than dx (off, on)
   double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
   std::vector<Probe> probes;
 };

@@ -150,7 +150,9 @@ void Simulation<D>::rebuild_neighbours() {
     }
     auto& b = boundaries_.at(static_cast<std::size_t>(particles_.body[i]));
     b.members.push_back(static_cast<std::uint32_t>(i));
-    in_sums_[i] = b.treatment->in_fluid_sums(k) ? 1 : 0;
+    // Bit 0: a neighbour in the fluid's sums; bit 1: the fluid's tension stays out of the pair.
+    const bool tension = settings_.wall_tension && b.treatment->fluid_tension_enters();
+    in_sums_[i] = b.treatment->in_fluid_sums(k) ? (tension ? 1 : 3) : 0;
     evolves_rho_[i] = b.treatment->evolves_density() ? 1 : 0;
   }
   for (auto& b : boundaries_) {
@@ -228,12 +230,6 @@ PairConstants wall_pair_constants(const Settings<D>& settings, const Kernel<D>& 
   return k;
 }
 
-/// p_i / rho_i^2 of a fluid particle as it enters a fluid-virtual pair term: as it is, or with
-/// its tension dropped so that walls only push (Settings::wall_tension).
-template <int D>
-Real p_rho2_at_wall(const Settings<D>& settings, Real p_rho2) {
-  return settings.wall_tension ? p_rho2 : std::max(p_rho2, Real(0));
-}
 
 /// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
 /// time, so the pair loop has no branch on them.
@@ -257,7 +253,9 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
     if (P.kind[i] != Kind::fluid) continue;
     const Vec<D> xi = P.x[i], vi = P.v[i];
     const Real rhoi = P.rho[i], pri = p_rho2[i];
-    const Real pri_wall = p_rho2_at_wall(settings, pri);
+    // p_i / rho_i^2 in a pair with a virtual particle whose treatment keeps the fluid's tension
+    // out (in_sums bit 1: Settings::wall_tension off, or BoundaryTreatment::fluid_tension_enters).
+    const Real pri_pushing = std::max(pri, Real(0));
     Vec<D> a = Vec<D>::Zero();
     Real dr = 0, diff = 0;
     for (std::uint32_t j : grid.neighbours(i)) {
@@ -274,7 +272,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       const Real mj = P.m[j];
       dr += mj * vij.dot(grad);  // eq (5)
       a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j],
-                                fluid_j ? pri : pri_wall, p_rho2[j], mj);
+                                (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
       if constexpr (DIFFUSION) {
         if (fluid_j) {
           // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
@@ -376,6 +374,9 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
   for (std::size_t q = 0; q < n; ++q) {
     const std::uint32_t j = members[q];
     if (!in_sums_[j]) continue;
+    // The fluid's p_i / rho_i^2 as fluid_sums put it into the pair (tension dropped if bit 1).
+    const bool pushing = in_sums_[j] & 2;
+    auto pi_rho2 = [&](std::uint32_t i) { return pushing ? std::max(p_rho2_[i], Real(0)) : p_rho2_[i]; };
     Vec<D> f = Vec<D>::Zero();
     for (std::uint32_t i : grid_.neighbours(j)) {
       if (P.kind[i] != Kind::fluid) continue;
@@ -386,7 +387,7 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
       if (kgc) grad = kgc_[i] * grad;
       const Vec<D> vij = P.v[i] - P.v[j];
       f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j],
-                                          p_rho2_at_wall(settings_, p_rho2_[i]), p_rho2_[j], P.m[j]);
+                                          pi_rho2(i), p_rho2_[j], P.m[j]);
     }
     wall_force_[j] += f;
   }

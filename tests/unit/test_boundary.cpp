@@ -659,17 +659,18 @@ TEST_CASE("ghost_mirror: every fluid particle near a wall has its mirror image w
     const auto& P = sim.particles();
     struct Expect {
       Vec<2> x, v;
-      Real rho;
+      Real rho;   // of the fluid particle mirrored
+      Vec<2> xi;  // its position
     };
     auto mirror_y = [](Vec<2> a) { return Vec<2>(a.x(), -a.y()); };
     auto mirror_x = [](Vec<2> a) { return Vec<2>(-a.x(), a.y()); };
     const Vec<2> v_floor = no_slip ? Vec<2>(-v) : mirror_y(v);
     const Vec<2> v_side = no_slip ? Vec<2>(-v) : mirror_x(v);
     const std::vector<Expect> expected = {
-        {mirror_y(floor_x), v_floor, rho0 * Real(1.002)},
-        {mirror_y(corner_x), v_floor, rho0 * Real(1.001)},
-        {mirror_x(corner_x), v_side, rho0 * Real(1.001)},
-        {-corner_x, -v, rho0 * Real(1.001)},  // through the corner, both components reversed
+        {mirror_y(floor_x), v_floor, rho0 * Real(1.002), floor_x},
+        {mirror_y(corner_x), v_floor, rho0 * Real(1.001), corner_x},
+        {mirror_x(corner_x), v_side, rho0 * Real(1.001), corner_x},
+        {-corner_x, -v, rho0 * Real(1.001), corner_x},  // through the corner, both components reversed
     };
     std::size_t active = 0;
     for (std::size_t i = 0; i < P.size(); ++i)
@@ -681,8 +682,11 @@ TEST_CASE("ghost_mirror: every fluid particle near a wall has its mirror image w
         if (P.kind[i] != Kind::ghost || P.m[i] == 0 || (P.x[i] - e.x).norm() > 1e-12) continue;
         found = true;
         CHECK((P.v[i] - e.v).norm() < 1e-12);
-        CHECK(P.rho[i] == Approx(e.rho).epsilon(1e-12));
-        CHECK(P.p[i] == Approx(s.eos.pressure(e.rho)).epsilon(1e-12));
+        // p_g = p_i + rho_i g . (x_g - x_i): the hydrostatic step across the mirror (2 rho g d
+        // under the floor, none across the side wall), and rho_g from the equation of state.
+        const Real pg = s.eos.pressure(e.rho) + e.rho * s.gravity.dot(e.x - e.xi);
+        CHECK(P.p[i] == Approx(pg).epsilon(1e-12));
+        CHECK(P.rho[i] == Approx(s.eos.density(pg)).epsilon(1e-12));
         CHECK(P.m[i] == m);
       }
       CAPTURE(e.x.transpose());
@@ -887,4 +891,48 @@ TEST_CASE("dynamic with wall_diffusion: a compressed floor relaxes toward the wa
   CHECK(on < 0.5 * off);  // the diffusion takes away more than half of what stays
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("dynamic", {{}, {{"wall_diffusion", "maybe"}}}),
                     Catch::Contains("maybe") && Catch::Contains("off, on"));
+}
+
+TEST_CASE("generalized_wall with contact: a fluid particle closer than dx to a dummy particle is pushed out, one at rest is not",
+          "[boundary][generalized_wall]") {
+  // A lone particle at rho0 (p = 0) and no gravity feels no pressure from Adami's walls wherever
+  // it is: that is how fluid crept into the floor at dx = 0.005 m. With contact = on the dummy
+  // particle below it pushes it back (liu2012::contact_factor) once it is closer than dx; at the
+  // rest position (one spacing above the dummy particle, i.e. dx/2 above the floor) nothing changes.
+  auto vertical_acceleration = [](bool contact, Real height_dx) {
+    sph::Settings<2> s;
+    s.dx = Real(0.01);
+    s.gravity = Vec<2>::Zero();
+    s.kernel_gradient_correction = false;
+    sph::Simulation<2> sim(s);
+    const Real layers = std::ceil(2 * s.h() / s.dx);
+    const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.3), Real(0.2)), layers * s.dx);
+    sph::TreatmentOptions o;
+    o.words["contact"] = contact ? "on" : "off";
+    sim.add_boundary("tank", sph::make_boundary_treatment<2>("generalized_wall", o), tank);
+    // Directly above the dummy particle nearest to (0.15, -dx/2), the first layer under the floor.
+    auto& P = sim.particles();
+    Vec<2> below(Real(0.15), -s.dx / 2);
+    Real best = std::numeric_limits<Real>::max();
+    Vec<2> site = below;
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if ((P.x[i] - below).norm() < best) best = (P.x[i] - below).norm(), site = P.x[i];
+    REQUIRE(best < s.dx);
+    P.add(Vec<2>(site.x(), site.y() + s.dx / 2 + height_dx * s.dx), Vec<2>::Zero(), s.eos.rho0,
+          s.eos.rho0 * s.particle_volume(), Kind::fluid);
+    sim.initialize();
+    sim.step();
+    for (std::size_t i = 0; i < sim.particles().size(); ++i)
+      if (sim.particles().kind[i] == Kind::fluid) return sim.acceleration()[i];
+    return Vec<2>(Vec<2>::Zero());
+  };
+  // 0.2 dx above the floor: 0.7 dx from the dummy particle below.
+  const Vec<2> off = vertical_acceleration(false, Real(0.2)), on = vertical_acceleration(true, Real(0.2));
+  INFO("contact off: " << off.transpose() << ", on: " << on.transpose() << " m/s^2");
+  CHECK(off.norm() < 1e-9);
+  // contact_factor at r = 0.7 dx times r: of order 0.01 c0^2 / dx = 160 m/s^2.
+  CHECK(on.y() > 10);
+  CHECK(std::abs(on.x()) < 1e-6 * on.y());
+  // Just above the rest position: 0.52 dx above the floor, 1.02 dx from the dummy particle, the same as off.
+  CHECK(vertical_acceleration(true, Real(0.52)) == vertical_acceleration(false, Real(0.52)));
 }

@@ -226,7 +226,9 @@ TEST_CASE("simulation: a wall pushes a fluid particle in tension away unless wal
   // One fluid particle dx/2 above the floor, alone, with p = c0^2 (990 - 1000) = -4000 Pa and no
   // gravity: every treatment keeps its wall pressure >= 0, so with wall_tension off the pair terms
   // of the floor push it up (or not at all); with it on, its own tension pulls it into the floor.
-  for (const std::string treatment : {"dynamic", "coupled_dynamic", "generalized_wall"}) {
+  // ghost_mirror keeps the tension out of its pairs either way (its image would pull the particle
+  // through the wall: BoundaryTreatment::fluid_tension_enters).
+  for (const std::string treatment : {"dynamic", "coupled_dynamic", "generalized_wall", "ghost_mirror"}) {
     CAPTURE(treatment);
     for (const bool tension : {false, true}) {
       CAPTURE(tension);
@@ -250,7 +252,7 @@ TEST_CASE("simulation: a wall pushes a fluid particle in tension away unless wal
       for (std::size_t i = 0; i < Q.size(); ++i)
         if (Q.kind[i] == sph::Kind::fluid) ay = a[i].y();
       INFO("vertical acceleration " << ay << " m/s^2");
-      if (tension) CHECK(ay < -1);  // drawn into the floor: -p/rho^2 terms of order 4000/(1000 dx)
+      if (tension && treatment != "ghost_mirror") CHECK(ay < -1);  // drawn into the floor: -p/rho^2 terms of order 4000/(1000 dx)
       else CHECK(ay >= 0);
     }
   }

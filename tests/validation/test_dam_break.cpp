@@ -127,8 +127,9 @@ TEST_CASE("dam break at dx = 0.02 m, default walls: P1 follows De Courcy et al.'
   }
   const double rms = std::sqrt(sum / double(windows.size()));
   INFO("RMS of the window means against De Courcy et al.: " << rms);
-  // Measured 0.100 at dx = 0.02 m and 0.116 at 0.01 m (studies/near_wall): it does not fall with dx,
-  // the pressure arrives late in t* 2.8-3.5 at these resolutions (0.05 against 0.13-0.20); 0.13
+  // Measured 0.095 at dx = 0.02 m and 0.089 at 0.01 m with the wall contact spring (0.100 and 0.116
+  // without it; studies/near_wall): the pressure arrives late in t* 2.8-3.5 at these resolutions
+  // (0.06 against 0.13-0.20); 0.13
   // leaves 0.03 for run-to-run scatter (five nudged runs scatter P1's window means by about 0.01,
   // apps/ensemble_study.sh, and the early windows are short). Nothing was set from this curve.
   CHECK(rms < 0.13);

@@ -182,11 +182,15 @@ void GhostMirrorBoundary<D>::update_virtual(StageContext<D>& ctx) {
     P.x[j] = g;
     P.v_wall[j] = vw;
     P.v[j] = vw + u;
-    // p_g = p_i, rho_g = rho_i, but never below rest: as in the other treatments a wall does
-    // not pull fluid (a particle whose density fell below rho0, a drop or a splash, would
-    // otherwise be drawn to its own image and through the wall).
-    P.rho[j] = std::max(P.rho[i], ctx.settings.eos.rho0);
-    P.p[j] = ctx.settings.eos.pressure(P.rho[j]);
+    // Pressure: the mirror's p_g = p_i would impose dp/dn = 0 at the wall, which is wrong under
+    // gravity. The normal momentum equation at the wall gives dp/dn = rho (g - a_w) . n (Adami et
+    // al. 2012, eq 27, for one fluid neighbour): p_g = p_i + rho_i (g - a_w) . (x_g - x_i), the
+    // hydrostatic difference across the mirror (2 rho g d under a floor, none beside a vertical
+    // wall). Never below zero: as in the other treatments a wall does not pull fluid (a drop or a
+    // splash in tension would otherwise be drawn to its own image and through the wall).
+    const Vec<D> a_wall = ctx.pose ? ctx.pose->acceleration_at(g) : Vec<D>(Vec<D>::Zero());
+    P.p[j] = std::max(Real(0), P.p[i] + P.rho[i] * (ctx.settings.gravity - a_wall).dot(g - P.x[i]));
+    P.rho[j] = ctx.settings.eos.density(P.p[j]);
     P.m[j] = P.m[i];
     P.normal[j] = nrm;
   }

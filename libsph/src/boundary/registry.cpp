@@ -72,7 +72,11 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
          return std::make_unique<RepulsiveBoundary<D>>(Real(number(o, "lj_strength", 30.0)));
        }},
       {"generalized_wall",
-       [](const TreatmentOptions& o) { return std::make_unique<GeneralizedWallBoundary<D>>(no_slip(o)); }},
+       [](const TreatmentOptions& o) {
+         const auto s = word(o, "contact", "off");
+         if (s != "off" && s != "on") throw std::invalid_argument("unknown contact '" + s + "' (known: off, on)");
+         return std::make_unique<GeneralizedWallBoundary<D>>(no_slip(o), s == "on");
+       }},
       {"ghost_mirror", [](const TreatmentOptions& o) { return std::make_unique<GhostMirrorBoundary<D>>(no_slip(o)); }},
   };
   return r;

@@ -68,6 +68,10 @@ class BoundaryTreatment {
   virtual bool in_fluid_sums(Kind k) const = 0;
   /// Whether the density of this treatment's particles is integrated in time (from density_rates).
   virtual bool evolves_density() const { return false; }
+  /// Whether a fluid particle's tension (p < 0) may enter its pair terms with this treatment's
+  /// particles (when Settings::wall_tension allows it at all). A treatment whose particles are
+  /// images of the fluid says no: an image of a particle in tension would draw it across the wall.
+  virtual bool fluid_tension_enters() const { return true; }
 
   /// Once per step (and once in Simulation::initialize), after any reordering of the particles
   /// and before the neighbour search: the place to move virtual particles that follow the fluid.

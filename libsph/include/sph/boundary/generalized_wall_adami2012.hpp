@@ -10,6 +10,15 @@
 /// (their eq 22). As in the other treatments the pressure is kept >= 0 so that a wall never pulls
 /// fluid. The wall acceleration a_w is zero for fixed walls; on a body it is the rigid motion's
 /// (RigidPose::acceleration_at, which the coupling sets from the body's last load).
+///
+/// The pressure alone lets a fluid particle be squeezed between the fluid above it and a dummy
+/// particle below (the Wendland gradient vanishes at r -> 0): in the dam break at dx = 0.005 m
+/// six particles crept 0.2-0.7 dx into the floor beside the right wall after the surge. With
+/// `contact` (our addition, off by default in the library) each dummy particle also pushes a fluid
+/// particle closer to it than the lattice spacing with the contact form of Liu et al.'s soft
+/// repulsive force (eq 15 less its value at dx, liu2012::contact_factor). A fluid particle at
+/// rest on the wall is one spacing from the nearest dummy particle, so the spring is zero there
+/// and the still-water pressure is Adami's.
 #include <sph/boundary/boundary_treatment.hpp>
 
 namespace sph {
@@ -17,16 +26,17 @@ namespace sph {
 template <int D>
 class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
  public:
-  explicit GeneralizedWallBoundary(bool no_slip) : no_slip_(no_slip) {}
+  GeneralizedWallBoundary(bool no_slip, bool contact) : no_slip_(no_slip), contact_(contact) {}
   std::string_view name() const override { return "generalized_wall"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
+  void add_fluid_forces(StageContext<D>& ctx) override;
 
  private:
-  bool no_slip_;
+  bool no_slip_, contact_;
 };
 
 extern template class GeneralizedWallBoundary<2>;

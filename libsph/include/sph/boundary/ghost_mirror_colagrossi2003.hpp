@@ -33,6 +33,10 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
+  /// Never: a fluid particle in tension and its own image (p_g = p_i) would draw each other
+  /// together across the wall; measured at dx = 0.02 m in the dam break, 6 particles crossed
+  /// with the tension in the mirror pairs and none without.
+  bool fluid_tension_enters() const override { return false; }
   void before_neighbour_search(StageContext<D>& ctx) override;
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
