@@ -8,11 +8,13 @@
 # prints, per run, the crossings, the stop time, P1's window means against De Courcy et al.
 # (studies/near_wall/table.py) and the near-wall profiles (apps/near_wall.py).
 # TREATMENTS and VARIANTS choose a subset, e.g. TREATMENTS=gw VARIANTS="default free_slip".
+# Every variant but `contact` runs without generalized_wall's contact spring (wall_contact = off),
+# as the table was measured before the spring became the dam break's default.
 set -euo pipefail
 build=${1:-build}
 PY=${PY:-/usr/bin/python3}
 TREATMENTS=${TREATMENTS:-"gw dyn"}
-VARIANTS=${VARIANTS:-"default free_slip no_wall_av no_kgc molteni h2 trixi"}  # free_slip is a no-op for dynamic
+VARIANTS=${VARIANTS:-"default free_slip no_wall_av no_kgc contact molteni h2 trixi"}  # free_slip and contact are no-ops for dynamic
 # shellcheck source=apps/study_lib.sh
 . apps/study_lib.sh
 PROBES='probes=[{name="P1", at=[3.22, 0.16], normal=[-1.0, 0.0]}, {name="P2", at=[3.22, 0.584], normal=[-1.0, 0.0]},
@@ -27,6 +29,7 @@ variant() {  # the one change, as --set arguments
     free_slip) echo "--set kgc=true --set slip=free_slip" ;;
     no_wall_av) echo "--set kgc=true --set wall_artificial_viscosity=false" ;;
     no_kgc) echo "--set kgc=false" ;;
+    contact) echo "--set kgc=false --set wall_contact=on" ;;  # the default since (generalized_wall's contact spring)
     molteni) echo "--set kgc=true --set density_diffusion=molteni" ;;
     h2) echo "--set kgc=true --set h_over_dx=2.0" ;;
     trixi) echo "--set kgc=false --set slip=free_slip --set wall_artificial_viscosity=false --set density_diffusion=molteni --set h_over_dx=2.0 --set c0=48.5 --set alpha=0.02" ;;
@@ -39,7 +42,7 @@ for tr in $TREATMENTS; do
     runs+=("$out")
     # shellcheck disable=SC2046
     run_once "$out" "$build/apps/dam_break" --out "$out" --overwrite --set "boundary=$(treatment "$tr")" \
-      --set end_time=1.5 --set output.figures=false --set "$PROBES" $(variant "$v")
+      --set end_time=1.5 --set output.figures=false --set "$PROBES" --set wall_contact=off $(variant "$v")
   done
 done
 "$PY" studies/near_wall/table.py "${runs[@]}"

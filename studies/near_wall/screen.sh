@@ -18,7 +18,7 @@ while read -r name args; do
   runs+=("out/s02_$name")
   # shellcheck disable=SC2086
   run_once "out/s02_$name" "$build/apps/dam_break" --out "out/s02_$name" --overwrite --threads 1 --set dx=0.02 \
-    --set end_time=1.5 --set output.figures=false --set "$PROBES" $args
+    --set end_time=1.5 --set output.figures=false --set "$PROBES" --set wall_contact=off $args
 done <<LIST
 dyn_default --set boundary=dynamic --set kgc=true
 dyn_kgcwalls_off --set boundary=dynamic --set kgc=true --set kgc_walls=false
@@ -29,6 +29,7 @@ gw_default --set boundary=generalized_wall --set kgc=true
 gw_kgcwalls_off --set boundary=generalized_wall --set kgc=true --set kgc_walls=false
 gw_kgc_det09 --set boundary=generalized_wall --set kgc=true --set kgc_min_determinant=0.9
 gw_no_kgc --set boundary=generalized_wall --set kgc=false
+gw_no_kgc_contact --set boundary=generalized_wall --set kgc=false --set wall_contact=on
 gw_no_kgc_h2 --set boundary=generalized_wall --set kgc=false --set h_over_dx=2.0
 gw_no_kgc_noav --set boundary=generalized_wall --set kgc=false --set wall_artificial_viscosity=false
 gw_no_kgc_fs_noav --set boundary=generalized_wall --set kgc=false --set slip=free_slip --set wall_artificial_viscosity=false
