@@ -29,8 +29,9 @@ if(SPH_NATIVE)
 endif()
 
 include(GNUInstallDirs)
-# Installed programs and consumers find the shared libraries without LD_LIBRARY_PATH.
-set(CMAKE_INSTALL_RPATH "${CMAKE_INSTALL_PREFIX}/${CMAKE_INSTALL_LIBDIR}")
+# Installed programs find the shared libraries without LD_LIBRARY_PATH, wherever the prefix is
+# (`cmake --install build --prefix P` after configuring with another): relative to themselves.
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 add_subdirectory(libsph)
 add_subdirectory(coupling)
 if(SPH_BUILD_APPS)

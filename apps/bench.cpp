@@ -4,7 +4,7 @@
 // its last line, particle_steps_per_second=<value> (all particles x steps / wall seconds).
 // The defaults are the configuration closest to DualSPHysics 5.4's (Wendland C2, h = 1.414 dx,
 // artificial viscosity, density diffusion, dynamic walls). Not a test: nothing is asserted.
-#include "case/dam_break_case.hpp"
+#include "cases/dam_break_case.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>

@@ -4,9 +4,9 @@
 # to t = 1.5 s (t* = 6.1): which setting lets fluid through, and which leaves the wall pressure
 # near the floor inconsistent with the water above after the surge (studies/near_wall/README.md).
 #   studies/near_wall/run.sh [BUILD_DIR]          (from the repository root; default build)
-# Runs go to out/nw_<treatment>_<variant>; a finished run is kept (apps/study_lib.sh). Then
+# Runs go to out/nw_<treatment>_<variant>; a finished run is kept (studies/study_lib.sh). Then
 # prints, per run, the crossings, the stop time, P1's window means against De Courcy et al.
-# (studies/near_wall/table.py) and the near-wall profiles (apps/near_wall.py).
+# (studies/near_wall/table.py) and the near-wall profiles (studies/near_wall/near_wall.py).
 # TREATMENTS and VARIANTS choose a subset, e.g. TREATMENTS=gw VARIANTS="default free_slip".
 # Every variant but `contact` runs without generalized_wall's contact spring (wall_contact = off),
 # as the table was measured before the spring became the dam break's default.
@@ -15,8 +15,8 @@ build=${1:-build}
 PY=${PY:-/usr/bin/python3}
 TREATMENTS=${TREATMENTS:-"gw dyn"}
 VARIANTS=${VARIANTS:-"default free_slip no_wall_av no_kgc contact molteni h2 trixi"}  # free_slip and contact are no-ops for dynamic
-# shellcheck source=apps/study_lib.sh
-. apps/study_lib.sh
+# shellcheck source=studies/study_lib.sh
+. studies/study_lib.sh
 PROBES='probes=[{name="P1", at=[3.22, 0.16], normal=[-1.0, 0.0]}, {name="P2", at=[3.22, 0.584], normal=[-1.0, 0.0]},
  {name="P1_buchner", at=[3.22, 0.12], normal=[-1.0, 0.0]}, {name="W6", at=[3.22, 0.006], normal=[-1.0, 0.0]},
  {name="W30", at=[3.22, 0.03], normal=[-1.0, 0.0]}, {name="W60", at=[3.22, 0.06], normal=[-1.0, 0.0]},
@@ -46,4 +46,4 @@ for tr in $TREATMENTS; do
   done
 done
 "$PY" studies/near_wall/table.py "${runs[@]}"
-"$PY" apps/near_wall.py "${runs[@]}"
+"$PY" studies/near_wall/near_wall.py "${runs[@]}"

@@ -3,13 +3,13 @@
 # t = 1.5 s on one thread (about 30 s each): the table of docs/boundary_treatments.md, "Near the
 # floor after the surge", second table.
 #   studies/near_wall/screen.sh [BUILD_DIR]          (from the repository root; default build)
-# Runs go to out/s02_<name> and are kept (apps/study_lib.sh); then prints studies/near_wall/table.py
+# Runs go to out/s02_<name> and are kept (studies/study_lib.sh); then prints studies/near_wall/table.py
 # for all of them and the still-water check of the new default.
 set -euo pipefail
 build=${1:-build}
 PY=${PY:-/usr/bin/python3}
-# shellcheck source=apps/study_lib.sh
-. apps/study_lib.sh
+# shellcheck source=studies/study_lib.sh
+. studies/study_lib.sh
 PROBES='probes=[{name="P1", at=[3.22, 0.16], normal=[-1.0, 0.0]}, {name="P2", at=[3.22, 0.584], normal=[-1.0, 0.0]},
  {name="P1_buchner", at=[3.22, 0.12], normal=[-1.0, 0.0]}, {name="W6", at=[3.22, 0.006], normal=[-1.0, 0.0]},
  {name="W30", at=[3.22, 0.03], normal=[-1.0, 0.0]}, {name="W60", at=[3.22, 0.06], normal=[-1.0, 0.0]}]'

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "case/command_line.hpp"
-#include "case/parameters.hpp"
+#include "framework/command_line.hpp"
+#include "framework/parameters.hpp"
 
 namespace fs = std::filesystem;
 using sph::app::CaseError;

@@ -1,7 +1,7 @@
 // The case runner end to end on a coarse dam break: outputs, restart, and bad input.
 #include <catch2/catch.hpp>
 
-#include "case/dam_break_case.hpp"
+#include "cases/dam_break_case.hpp"
 
 #include <sph/io/checkpoint.hpp>
 

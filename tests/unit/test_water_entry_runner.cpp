@@ -2,7 +2,7 @@
 // carries the cylinder's state (Bullet's included) through the checkpoint.
 #include <catch2/catch.hpp>
 
-#include "case/water_entry_case.hpp"
+#include "cases/water_entry_case.hpp"
 
 #include <sph/io/checkpoint.hpp>
 #include <sph/io/time_series.hpp>

@@ -1,12 +1,12 @@
 // Dam break against a vertical wall (Liu, Shao & Chang 2012, section 5.1; Buchner 2002) at coarse
 // resolution, dx = 0.02 m (H/dx = 30), to t* = 6 (t = 1.48 s): no fluid particle may cross a wall
 // (coupled dynamic walls, the case's default walls, dynamic walls with KGC), and P1 at 0.16 m
-// (a Shepard mean of fluid particles 1.5 dx inside the wall; apps/compare_treatments.py reads the
+// (a Shepard mean of fluid particles 1.5 dx inside the wall; studies/treatments/compare_treatments.py reads the
 // same number) follows the converged 2D solution and an independent code window by window.
 #include <catch2/catch.hpp>
 
-#include "case/dam_break_case.hpp"
-#include "case/reference_data.hpp"
+#include "cases/dam_break_case.hpp"
+#include "framework/reference_data.hpp"
 
 #include <sph/io/time_series.hpp>
 
@@ -131,7 +131,7 @@ TEST_CASE("dam break at dx = 0.02 m, default walls: P1 follows De Courcy et al.'
   // without it; studies/near_wall): the pressure arrives late in t* 2.8-3.5 at these resolutions
   // (0.06 against 0.13-0.20); 0.13
   // leaves 0.03 for run-to-run scatter (five nudged runs scatter P1's window means by about 0.01,
-  // apps/ensemble_study.sh, and the early windows are short). Nothing was set from this curve.
+  // studies/ensemble/ensemble_study.sh, and the early windows are short). Nothing was set from this curve.
   CHECK(rms < 0.13);
   // No tolerance: a crossing is a failure of the treatment.
   CHECK(r.crossings == 0);
@@ -156,7 +156,7 @@ TEST_CASE("dam break with dynamic walls and KGC at dx = 0.02 m: P1 after impact 
   // 0.08 (about 20% of the peer's 0.375 after impact): the peer runs at H/dx = 40 against our 30,
   // and our own mean over t* 3.5-5.5 moves by about 0.035 per halving of dx (0.386, 0.421, 0.453 at
   // dx = 0.02, 0.01, 0.005 m); runs nudged by a physically negligible change of viscosity scatter
-  // by about 0.01 (apps/ensemble_study.sh). Nothing in the solver was set from the peer's curve.
+  // by about 0.01 (studies/ensemble/ensemble_study.sh). Nothing in the solver was set from the peer's curve.
   CHECK(std::abs(ramp - ramp_peer) < 0.08);
   CHECK(std::abs(after - after_peer) < 0.08);
   // No tolerance: a crossing is a failure of the treatment.

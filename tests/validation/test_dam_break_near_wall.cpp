@@ -13,8 +13,8 @@
 // surge"; studies/near_wall).
 #include <catch2/catch.hpp>
 
-#include "case/dam_break_case.hpp"
-#include "case/runner.hpp"
+#include "cases/dam_break_case.hpp"
+#include "framework/runner.hpp"
 
 #include <sph/simulation.hpp>
 

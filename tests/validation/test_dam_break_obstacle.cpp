@@ -12,7 +12,7 @@
 // not under the paper-strict coupled one tested here (84.1, 119.5, 127.7, 77.1 kPa): see the bound.
 #include <catch2/catch.hpp>
 
-#include "case/dam_break_obstacle_case.hpp"
+#include "cases/dam_break_obstacle_case.hpp"
 
 #include <sph/io/time_series.hpp>
 

@@ -3,7 +3,7 @@
 // it at the bottom probe.
 #include <catch2/catch.hpp>
 
-#include "case/still_water_case.hpp"
+#include "cases/still_water_case.hpp"
 
 #include <sph/boundary/registry.hpp>
 #include <sph/io/time_series.hpp>

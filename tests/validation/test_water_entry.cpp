@@ -3,7 +3,7 @@
 // inside the cylinder or the tank walls.
 #include <catch2/catch.hpp>
 
-#include "case/water_entry_case.hpp"
+#include "cases/water_entry_case.hpp"
 
 #include <sph/io/time_series.hpp>
 

@@ -1,0 +1,103 @@
+#include "cases/dam_break_case.hpp"
+
+#include <sph/boundary/registry.hpp>
+#include <sph/geometry.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+namespace sph::app {
+
+CaseDefinition<2> dam_break_case() {
+  CaseDefinition<2> def;
+  def.name = "dam_break";
+  def.description =
+      "Dam break against a vertical wall (Liu, Shao & Chang 2012, sec. 5.1): pressure at P1, P2 on the "
+      "right wall against Buchner (2002).";
+  def.defaults.dx = 0.01;
+  def.defaults.c0 = 40;
+  def.defaults.end_time = 2.5;
+  def.defaults.snapshot_interval = 0.05;
+  def.defaults.lj_strength = 5 * 9.81 * 0.6;  // 5 g H (DESIGN.md)
+  // The fixed-wall default: Adami et al.'s generalized wall without the kernel gradient correction.
+  // With KGC on, every pressure-carrying treatment reads the wall low near the floor after the
+  // surge (p* 0.1-0.3 at 6-30 mm where the converged solution has 0.8-0.9) and generalized_wall
+  // lets fluid into the floor; without it generalized_wall is leak-free at dx = 0.02 m, its floor
+  // carries the water column above it and the wall pressure grows toward the floor
+  // (docs/boundary_treatments.md, "Near the floor after the surge"; studies/near_wall).
+  def.defaults.boundary = "generalized_wall";
+  def.defaults.kgc = false;
+  // With its contact spring (zero for fluid at rest on the wall): without it six particles crept
+  // 0.2-0.7 dx into the floor beside the right wall after the surge at dx = 0.005 m, one at
+  // dx = 0.01 m; with it none at 0.01 m, and P1 at 0.16 m closer to De Courcy et al. (window RMS
+  // 0.089 against 0.116).
+  def.defaults.wall_contact = "on";
+  // Buchner's sensors on the right wall (declared at the default tank.length; `derive` moves them
+  // onto the wall of the tank actually built).
+  // P1_buchner at 0.2 H = 0.12 m is where PySPH and SPHinXsys read Buchner's P1 curve; W6, W30, W60
+  // are low on the wall (6, 30, 60 mm: De Courcy et al. 2024's and TrixiParticles' sensors), where
+  // a wall load must be right too; P1_face90 is P1 read over Buchner's own 90 mm sensor face
+  // centred at 0.16 m, the other candidate for the experiment's early plateau.
+  def.defaults.probes = {{"P1", {3.22, 0.16}, {-1.0, 0.0}},       {"P2", {3.22, 0.584}, {-1.0, 0.0}},
+                         {"P1_buchner", {3.22, 0.12}, {-1.0, 0.0}}, {"W6", {3.22, 0.006}, {-1.0, 0.0}},
+                         {"W30", {3.22, 0.03}, {-1.0, 0.0}},        {"W60", {3.22, 0.06}, {-1.0, 0.0}},
+                         {"P1_face90", {3.22, 0.16}, {-1.0, 0.0}, 0.09}};
+  def.declare = [](ParameterSet& p) {
+    p.declare_real("tank.length", 3.22, "m", "tank length (inner)", 0.01, 1e3);
+    p.declare_real("tank.height", 1.8, "m", "tank height (inner; the tank is closed)", 0.01, 1e3);
+    p.declare_real("column.length", 1.2, "m", "water column length, against the left wall", 0.001, 1e3);
+    p.declare_real("column.height", 0.6, "m", "water column height H", 0.001, 1e3);
+  };
+  def.derive = [](ParameterSet& p) {
+    // The default probes follow the right wall, x = tank.length, at Buchner's heights.
+    std::vector<Probe> probes = p.probes("probes");
+    for (Probe& q : probes) q.at[0] = p.real("tank.length");
+    p.derive_default("probes", probes);
+  };
+  def.build = [](const ParameterSet& p) {
+    Settings<2> s = settings_from<2>(p);
+    const Real L = Real(p.real("tank.length")), Ht = Real(p.real("tank.height"));
+    const Real a = Real(p.real("column.length")), H = Real(p.real("column.height"));
+    if (a > L) throw CaseError("column.length = " + number_text(a) + " m exceeds tank.length = " + number_text(L) + " m");
+    if (H > Ht) throw CaseError("column.height = " + number_text(H) + " m exceeds tank.height = " + number_text(Ht) + " m");
+    // Fluid that leaves the tank and its walls stops the run.
+    const Real margin = 3 * s.h();
+    s.domain_lo = Vec<2>(-margin, -margin);
+    s.domain_hi = Vec<2>(L + margin, Ht + margin);
+    auto sim = std::make_unique<Simulation<2>>(s);
+    fill_box<2>(sim->particles(), s, Vec<2>(0, 0), Vec<2>(a, H));
+    set_hydrostatic<2>(sim->particles(), s, H);
+    sim->add_boundary("tank", make_boundary_treatment<2>(p.string("boundary"), treatment_options(p)),
+                      box_tank<2>(Vec<2>(0, 0), Vec<2>(L, Ht), 3 * s.h()));
+    return sim;
+  };
+  def.series = [](const ParameterSet& p) {
+    const Real dx = Real(p.real("dx"));
+    TimeSeriesSpec<2> front{"front.csv", {"x_front"}, [dx](const Simulation<2>& sim) {
+                              // Surge front: the largest x of fluid particles within 2 dx of the floor.
+                              const auto& P = sim.particles();
+                              Real x = 0;
+                              for (std::size_t i = 0; i < P.size(); ++i)
+                                if (P.kind[i] == Kind::fluid && P.x[i].y() < 2 * dx) x = std::max(x, P.x[i].x());
+                              return std::vector<double>{double(x)};
+                            }};
+    TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls"}, [](const Simulation<2>& sim) {
+                              return std::vector<double>{double(sim.entered())};
+                            }};
+    return std::vector<TimeSeriesSpec<2>>{front, walls};
+  };
+  def.figures = [](const ParameterSet& p, const std::filesystem::path& dir) {
+    run_plot_script("plot_dam_break.py", {dir.string(), std::to_string(p.real("column.height"))});
+    // The paper's Figure 9: pressure fields at 0.3, 0.8, 1.4, 1.6, 1.8 and 2.2 s (those reached).
+    std::vector<std::string> args{dir.string(), (dir / "fields.png").string()};
+    for (double t : {0.3, 0.8, 1.4, 1.6, 1.8, 2.2})
+      if (t <= p.real("end_time") + 1e-9) args.push_back(std::to_string(t));
+    if (args.size() == 2) return;
+    args.insert(args.end(), {"--pmax", std::to_string(1000 * 9.81 * p.real("column.height")), "--title",
+                             "dam break: pressure [Pa], boundary " + p.string("boundary")});
+    run_plot_script("plot_fields.py", args);
+  };
+  return def;
+}
+
+}  // namespace sph::app

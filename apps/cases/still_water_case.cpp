@@ -1,0 +1,64 @@
+#include "cases/still_water_case.hpp"
+
+#include <sph/geometry.hpp>
+
+#include <cmath>
+
+namespace sph::app {
+
+CaseDefinition<2> still_water_case() {
+  CaseDefinition<2> def;
+  def.name = "still_water";
+  def.description =
+      "Still water in a closed tank (the dam break's column at rest): bottom pressure, wall crossings and "
+      "near-wall pressure noise of a boundary treatment.";
+  def.defaults.dx = 0.01;
+  def.defaults.c0 = 40;
+  def.defaults.end_time = 2.0;
+  def.defaults.snapshot_interval = 0.5;
+  def.defaults.probe_interval = 1e-3;
+  def.defaults.lj_strength = 5 * 9.81 * 0.6;
+  def.defaults.probes = {{"bottom", {0.6, 0.0}, {0.0, 1.0}}};
+  def.declare = [](ParameterSet& p) {
+    p.declare_real("tank.length", 1.2, "m", "tank length (inner), filled with water", 0.01, 1e3);
+    p.declare_real("tank.height", 0.8, "m", "tank height (inner; closed)", 0.01, 1e3);
+    p.declare_real("water.depth", 0.6, "m", "water depth H", 0.001, 1e3);
+  };
+  def.build = [](const ParameterSet& p) {
+    Settings<2> s = settings_from<2>(p);
+    const Real L = Real(p.real("tank.length")), Ht = Real(p.real("tank.height")), H = Real(p.real("water.depth"));
+    if (H > Ht) throw CaseError("water.depth = " + std::to_string(H) + " m exceeds tank.height");
+    const Real margin = 3 * s.h();
+    s.domain_lo = Vec<2>(-margin, -margin);
+    s.domain_hi = Vec<2>(L + margin, Ht + margin);
+    auto sim = std::make_unique<Simulation<2>>(s);
+    fill_box<2>(sim->particles(), s, Vec<2>(0, 0), Vec<2>(L, H));
+    set_hydrostatic<2>(sim->particles(), s, H);
+    sim->add_boundary("tank", make_boundary_treatment<2>(p.string("boundary"), treatment_options(p)),
+                      box_tank<2>(Vec<2>(0, 0), Vec<2>(L, Ht), 3 * s.h()));
+    return sim;
+  };
+  def.series = [](const ParameterSet& p) {
+    const double dx = p.real("dx"), L = p.real("tank.length"), H = p.real("water.depth");
+    const double rho0 = p.real("rho0"), g = 9.81;
+    TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls", "near_wall_noise"}, [=](const Simulation<2>& sim) {
+                              const auto& P = sim.particles();
+                              double sum = 0;
+                              std::size_t n = 0;
+                              for (std::size_t i = 0; i < P.size(); ++i) {
+                                if (P.kind[i] != Kind::fluid) continue;
+                                const double x = P.x[i].x(), y = P.x[i].y();
+                                if (std::min({x, L - x, y}) > 3 * dx) continue;
+                                const double e = (P.p[i] - rho0 * g * (H - y)) / (rho0 * g * H);
+                                sum += e * e;
+                                ++n;
+                              }
+                              return std::vector<double>{double(sim.entered()),
+                                                         n ? std::sqrt(sum / double(n)) : 0.0};
+                            }};
+    return std::vector<TimeSeriesSpec<2>>{walls};
+  };
+  return def;
+}
+
+}  // namespace sph::app

@@ -1,0 +1,417 @@
+#include "framework/runner.hpp"
+#include "framework/resources.hpp"
+
+#include <sph/io/atomic_file.hpp>
+#include <sph/io/checkpoint.hpp>
+#include <sph/io/snapshot.hpp>
+#include <sph/io/time_series.hpp>
+#include <sph/io/xdmf.hpp>
+#include <sph/probes.hpp>
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+namespace sph::app {
+
+namespace fs = std::filesystem;
+
+template <int D>
+ParameterSet case_parameters(const CaseDefinition<D>& def) {
+  ParameterSet params;
+  declare_solver_keys(params, D, def.defaults);
+  if (def.declare) def.declare(params);
+  return params;
+}
+
+template <int D>
+std::vector<ProbePoint<D>> probe_points(const ParameterSet& params) {
+  std::vector<ProbePoint<D>> out;
+  const double offset = params.real("probe_offset") * params.real("dx");
+  for (const auto& p : params.probes("probes")) {
+    if (p.at.size() != D)
+      throw CaseError("probe '" + p.name + "': 'at' has " + std::to_string(p.at.size()) +
+                      " components, the case is " + std::to_string(D) + "D");
+    ProbePoint<D> q{p.name, Vec<D>::Zero(), {}};
+    for (int k = 0; k < D; ++k) q.point[k] = Real(p.at[static_cast<std::size_t>(k)]);
+    if (!p.normal.empty()) {
+      if (p.normal.size() != D)
+        throw CaseError("probe '" + p.name + "': 'normal' has " + std::to_string(p.normal.size()) +
+                        " components, the case is " + std::to_string(D) + "D");
+      Vec<D> n;
+      for (int k = 0; k < D; ++k) n[k] = Real(p.normal[static_cast<std::size_t>(k)]);
+      if (!(n.norm() > 0)) throw CaseError("probe '" + p.name + "': 'normal' is zero");
+      q.point += Real(offset) * n.normalized();
+    }
+    q.samples = {q.point};
+    if (p.size > 0) {
+      // The face runs along the wall, perpendicular to the normal, centred on the probe.
+      if constexpr (D != 2) {
+        throw CaseError("probe '" + p.name + "': 'size' (a sensor face) is supported in 2D cases only");
+      } else {
+        if (p.normal.empty()) throw CaseError("probe '" + p.name + "': 'size' needs 'normal' (the face lies across it)");
+        const Vec<2> n = Vec<2>(Real(p.normal[0]), Real(p.normal[1])).normalized();
+        const Vec<2> along(-n.y(), n.x());
+        const double dx = params.real("dx");
+        const int count = std::max(2, int(std::ceil(p.size / dx)) + 1);
+        q.samples.clear();
+        for (int k = 0; k < count; ++k)
+          q.samples.push_back(q.point + Real(p.size * (double(k) / (count - 1) - 0.5)) * along);
+      }
+    }
+    out.push_back(q);
+  }
+  return out;
+}
+
+bool run_plot_script(const std::string& script, const std::vector<std::string>& args) {
+  // The scripts read the experiments from SPH_DATA_DIR, the same folder the app reads.
+  const auto& r = resources();
+  std::string cmd = "SPH_DATA_DIR='" + r.data.string() + "' " + std::string(SPH_PYTHON) + " '" +
+                    (r.scripts / script).string() + "'";
+  for (const auto& a : args) cmd += " '" + a + "'";
+  const int rc = std::system(cmd.c_str());
+  if (rc != 0) {
+    std::cerr << "warning: figure script failed (" << cmd << ")\n";
+    return false;
+  }
+  return true;
+}
+
+namespace {
+
+std::string clock_text(double seconds) {
+  if (!std::isfinite(seconds) || seconds < 0) return "?";
+  const long s = static_cast<long>(seconds + 0.5);
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", s / 3600, (s / 60) % 60, s % 60);
+  return buf;
+}
+
+/// Sampling on a regular grid of times k * interval: due() is true at the first step at or
+/// after each grid time; the grid is the same for a restarted run.
+struct Schedule {
+  double interval = 0;
+  long long next = 0;
+  void start(double t) { next = interval > 0 ? static_cast<long long>(std::floor(t / interval + 1e-9)) + 1 : 0; }
+  bool due(double t) const { return interval > 0 && t >= double(next) * interval - 1e-12; }
+  void advance(double t) {
+    while (due(t)) ++next;
+  }
+};
+
+/// A pose as numbers: centre, rotation (row-major), velocity, angular velocity, acceleration,
+/// angular acceleration.
+template <int D>
+void append_pose(std::vector<double>& a, const RigidPose<D>& p) {
+  for (int i = 0; i < D; ++i) a.push_back(double(p.centre[i]));
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) a.push_back(double(p.rotation(r, c)));
+  for (int i = 0; i < D; ++i) a.push_back(double(p.velocity[i]));
+  for (int i = 0; i < p.omega.size(); ++i) a.push_back(double(p.omega[i]));
+  for (int i = 0; i < D; ++i) a.push_back(double(p.acceleration[i]));
+  for (int i = 0; i < p.alpha.size(); ++i) a.push_back(double(p.alpha[i]));
+}
+
+template <int D>
+RigidPose<D> read_pose(const std::vector<double>& a, std::size_t& at) {
+  RigidPose<D> p;
+  for (int i = 0; i < D; ++i) p.centre[i] = Real(a[at++]);
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) p.rotation(r, c) = Real(a[at++]);
+  for (int i = 0; i < D; ++i) p.velocity[i] = Real(a[at++]);
+  for (int i = 0; i < p.omega.size(); ++i) p.omega[i] = Real(a[at++]);
+  for (int i = 0; i < D; ++i) p.acceleration[i] = Real(a[at++]);
+  for (int i = 0; i < p.alpha.size(); ++i) p.alpha[i] = Real(a[at++]);
+  return p;
+}
+
+template <int D>
+class Run {
+  static constexpr std::size_t pose_size = D + D * D + 2 * (D + (D == 2 ? 1 : 3));
+
+ public:
+  Run(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt)
+      : def_(def), params_(std::move(params)), opt_(opt), dir_(opt.restart ? *opt.restart : opt.out_dir),
+        xdmf_(dir_ / "particles.xdmf", D), probes_({"t"}) {}
+
+  int execute() {
+    prepare_folder();
+    sim_ = def_.build(params_);
+    probes_def_ = probe_points<D>(params_);
+    std::vector<std::string> header{"t"};
+    for (const auto& p : probes_def_) header.push_back(p.name);
+    probes_ = io::TimeSeries(header);
+    if (def_.series) series_specs_ = def_.series(params_);
+    for (const auto& s : series_specs_) {
+      std::vector<std::string> h{"t"};
+      h.insert(h.end(), s.columns.begin(), s.columns.end());
+      series_.emplace_back(h);
+    }
+    const double end_time = params_.real("end_time");
+    if (opt_.restart) restore();
+    else sim_->initialize();
+
+    snapshots_.interval = params_.real("output.snapshot_interval");
+    probe_clock_.interval = params_.real("output.probe_interval");
+    checkpoint_clock_.interval = params_.real("output.checkpoint_interval");
+    extra_times_ = params_.vector("output.snapshot_times");
+    snapshots_.start(sim_->time());
+    probe_clock_.start(sim_->time());
+    checkpoint_clock_.start(sim_->time());
+    while (next_extra_ < extra_times_.size() && extra_times_[next_extra_] <= sim_->time() + 1e-12) ++next_extra_;
+
+    if (!opt_.restart) {
+      sample();
+      snapshot();
+    }
+    const auto& P = sim_->particles();
+    std::cerr << "[" << def_.name << "] " << P.size() << " particles (" << P.count(Kind::fluid)
+              << " fluid), dx = " << params_.real("dx") << " m, " << omp_get_max_threads()
+              << " threads, to t = " << end_time << " s, output in " << dir_.string() << "\n";
+
+    const auto wall0 = std::chrono::steady_clock::now();
+    auto last_progress = wall0;
+    const long long step0 = sim_->step_count();
+    const double t0 = sim_->time();
+    const double progress_every = params_.real("output.progress_interval");
+    while (sim_->time() < end_time - 1e-12) {
+      sim_->step();
+      const double t = sim_->time();
+      if (sim_->failure()) {
+        snapshot();
+        flush();
+        std::cerr << "\nerror: simulation stopped: " << *sim_->failure() << "\n"
+                  << "the last state is in " << (dir_ / "particles.xdmf").string() << "\n";
+        return 3;
+      }
+      if (probe_clock_.due(t)) {
+        sample();
+        probe_clock_.advance(t);
+      }
+      bool snap = snapshots_.due(t);
+      snapshots_.advance(t);
+      while (next_extra_ < extra_times_.size() && t >= extra_times_[next_extra_] - 1e-12) {
+        snap = true;
+        ++next_extra_;
+      }
+      if (snap) snapshot();
+      if (checkpoint_clock_.due(t)) {
+        checkpoint();
+        checkpoint_clock_.advance(t);
+      }
+      const auto now = std::chrono::steady_clock::now();
+      const double since = std::chrono::duration<double>(now - last_progress).count();
+      if (since >= progress_every) {
+        last_progress = now;
+        const double wall = std::chrono::duration<double>(now - wall0).count();
+        const double rate = double(sim_->step_count() - step0) / wall;
+        const double eta = (end_time - t) / ((t - t0) / wall);
+        std::fprintf(stderr, "[%s] t = %.4f / %.4f s  step %lld  dt %.2e s  %.0f steps/s  %zu particles  ETA %s%s",
+                     def_.name.c_str(), t, end_time, sim_->step_count(), sim_->last_dt(), rate,
+                     sim_->particles().size(), clock_text(eta).c_str(), isatty(2) ? "   \r" : "\n");
+        std::fflush(stderr);
+      }
+    }
+    if (last_snapshot_step_ != sim_->step_count()) snapshot();
+    checkpoint();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::fprintf(stderr, "\n[%s] done: t = %.4f s, %lld steps in %.1f s wall (%.0f steps/s), %zu fluid particles ever inside a solid\n",
+                 def_.name.c_str(), sim_->time(), sim_->step_count() - step0, wall,
+                 double(sim_->step_count() - step0) / wall, sim_->ever_entered());
+    // What the comparison tables quote: the cost of this run (of this leg, after a restart).
+    std::ostringstream summary;
+    summary << "particles = " << sim_->particles().size() << "\nfluid_particles = "
+            << sim_->particles().count(Kind::fluid) << "\nsteps = " << sim_->step_count() - step0
+            << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
+            << "\nrestarted = " << (opt_.restart ? "true" : "false")
+            << "\n# distinct fluid particles found inside a wall or body at any step of the run\nfluid_ever_inside = "
+            << sim_->ever_entered() << "\n";
+    io::write_text_atomically(dir_ / "summary.toml", summary.str());
+    if (def_.report) def_.report(params_, dir_);
+    if (def_.figures && params_.boolean("output.figures")) def_.figures(params_, dir_);
+    return 0;
+  }
+
+ private:
+  void prepare_folder() {
+    if (opt_.restart) {
+      if (!fs::exists(dir_ / "checkpoint.h5"))
+        throw CaseError("--restart '" + dir_.string() + "': no checkpoint.h5 in that folder");
+    } else {
+      if (fs::exists(dir_) && !fs::is_empty(dir_)) {
+        if (!opt_.overwrite)
+          throw CaseError("output folder '" + dir_.string() +
+                          "' exists and is not empty; pass --overwrite to replace it or choose another --out");
+        fs::remove_all(dir_);
+      }
+      fs::create_directories(dir_);
+    }
+    fs::create_directories(dir_ / "snapshots");
+    io::write_text_atomically(dir_ / "case.toml", "# effective case of " + def_.name +
+                                                      " (every key; read back by --restart)\n" +
+                                                      params_.to_toml());
+  }
+
+  void restore() {
+    io::CheckpointMeta meta;
+    io::read_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
+    sim_->restore(meta.time, meta.step);
+    for (std::size_t b = 0; b < sim_->boundaries().size(); ++b) {
+      if (!sim_->boundaries()[b].rigid) continue;
+      const auto it = meta.arrays.find("body_" + std::to_string(b));
+      if (it == meta.arrays.end() || it->second.size() != 2 * pose_size)
+        throw CaseError("--restart '" + dir_.string() + "': checkpoint.h5 has no state of body '" +
+                        sim_->boundaries()[b].name + "'");
+      std::size_t at = 0;
+      const RigidPose<D> initial = read_pose<D>(it->second, at);
+      const RigidPose<D> pose = read_pose<D>(it->second, at);
+      sim_->restore_body(static_cast<std::int32_t>(b), initial, pose);
+    }
+    if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
+      sim_->set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
+    // A checkpoint written before drivers kept a state has none: they start from the poses alone.
+    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
+      const auto it = meta.arrays.find("driver_" + std::to_string(k));
+      if (it != meta.arrays.end()) sim_->drivers()[k]->restore_state(it->second);
+    }
+    sim_->initialize(true);
+    const double t = meta.time;
+    if (fs::exists(dir_ / "probes.csv")) {
+      probes_ = io::TimeSeries::load(dir_ / "probes.csv");
+      probes_.truncate_after(t);
+    }
+    for (std::size_t k = 0; k < series_specs_.size(); ++k)
+      if (fs::exists(dir_ / series_specs_[k].file)) {
+        series_[k] = io::TimeSeries::load(dir_ / series_specs_[k].file);
+        series_[k].truncate_after(t);
+      }
+    if (fs::exists(dir_ / "particles.xdmf")) {
+      xdmf_ = io::XdmfSeries::load(dir_ / "particles.xdmf");
+      xdmf_.truncate_after(t);
+    }
+    last_snapshot_step_ = meta.step;
+    std::cerr << "[" << def_.name << "] restarted from " << (dir_ / "checkpoint.h5").string() << " at t = " << t
+              << " s (step " << meta.step << ")\n";
+  }
+
+  void sample() {
+    const double t = sim_->time();
+    std::vector<double> row{t};
+    for (const auto& p : probes_def_) {
+      double sum = 0;
+      for (const auto& x : p.samples) sum += double(probe_pressure<D>(sim_->particles(), sim_->kernel(), x));
+      row.push_back(sum / double(p.samples.size()));
+    }
+    probes_.append(row);
+    for (std::size_t k = 0; k < series_specs_.size(); ++k) {
+      const auto& spec = series_specs_[k];
+      auto rows = spec.sample_rows ? spec.sample_rows(*sim_) : std::vector<std::vector<double>>{spec.sample(*sim_)};
+      for (auto& v : rows) {
+        v.insert(v.begin(), t);
+        series_[k].append(std::move(v));
+      }
+    }
+    // Crossing counts (Simulation::entered) cover the steps since the previous sample.
+    sim_->reset_entered();
+  }
+
+  void snapshot() {
+    char name[64];
+    std::snprintf(name, sizeof name, "snapshots/step_%09lld.h5", sim_->step_count());
+    io::write_snapshot<D>(dir_ / name, sim_->particles(), sim_->time(), sim_->step_count());
+    xdmf_.add(name, sim_->time(), sim_->particles().size());
+    last_snapshot_step_ = sim_->step_count();
+  }
+
+  void flush() {
+    probes_.write(dir_ / "probes.csv");
+    for (std::size_t k = 0; k < series_specs_.size(); ++k) series_[k].write(dir_ / series_specs_[k].file);
+    xdmf_.write();
+  }
+
+  void checkpoint() {
+    io::CheckpointMeta meta;
+    meta.time = sim_->time();
+    meta.step = sim_->step_count();
+    meta.dt = sim_->last_dt();
+    // A rigid body's pose as laid and now; Bullet's state is set back from them on restart.
+    for (std::size_t b = 0; b < sim_->boundaries().size(); ++b) {
+      const auto& B = sim_->boundaries()[b];
+      if (!B.rigid) continue;
+      std::vector<double> a;
+      append_pose(a, B.initial_pose);
+      append_pose(a, B.pose);
+      meta.arrays["body_" + std::to_string(b)] = a;
+    }
+    const auto flags = sim_->crossing_flags();
+    meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
+    // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
+    // start its solver): without it a restart in contact would not continue bit for bit.
+    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
+      auto state = sim_->drivers()[k]->state();
+      if (!state.empty()) meta.arrays["driver_" + std::to_string(k)] = std::move(state);
+    }
+    io::write_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
+    flush();
+  }
+
+  const CaseDefinition<D>& def_;
+  ParameterSet params_;
+  RunOptions opt_;
+  fs::path dir_;
+  std::unique_ptr<Simulation<D>> sim_;
+  io::XdmfSeries xdmf_;
+  io::TimeSeries probes_;
+  std::vector<ProbePoint<D>> probes_def_;
+  std::vector<TimeSeriesSpec<D>> series_specs_;
+  std::vector<io::TimeSeries> series_;
+  Schedule snapshots_, probe_clock_, checkpoint_clock_;
+  std::vector<double> extra_times_;
+  std::size_t next_extra_ = 0;
+  long long last_snapshot_step_ = -1;
+};
+
+}  // namespace
+
+template <int D>
+int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
+  return run_guarded([&]() -> int {
+    ParameterSet params = case_parameters(def);
+    CommandLine cli(def.name, def.description);
+    cli.options.out_dir = fs::path("out") / def.name;
+    if (auto rc = cli.parse(argc, argv, params)) return *rc;
+    if (cli.options.restart) {
+      // A restart continues the run's own case; --set may still change e.g. end_time.
+      if (cli.options.case_file)
+        throw CaseError("--restart continues the case stored in '" + (*cli.options.restart / "case.toml").string() +
+                        "'; do not give a case file as well");
+      const fs::path dir = *cli.options.restart;
+      if (!fs::exists(dir / "checkpoint.h5") || !fs::exists(dir / "case.toml"))
+        throw CaseError("--restart '" + dir.string() +
+                        "': not the output folder of a run (it needs checkpoint.h5 and case.toml)");
+      params = case_parameters(def);
+      params.load_file(dir / "case.toml");
+      for (const auto& s : cli.options.sets) params.set_override(s);
+    }
+    if (def.derive) def.derive(params);
+    if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);
+    Run<D> run(def, std::move(params), cli.options);
+    return run.execute();
+  });
+}
+
+template ParameterSet case_parameters<2>(const CaseDefinition<2>&);
+template ParameterSet case_parameters<3>(const CaseDefinition<3>&);
+template std::vector<ProbePoint<2>> probe_points<2>(const ParameterSet&);
+template std::vector<ProbePoint<3>> probe_points<3>(const ParameterSet&);
+template int run_case<2>(const CaseDefinition<2>&, int, char**);
+template int run_case<3>(const CaseDefinition<3>&, int, char**);
+
+}  // namespace sph::app

@@ -1,0 +1,122 @@
+#include "framework/solver_keys.hpp"
+
+#include <sph/boundary/registry.hpp>
+
+namespace sph::app {
+
+void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d) {
+  p.declare_real("dx", d.dx, "m", "initial particle spacing", 1e-4, 1.0);
+  p.declare_real("h_over_dx", 1.33, "", "smoothing length h in units of dx (DESIGN.md: 1.2-1.33)", 0.5, 3.0);
+  p.declare_choice("kernel", "wendland_c2", {"cubic_spline", "wendland_c2"},
+                   "smoothing kernel (support radius 2h)");
+  p.declare_choice("eos", "linear", {"linear", "tait"},
+                   "equation of state: linear p = c0^2 (rho - rho0) (paper eq 7) or Tait, gamma = tait_gamma");
+  p.declare_real("rho0", 1000, "kg/m^3", "reference density of the fluid", 1, 1e5);
+  p.declare_real("c0", d.c0, "m/s", "numerical sound speed (see eq 9 for choosing it)", 0.1, 1e4);
+  p.declare_real("tait_gamma", 7, "", "exponent of the Tait equation of state", 1, 10);
+  std::vector<double> g(static_cast<std::size_t>(dimension), 0.0);
+  g.back() = -9.81;
+  p.declare_vector("gravity", g, "m/s^2", "gravitational acceleration", static_cast<std::size_t>(dimension));
+  p.declare_real("viscosity", 1e-3, "Pa s", "dynamic viscosity of the fluid (Morris term of eq 6)", 0, 1e3);
+  p.declare_real("alpha", 0.08, "", "artificial viscosity, linear term (paper section 2: 0.05-0.1)", 0, 10);
+  p.declare_bool("wall_artificial_viscosity", true,
+                 "artificial viscosity also between fluid and wall particles (with no-slip walls it acts as friction)");
+  p.declare_bool("wall_tension", true,
+                 "fluid in tension (p < 0) pulls on wall particles (false: a wall only pushes, the fluid's own p enters fluid-wall pairs as max(p, 0))");
+  p.declare_bool("kgc", d.kgc, "kernel gradient correction of the pressure and continuity terms (the paper uses it)");
+  p.declare_bool("kgc_walls", d.kgc_walls,
+                 "kgc also in the fluid's pairs with wall and body particles (false: between fluid particles only)");
+  p.declare_real("kgc_min_determinant", 0.5, "",
+                 "KGC falls back to the plain gradient where the correction matrix's determinant is smaller", 0, 1);
+  p.declare_choice("density_diffusion", "fourtakas", {"none", "molteni", "fourtakas"},
+                   "density diffusion in the continuity equation (delta-SPH; fourtakas removes the hydrostatic part)");
+  p.declare_real("delta", 0.1, "", "density diffusion coefficient", 0, 1);
+  p.declare_integer("shepard_interval", 0, "steps", "Shepard density filter every n steps (0 = off)", 0, 1000000);
+  p.declare_bool("adaptive_dt", true, "adaptive time step (CFL, force and viscous limits) instead of dt");
+  p.declare_real("dt", 1e-5, "s", "fixed time step when adaptive_dt = false (the paper: 1e-5 s)", 1e-9, 1);
+  p.declare_real("cfl_sound", 0.2, "", "dt <= cfl_sound h / (c0 + |v|max)", 1e-3, 1);
+  p.declare_real("cfl_force", 0.25, "", "dt <= cfl_force sqrt(h / |a|max)", 1e-3, 1);
+  p.declare_real("cfl_viscous", 0.125, "", "dt <= cfl_viscous h^2 / nu", 1e-3, 1);
+  p.declare_real("end_time", d.end_time, "s", "simulated time at which the run stops", 0, 1e6);
+  p.declare_choice("boundary", d.boundary, boundary_treatment_names(), "solid boundary treatment of the walls");
+  p.declare_choice("interpolation", "mls", {"shepard", "mls"},
+                   "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
+  p.declare_choice("slip", d.slip, {"no_slip", "free_slip"},
+                   "coupled_dynamic, generalized_wall, ghost_mirror: wall condition on the velocity");
+  p.declare_choice("repulsion", d.repulsion, {"always", "approaching", "contact", "approaching_contact"},
+                   "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour (always), only on approaching ones, less its value at the spacing dx on those closer than dx (contact), or eq 15 on approaching ones and the contact force on the rest (approaching_contact)");
+  p.declare_choice("virtual_pressure", d.virtual_pressure, {"interpolated", "hydrostatic"},
+                   "coupled_dynamic: virtual particles' pressure from their interpolated density (eq 19), or the "
+                   "fluid's pressure carried to them with g minus the wall's acceleration (Adami 2012, eq 27)");
+  p.declare_choice("wall_diffusion", d.wall_diffusion, {"off", "on"},
+                   "dynamic: the fluid's density diffusion (density_diffusion, delta) also acts on the wall particles' "
+                   "density, which then relaxes toward the water above them instead of keeping an impact's compression");
+  p.declare_choice("wall_contact", d.wall_contact, {"off", "on"},
+                   "generalized_wall: each dummy particle also pushes fluid closer to it than dx with the contact form "
+                   "of the soft repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)");
+  p.declare_real("repulsion_scale", 1, "", "coupled_dynamic: factor on the soft repulsive force (1 = the paper, 0 = off)",
+                 0, 100);
+  p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
+                 "repulsive_lj: D of eq (10), of the order of the largest velocity squared", 0, 1e9);
+  p.declare_probes("probes", d.probes, "m",
+                   "pressure probes: list of { name, at = [x, y], normal = [nx, ny] (optional, into the fluid), size = face length "
+                   "(optional, 2D: the mean over a sensor face that long, across the normal) }, "
+                   "one column of probes.csv each, in this order");
+  p.declare_real("probe_offset", 1.5, "dx",
+                 "a probe with a normal reads the pressure this far inside the fluid from its wall point", 0, 10);
+  p.declare_real("output.snapshot_interval", d.snapshot_interval, "s",
+                 "simulated time between particle snapshots (0 = only output.snapshot_times)", 0, 1e6);
+  p.declare_vector("output.snapshot_times", d.snapshot_times, "s", "extra snapshot times (the paper's figures)", 0, 0, 1e6);
+  p.declare_real("output.probe_interval", d.probe_interval, "s", "simulated time between probe samples", 0, 1e6);
+  p.declare_real("output.checkpoint_interval", 0.1, "s", "simulated time between checkpoints", 1e-6, 1e6);
+  p.declare_real("output.progress_interval", 5, "s", "wall-clock seconds between progress lines", 0.1, 1e6);
+  p.declare_bool("output.figures", true, "write PNG figures at the end (needs python3-matplotlib)");
+}
+
+template <int D>
+Settings<D> settings_from(const ParameterSet& p) {
+  Settings<D> s;
+  s.dx = Real(p.real("dx"));
+  s.h_over_dx = Real(p.real("h_over_dx"));
+  s.kernel = parse_kernel(p.string("kernel"));
+  s.eos.type = parse_eos(p.string("eos"));
+  s.eos.rho0 = Real(p.real("rho0"));
+  s.eos.c0 = Real(p.real("c0"));
+  s.eos.gamma = Real(p.real("tait_gamma"));
+  const auto& g = p.vector("gravity");
+  for (int k = 0; k < D; ++k) s.gravity[k] = Real(g[static_cast<std::size_t>(k)]);
+  s.viscosity = Real(p.real("viscosity"));
+  s.alpha = Real(p.real("alpha"));
+  s.wall_artificial_viscosity = p.boolean("wall_artificial_viscosity");
+  s.wall_tension = p.boolean("wall_tension");
+  s.kernel_gradient_correction = p.boolean("kgc");
+  s.kgc_walls = p.boolean("kgc_walls");
+  s.kgc_min_determinant = Real(p.real("kgc_min_determinant"));
+  s.diffusion = parse_diffusion(p.string("density_diffusion"));
+  s.delta = Real(p.real("delta"));
+  s.shepard_interval = static_cast<int>(p.integer("shepard_interval"));
+  s.adaptive_dt = p.boolean("adaptive_dt");
+  s.dt = p.real("dt");
+  s.cfl_sound = Real(p.real("cfl_sound"));
+  s.cfl_force = Real(p.real("cfl_force"));
+  s.cfl_viscous = Real(p.real("cfl_viscous"));
+  return s;
+}
+
+TreatmentOptions treatment_options(const ParameterSet& p) {
+  TreatmentOptions o;
+  o.words["interpolation"] = p.string("interpolation");
+  o.words["slip"] = p.string("slip");
+  o.numbers["lj_strength"] = p.real("lj_strength");
+  o.words["repulsion"] = p.string("repulsion");
+  o.numbers["repulsion_scale"] = p.real("repulsion_scale");
+  o.words["pressure"] = p.string("virtual_pressure");
+  o.words["wall_diffusion"] = p.string("wall_diffusion");
+  o.words["contact"] = p.string("wall_contact");
+  return o;
+}
+
+template Settings<2> settings_from<2>(const ParameterSet&);
+template Settings<3> settings_from<3>(const ParameterSet&);
+
+}  // namespace sph::app
