@@ -7,9 +7,9 @@
 // - the 3D particle layout of the coupled dynamic and generalized wall treatments.
 #include <catch2/catch.hpp>
 
-#include <sph/boundary/interpolation.hpp>
+#include <sph/boundary/detail/interpolation.hpp>
 #include <sph/boundary/registry.hpp>
-#include <sph/boundary/repulsive_force_liu2012.hpp>
+#include <sph/boundary/detail/repulsive_force_liu2012.hpp>
 #include <sph/geometry.hpp>
 #include <sph/kernel.hpp>
 #include <sph/particles.hpp>

@@ -4,7 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <sph/boundary/registry.hpp>
-#include <sph/boundary/solid_layout.hpp>
+#include <sph/boundary/detail/solid_layout.hpp>
 #include <sph/geometry.hpp>
 #include <sph/simulation.hpp>
 

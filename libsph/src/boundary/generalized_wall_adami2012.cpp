@@ -1,6 +1,6 @@
 #include <sph/boundary/generalized_wall_adami2012.hpp>
-#include <sph/boundary/repulsive_force_liu2012.hpp>
-#include <sph/boundary/solid_layout.hpp>
+#include <sph/boundary/detail/repulsive_force_liu2012.hpp>
+#include <sph/boundary/detail/solid_layout.hpp>
 
 #include <algorithm>
 

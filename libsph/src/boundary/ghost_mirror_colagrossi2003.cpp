@@ -1,5 +1,5 @@
 #include <sph/boundary/ghost_mirror_colagrossi2003.hpp>
-#include <sph/boundary/solid_layout.hpp>
+#include <sph/boundary/detail/solid_layout.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include <sph/boundary/generalized_wall_adami2012.hpp>
 #include <sph/boundary/ghost_mirror_colagrossi2003.hpp>
 #include <sph/boundary/registry.hpp>
-#include <sph/boundary/repulsive_monaghan1994.hpp>
+#include <sph/boundary/repulsive_lj_monaghan1994.hpp>
 
 #include <functional>
 #include <stdexcept>
@@ -69,7 +69,7 @@ const std::vector<std::pair<std::string, Factory<D>>>& registry() {
        }},
       {"repulsive_lj",
        [](const TreatmentOptions& o) {
-         return std::make_unique<RepulsiveBoundary<D>>(Real(number(o, "lj_strength", 30.0)));
+         return std::make_unique<RepulsiveLJBoundary<D>>(Real(number(o, "lj_strength", 30.0)));
        }},
       {"generalized_wall",
        [](const TreatmentOptions& o) {

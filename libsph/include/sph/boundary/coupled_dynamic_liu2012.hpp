@@ -18,7 +18,7 @@
 /// lattice puts dx/2 from the surface; ghosts fill depths from repulsive_depth + dx/2 to the
 /// support depth. (On the surface itself the repulsive force at dx/2 would be ~100 g.)
 #include <sph/boundary/boundary_treatment.hpp>
-#include <sph/boundary/interpolation.hpp>
+#include <sph/boundary/detail/interpolation.hpp>
 
 #include <vector>
 

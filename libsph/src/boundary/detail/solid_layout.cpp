@@ -1,4 +1,4 @@
-#include <sph/boundary/solid_layout.hpp>
+#include <sph/boundary/detail/solid_layout.hpp>
 
 #include <cmath>
 #include <vector>

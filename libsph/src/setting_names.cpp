@@ -1,5 +1,5 @@
 // Names of the enumerated settings, as they appear in case files.
-#include <sph/boundary/interpolation.hpp>
+#include <sph/boundary/detail/interpolation.hpp>
 #include <sph/eos.hpp>
 #include <sph/kernel.hpp>
 #include <sph/settings.hpp>

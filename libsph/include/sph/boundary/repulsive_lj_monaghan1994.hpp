@@ -13,9 +13,9 @@
 namespace sph {
 
 template <int D>
-class RepulsiveBoundary final : public BoundaryTreatment<D> {
+class RepulsiveLJBoundary final : public BoundaryTreatment<D> {
  public:
-  explicit RepulsiveBoundary(Real strength) : strength_(strength) {}
+  explicit RepulsiveLJBoundary(Real strength) : strength_(strength) {}
   std::string_view name() const override { return "repulsive_lj"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
@@ -26,7 +26,7 @@ class RepulsiveBoundary final : public BoundaryTreatment<D> {
   Real strength_;
 };
 
-extern template class RepulsiveBoundary<2>;
-extern template class RepulsiveBoundary<3>;
+extern template class RepulsiveLJBoundary<2>;
+extern template class RepulsiveLJBoundary<3>;
 
 }  // namespace sph

@@ -1,18 +1,18 @@
-#include <sph/boundary/repulsive_monaghan1994.hpp>
-#include <sph/boundary/solid_layout.hpp>
+#include <sph/boundary/repulsive_lj_monaghan1994.hpp>
+#include <sph/boundary/detail/solid_layout.hpp>
 
 #include <cmath>
 
 namespace sph {
 
 template <int D>
-void RepulsiveBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
+void RepulsiveLJBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings,
                                          std::int32_t body, ParticleSet<D>& particles) {
   lay_surface_line<D>(solid, settings, settings.dx / 2, Kind::repulsive, body, particles);
 }
 
 template <int D>
-void RepulsiveBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
+void RepulsiveLJBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
   // Scattered from the boundary line to its fluid neighbours, in member order on one thread:
   // the same sum whatever the thread count.
   auto& P = ctx.particles;
@@ -33,7 +33,7 @@ void RepulsiveBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
   }
 }
 
-template class RepulsiveBoundary<2>;
-template class RepulsiveBoundary<3>;
+template class RepulsiveLJBoundary<2>;
+template class RepulsiveLJBoundary<3>;
 
 }  // namespace sph
