@@ -1,0 +1,226 @@
+// Simulation: the rates of one stage. The fluid's continuity (eq 5) and momentum (eq 6) sums with
+// the kernel gradient correction, the treatments' virtual particles and extra forces, and the
+// bodies' loads as the exact reaction of what their particles add to the fluid.
+#include <sph/fluid_equations.hpp>
+#include <sph/simulation.hpp>
+
+#include <Eigen/LU>
+
+#include <algorithm>
+#include <cmath>
+
+namespace sph {
+
+template <int D>
+void Simulation<D>::compute_kgc() {
+  const std::size_t n = particles_.size();
+  kgc_.resize(n);
+  const auto& P = particles_;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so the
+    // corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
+    Mat<D> M = Mat<D>::Zero();
+    for (std::uint32_t j : grid_.neighbours(i)) {
+      if (!in_sums_[j]) continue;
+      const Vec<D> xij = P.x[i] - P.x[j];
+      const Real F = kernel_.F(xij.norm());
+      M.noalias() -= (P.m[j] / P.rho[j] * F) * xij * xij.transpose();
+    }
+    const Real det = M.determinant();
+    kgc_[i] = std::abs(det) > settings_.kgc_min_determinant ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
+  }
+}
+
+namespace {
+
+/// Constants of the pair terms between fluid particles, and between a fluid and a virtual
+/// particle (artificial viscosity with the wall only if the settings say so).
+template <int D>
+PairConstants fluid_pair_constants(const Settings<D>& settings, const Kernel<D>& kernel) {
+  const Real h = kernel.h();
+  return PairConstants{h, Real(0.01) * h * h, settings.alpha * settings.eos.c0 * h, settings.viscosity};
+}
+template <int D>
+PairConstants wall_pair_constants(const Settings<D>& settings, const Kernel<D>& kernel) {
+  // Artificial viscosity regularises the fluid; between fluid and virtual particles it acts as a
+  // wall friction of viscosity ~ alpha c0 h / 8, unless the walls are told to take it.
+  PairConstants k = fluid_pair_constants(settings, kernel);
+  if (!settings.wall_artificial_viscosity) k.alpha_c0_h = 0;
+  return k;
+}
+
+
+/// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
+/// time, so the pair loop has no branch on them.
+template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
+void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
+                const Settings<D>& settings, const std::vector<std::uint8_t>& in_sums,
+                const std::vector<Real>& p_rho2, const std::vector<Real>& volume,
+                const std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
+  const std::size_t n = P.size();
+  const Real h = kernel.h();
+  const PairConstants k = fluid_pair_constants(settings, kernel);
+  const PairConstants k_wall = wall_pair_constants(settings, kernel);
+  const Real delta_h_c0 = settings.delta * h * settings.eos.c0;
+  // Hydrostatic density difference rho_j - rho_i of still water: rho0 g . (x_j - x_i) / c0^2.
+  const Vec<D> g_rho_c2 = settings.gravity * (settings.eos.rho0 / (settings.eos.c0 * settings.eos.c0));
+  const Vec<D> gravity = settings.gravity;
+  const bool kgc_walls = settings.kgc_walls;
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    const Vec<D> xi = P.x[i], vi = P.v[i];
+    const Real rhoi = P.rho[i], pri = p_rho2[i];
+    // p_i / rho_i^2 in a pair with a virtual particle whose treatment keeps the fluid's tension
+    // out (in_sums bit 1: Settings::wall_tension off, or BoundaryTreatment::fluid_tension_enters).
+    const Real pri_pushing = std::max(pri, Real(0));
+    Vec<D> a = Vec<D>::Zero();
+    Real dr = 0, diff = 0;
+    for (std::uint32_t j : grid.neighbours(i)) {
+      if (!in_sums[j]) continue;
+      const Vec<D> xij = xi - P.x[j];
+      const Real r2 = xij.squaredNorm();
+      const Real F = kernel.template F_of<K>(std::sqrt(r2));
+      Vec<D> grad = F * xij;
+      const bool fluid_j = P.kind[j] == Kind::fluid;
+      if constexpr (KGC) {
+        if (fluid_j || kgc_walls) grad = kgc[i] * grad;
+      }
+      const Vec<D> vij = vi - P.v[j];
+      const Real mj = P.m[j];
+      dr += mj * vij.dot(grad);  // eq (5)
+      a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j],
+                                (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
+      if constexpr (DIFFUSION) {
+        if (fluid_j) {
+          // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
+          // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
+          Real d = P.rho[j] - rhoi;
+          if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
+          diff -= 2 * d * F * r2 / (r2 + k.eta2) * volume[j];
+        }
+      }
+    }
+    accel[i] = a + gravity;
+    drho[i] = dr + delta_h_c0 * diff;
+  }
+}
+
+template <int D, KernelType K, bool KGC>
+void fluid_sums_diffusion(DensityDiffusion diffusion, auto&&... args) {
+  switch (diffusion) {
+    case DensityDiffusion::none: return fluid_sums<D, K, KGC, false, false>(args...);
+    case DensityDiffusion::molteni: return fluid_sums<D, K, KGC, true, false>(args...);
+    case DensityDiffusion::fourtakas: return fluid_sums<D, K, KGC, true, true>(args...);
+  }
+}
+
+template <int D, KernelType K>
+void fluid_sums_kgc(bool kgc, DensityDiffusion diffusion, auto&&... args) {
+  if (kgc) fluid_sums_diffusion<D, K, true>(diffusion, args...);
+  else fluid_sums_diffusion<D, K, false>(diffusion, args...);
+}
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::fluid_rates() {
+  const bool kgc = settings_.kernel_gradient_correction;
+  if (kernel_.type() == KernelType::wendland_c2)
+    fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
+                                                in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+  else
+    fluid_sums_kgc<D, KernelType::cubic_spline>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
+                                                 in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+}
+
+template <int D>
+void Simulation<D>::evaluate_rates(double t) {
+  const std::size_t n = particles_.size();
+  auto& P = particles_;
+  // The fluid's pressure first: treatments that carry it into the wall (generalized_wall's eq 27,
+  // coupled_dynamic's hydrostatic virtual pressure) must read p = EOS(rho) of this stage's
+  // densities, not those of the step's start, or the wall lags the fluid by half a step.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, t);
+    b.treatment->update_virtual(ctx);
+  }
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    p_rho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+    volume_[i] = P.m[i] / P.rho[i];
+    if (P.kind[i] != Kind::fluid) {
+      accel_[i].setZero();
+      drho_[i] = 0;
+    }
+    wall_force_[i].setZero();
+  }
+  if (settings_.kernel_gradient_correction) compute_kgc();
+  fluid_rates();
+  for (auto& b : boundaries_) {
+    if (b.rigid) body_reactions(b);
+    auto ctx = context(b, t);
+    b.treatment->add_fluid_forces(ctx);
+    if (b.treatment->evolves_density()) b.treatment->density_rates(ctx);
+    if (!b.rigid) continue;
+    // The body's load: the sum of its particles' forces, the torque about its centre (eq 28 of
+    // the paper sums the same forces over the body's boundary particles).
+    RigidLoad<D> load;
+    for (std::uint32_t j : b.members) {
+      load.force += wall_force_[j];
+      load.torque += moment_of<D>(P.x[j] - b.pose.centre, wall_force_[j]);
+    }
+    b.load = load;
+  }
+}
+
+template <int D>
+void Simulation<D>::body_reactions(Boundary<D>& b) {
+  // The force of the fluid on each virtual particle j of the body: minus what j adds to its
+  // fluid neighbours' momentum in the fluid's sums, m_i a_ij, evaluated with the same pair terms
+  // (and the same corrected gradient) as fluid_sums. Each j gathers over its own neighbours, so
+  // the sum is thread-count independent.
+  const auto& P = particles_;
+  const PairConstants k_wall = wall_pair_constants(settings_, kernel_);
+  const bool kgc = settings_.kernel_gradient_correction && settings_.kgc_walls;
+  const auto& members = b.members;
+  const std::size_t n = members.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < n; ++q) {
+    const std::uint32_t j = members[q];
+    if (!in_sums_[j]) continue;
+    // The fluid's p_i / rho_i^2 as fluid_sums put it into the pair (tension dropped if bit 1).
+    const bool pushing = in_sums_[j] & 2;
+    auto pi_rho2 = [&](std::uint32_t i) { return pushing ? std::max(p_rho2_[i], Real(0)) : p_rho2_[i]; };
+    Vec<D> f = Vec<D>::Zero();
+    for (std::uint32_t i : grid_.neighbours(j)) {
+      if (P.kind[i] != Kind::fluid) continue;
+      const Vec<D> xij = P.x[i] - P.x[j];
+      const Real r2 = xij.squaredNorm();
+      const Real F = kernel_.F(std::sqrt(r2));
+      Vec<D> grad = F * xij;
+      if (kgc) grad = kgc_[i] * grad;
+      const Vec<D> vij = P.v[i] - P.v[j];
+      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j],
+                                          pi_rho2(i), p_rho2_[j], P.m[j]);
+    }
+    wall_force_[j] += f;
+  }
+}
+
+#define SPH_RATES(D)                                        \
+  template void Simulation<D>::compute_kgc();               \
+  template void Simulation<D>::fluid_rates();               \
+  template void Simulation<D>::evaluate_rates(double);      \
+  template void Simulation<D>::body_reactions(Boundary<D>&);
+SPH_RATES(2)
+SPH_RATES(3)
+#undef SPH_RATES
+
+}  // namespace sph

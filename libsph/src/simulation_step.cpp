@@ -1,0 +1,160 @@
+// Simulation: the time step. The stable dt, the two-stage predictor-corrector with the bodies'
+// drivers, the Shepard density filter and the check that every particle is finite and inside.
+#include <sph/simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+namespace sph {
+
+template <int D>
+double Simulation<D>::stable_dt() const {
+  if (!settings_.adaptive_dt) return settings_.dt;
+  const auto& P = particles_;
+  Real vmax2 = 0, amax2 = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    vmax2 = std::max(vmax2, P.v[i].squaredNorm());
+    amax2 = std::max(amax2, accel_[i].squaredNorm());
+  }
+  const double h = kernel_.h();
+  double dt = settings_.cfl_sound * h / (settings_.eos.c0 + std::sqrt(double(vmax2)));
+  if (amax2 > 0) dt = std::min(dt, settings_.cfl_force * std::sqrt(h / std::sqrt(double(amax2))));
+  const double nu = settings_.viscosity / settings_.eos.rho0;
+  if (nu > 0) dt = std::min(dt, settings_.cfl_viscous * h * h / nu);
+  return dt;
+}
+
+template <int D>
+void Simulation<D>::step() {
+  if (!initialized_) throw std::logic_error("Simulation::step before initialize");
+  auto& P = particles_;
+  rebuild_neighbours();
+  const std::size_t n = P.size();
+  accel_.resize(n);
+  drho_.resize(n);
+  p_rho2_.resize(n);
+  volume_.resize(n);
+  wall_force_.resize(n);
+
+  // Stage 1: rates at t^n, then the half step to t^n + dt/2.
+  evaluate_rates(time_);
+  const double dt = stable_dt();
+  dt_ = dt;
+  const Real half = Real(0.5 * dt);
+  x0_ = P.x;
+  v0_ = P.v;
+  rho0_ = P.rho;
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (evolves_rho_[i]) P.rho[i] = rho0_[i] + half * drho_[i];
+    if (P.kind[i] != Kind::fluid) continue;
+    P.x[i] = x0_[i] + half * v0_[i];
+    P.v[i] = v0_[i] + half * accel_[i];
+  }
+  advance_drivers(time_, dt, false);
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, time_ + 0.5 * dt);
+    b.treatment->after_density_update(ctx);
+  }
+
+  // Stage 2: rates at the midpoint, then the full step from t^n.
+  evaluate_rates(time_ + 0.5 * dt);
+  const Real full = Real(dt);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (evolves_rho_[i]) P.rho[i] = rho0_[i] + full * drho_[i];
+    if (P.kind[i] != Kind::fluid) continue;
+    P.v[i] = v0_[i] + full * accel_[i];
+    P.x[i] = x0_[i] + half * (v0_[i] + P.v[i]);
+  }
+  advance_drivers(time_, dt, true);
+  time_ += dt;
+  ++step_;
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, time_);
+    b.treatment->after_density_update(ctx);
+  }
+  if (settings_.shepard_interval > 0 && step_ % settings_.shepard_interval == 0) shepard_filter();
+  // Pressures consistent with the final densities, for probes and snapshots.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+  check_state();
+  track_crossings();
+}
+
+template <int D>
+void Simulation<D>::shepard_filter() {
+  // rho_i = sum_j m_j W_ij / sum_j V_j W_ij over the particle itself and its neighbours in the
+  // sums. Positions moved during the step; the list is still valid to O(|v| dt / h) at the edge
+  // of the support, where W is negligible.
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  std::vector<Real> filtered(n);
+  const Real W0 = kernel_.W(0);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (P.kind[i] != Kind::fluid) continue;
+    Real num = P.m[i] * W0, den = P.m[i] / P.rho[i] * W0;
+    for (std::uint32_t j : grid_.neighbours(i)) {
+      if (!in_sums_[j]) continue;
+      const Real W = kernel_.W((P.x[i] - P.x[j]).norm());
+      num += P.m[j] * W;
+      den += P.m[j] / P.rho[j] * W;
+    }
+    filtered[i] = num / den;
+  }
+  for (std::size_t i = 0; i < n; ++i)
+    if (P.kind[i] == Kind::fluid) P.rho[i] = filtered[i];
+}
+
+template <int D>
+void Simulation<D>::check_state() {
+  const auto& P = particles_;
+  const std::size_t n = P.size();
+  // Scan first (cheap, parallel); build a message only for the first bad particle.
+  std::size_t bad = n;
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool finite = P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) &&
+                        std::isfinite(P.p[i]);
+    const bool outside = P.kind[i] == Kind::fluid &&
+                         ((P.x[i].array() < settings_.domain_lo.array()).any() ||
+                          (P.x[i].array() > settings_.domain_hi.array()).any());
+    if (!finite || outside) bad = std::min(bad, i);
+  }
+  if (bad == n) return;
+  auto vec = [](const Vec<D>& v) {
+    std::ostringstream s;
+    s << "(";
+    for (int d = 0; d < D; ++d) s << (d ? ", " : "") << v[d];
+    s << ")";
+    return s.str();
+  };
+  const std::size_t i = bad;
+  std::ostringstream msg;
+  if (!(P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) && std::isfinite(P.p[i])))
+    msg << "non-finite state of " << kind_name(P.kind[i]) << " particle id " << P.id[i] << " at "
+        << vec(P.x[i]) << ", velocity " << vec(P.v[i]) << ", density " << P.rho[i] << ", at t = " << time_
+        << " s (step " << step_ << ")";
+  else
+    msg << "fluid particle id " << P.id[i] << " left the domain " << vec(settings_.domain_lo) << " - "
+        << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
+        << ", at t = " << time_ << " s (step " << step_ << ")";
+  failure_ = msg.str();
+}
+
+#define SPH_STEP(D)                                 \
+  template double Simulation<D>::stable_dt() const; \
+  template void Simulation<D>::step();              \
+  template void Simulation<D>::shepard_filter();    \
+  template void Simulation<D>::check_state();
+SPH_STEP(2)
+SPH_STEP(3)
+#undef SPH_STEP
+
+}  // namespace sph
