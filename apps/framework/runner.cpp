@@ -3,6 +3,7 @@
 
 #include <sph/io/atomic_file.hpp>
 #include <sph/io/checkpoint.hpp>
+#include <sph/io/simulation_checkpoint.hpp>
 #include <sph/io/snapshot.hpp>
 #include <sph/io/time_series.hpp>
 #include <sph/io/xdmf.hpp>
@@ -106,36 +107,8 @@ struct Schedule {
   }
 };
 
-/// A pose as numbers: centre, rotation (row-major), velocity, angular velocity, acceleration,
-/// angular acceleration.
-template <int D>
-void append_pose(std::vector<double>& a, const RigidPose<D>& p) {
-  for (int i = 0; i < D; ++i) a.push_back(double(p.centre[i]));
-  for (int r = 0; r < D; ++r)
-    for (int c = 0; c < D; ++c) a.push_back(double(p.rotation(r, c)));
-  for (int i = 0; i < D; ++i) a.push_back(double(p.velocity[i]));
-  for (int i = 0; i < p.omega.size(); ++i) a.push_back(double(p.omega[i]));
-  for (int i = 0; i < D; ++i) a.push_back(double(p.acceleration[i]));
-  for (int i = 0; i < p.alpha.size(); ++i) a.push_back(double(p.alpha[i]));
-}
-
-template <int D>
-RigidPose<D> read_pose(const std::vector<double>& a, std::size_t& at) {
-  RigidPose<D> p;
-  for (int i = 0; i < D; ++i) p.centre[i] = Real(a[at++]);
-  for (int r = 0; r < D; ++r)
-    for (int c = 0; c < D; ++c) p.rotation(r, c) = Real(a[at++]);
-  for (int i = 0; i < D; ++i) p.velocity[i] = Real(a[at++]);
-  for (int i = 0; i < p.omega.size(); ++i) p.omega[i] = Real(a[at++]);
-  for (int i = 0; i < D; ++i) p.acceleration[i] = Real(a[at++]);
-  for (int i = 0; i < p.alpha.size(); ++i) p.alpha[i] = Real(a[at++]);
-  return p;
-}
-
 template <int D>
 class Run {
-  static constexpr std::size_t pose_size = D + D * D + 2 * (D + (D == 2 ? 1 : 3));
-
  public:
   Run(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt)
       : def_(def), params_(std::move(params)), opt_(opt), dir_(opt.restart ? *opt.restart : opt.out_dir),
@@ -261,25 +234,10 @@ class Run {
 
   void restore() {
     io::CheckpointMeta meta;
-    io::read_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
-    sim_->restore(meta.time, meta.step);
-    for (std::size_t b = 0; b < sim_->boundaries().size(); ++b) {
-      if (!sim_->boundaries()[b].rigid) continue;
-      const auto it = meta.arrays.find("body_" + std::to_string(b));
-      if (it == meta.arrays.end() || it->second.size() != 2 * pose_size)
-        throw CaseError("--restart '" + dir_.string() + "': checkpoint.h5 has no state of body '" +
-                        sim_->boundaries()[b].name + "'");
-      std::size_t at = 0;
-      const RigidPose<D> initial = read_pose<D>(it->second, at);
-      const RigidPose<D> pose = read_pose<D>(it->second, at);
-      sim_->restore_body(static_cast<std::int32_t>(b), initial, pose);
-    }
-    if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
-      sim_->set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
-    // A checkpoint written before drivers kept a state has none: they start from the poses alone.
-    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
-      const auto it = meta.arrays.find("driver_" + std::to_string(k));
-      if (it != meta.arrays.end()) sim_->drivers()[k]->restore_state(it->second);
+    try {
+      meta = io::read_simulation_checkpoint<D>(dir_ / "checkpoint.h5", *sim_);
+    } catch (const std::runtime_error& e) {
+      throw CaseError("--restart '" + dir_.string() + "': " + e.what());
     }
     sim_->initialize(true);
     const double t = meta.time;
@@ -337,28 +295,7 @@ class Run {
   }
 
   void checkpoint() {
-    io::CheckpointMeta meta;
-    meta.time = sim_->time();
-    meta.step = sim_->step_count();
-    meta.dt = sim_->last_dt();
-    // A rigid body's pose as laid and now; Bullet's state is set back from them on restart.
-    for (std::size_t b = 0; b < sim_->boundaries().size(); ++b) {
-      const auto& B = sim_->boundaries()[b];
-      if (!B.rigid) continue;
-      std::vector<double> a;
-      append_pose(a, B.initial_pose);
-      append_pose(a, B.pose);
-      meta.arrays["body_" + std::to_string(b)] = a;
-    }
-    const auto flags = sim_->crossing_flags();
-    meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
-    // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
-    // start its solver): without it a restart in contact would not continue bit for bit.
-    for (std::size_t k = 0; k < sim_->drivers().size(); ++k) {
-      auto state = sim_->drivers()[k]->state();
-      if (!state.empty()) meta.arrays["driver_" + std::to_string(k)] = std::move(state);
-    }
-    io::write_checkpoint<D>(dir_ / "checkpoint.h5", sim_->particles(), meta);
+    io::write_simulation_checkpoint<D>(dir_ / "checkpoint.h5", *sim_);
     flush();
   }
 

@@ -5,6 +5,7 @@
 
 #include <sph/boundary/registry.hpp>
 #include <sph/geometry.hpp>
+#include <sph/io/simulation_checkpoint.hpp>
 #include <sph/simulation.hpp>
 
 #include <omp.h>
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -295,4 +297,33 @@ TEST_CASE("simulation: a particle shot through a thin plate between two samples 
   other.set_crossing_flags(sim.crossing_flags());
   CHECK(other.ever_entered() == 1);
   CHECK(other.entered() == 0);
+}
+
+TEST_CASE("simulation: a library user restarts from write_simulation_checkpoint bit for bit", "[simulation][io]") {
+  // No case runner: a Simulation written after 20 steps and read into a fresh one built the same
+  // way continues exactly as the uninterrupted run (io/simulation_checkpoint.hpp).
+  const auto s = base_settings<2>();
+  const auto file = std::filesystem::temp_directory_path() / "sph_test_simulation_checkpoint.h5";
+  auto straight = make_tank<2>(s, small_2d());
+  for (int k = 0; k < 20; ++k) straight->step();
+  sph::io::write_simulation_checkpoint<2>(file, *straight);
+  for (int k = 0; k < 20; ++k) straight->step();
+
+  auto resumed = std::make_unique<Simulation<2>>(s);
+  const Real layers = std::ceil(2 * s.h() / s.dx);
+  resumed->add_boundary("tank", sph::make_boundary_treatment<2>("dynamic"),
+                        sph::box_tank<2>(Vec<2>::Zero(), small_2d().tank_hi, layers * s.dx));
+  const auto meta = sph::io::read_simulation_checkpoint<2>(file, *resumed);
+  resumed->initialize(true);
+  CHECK(meta.step == 20);
+  for (int k = 0; k < 20; ++k) resumed->step();
+  std::filesystem::remove(file);
+  CHECK(resumed->time() == straight->time());
+  const auto a = by_id<2>(straight->particles()), b = by_id<2>(resumed->particles());
+  REQUIRE(a.x.size() == b.x.size());
+  for (std::size_t i = 0; i < a.x.size(); ++i) {
+    CHECK(a.x[i] == b.x[i]);
+    CHECK(a.v[i] == b.v[i]);
+    CHECK(a.rho[i] == b.rho[i]);
+  }
 }

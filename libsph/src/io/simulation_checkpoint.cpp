@@ -1,0 +1,109 @@
+#include <sph/io/simulation_checkpoint.hpp>
+
+#include <stdexcept>
+#include <string>
+
+namespace sph::io {
+
+namespace {
+
+/// Numbers per pose: centre, rotation (row-major), velocity, angular velocity, acceleration,
+/// angular acceleration.
+template <int D>
+constexpr std::size_t pose_size = D + D * D + 2 * (D + (D == 2 ? 1 : 3));
+
+template <int D>
+void append_pose(std::vector<double>& a, const RigidPose<D>& p) {
+  for (int i = 0; i < D; ++i) a.push_back(double(p.centre[i]));
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) a.push_back(double(p.rotation(r, c)));
+  for (int i = 0; i < D; ++i) a.push_back(double(p.velocity[i]));
+  for (int i = 0; i < p.omega.size(); ++i) a.push_back(double(p.omega[i]));
+  for (int i = 0; i < D; ++i) a.push_back(double(p.acceleration[i]));
+  for (int i = 0; i < p.alpha.size(); ++i) a.push_back(double(p.alpha[i]));
+}
+
+template <int D>
+RigidPose<D> read_pose(const std::vector<double>& a, std::size_t& at) {
+  RigidPose<D> p;
+  for (int i = 0; i < D; ++i) p.centre[i] = Real(a[at++]);
+  for (int r = 0; r < D; ++r)
+    for (int c = 0; c < D; ++c) p.rotation(r, c) = Real(a[at++]);
+  for (int i = 0; i < D; ++i) p.velocity[i] = Real(a[at++]);
+  for (int i = 0; i < p.omega.size(); ++i) p.omega[i] = Real(a[at++]);
+  for (int i = 0; i < D; ++i) p.acceleration[i] = Real(a[at++]);
+  for (int i = 0; i < p.alpha.size(); ++i) p.alpha[i] = Real(a[at++]);
+  return p;
+}
+
+}  // namespace
+
+template <int D>
+void write_simulation_checkpoint(const std::filesystem::path& file, const Simulation<D>& sim,
+                                 const std::map<std::string, std::vector<double>>& extra) {
+  CheckpointMeta meta;
+  meta.time = sim.time();
+  meta.step = sim.step_count();
+  meta.dt = sim.last_dt();
+  meta.arrays = extra;
+  // A rigid body's pose as laid and now; its driver is set back from them on restart.
+  for (std::size_t b = 0; b < sim.boundaries().size(); ++b) {
+    const auto& B = sim.boundaries()[b];
+    if (!B.rigid) continue;
+    std::vector<double> a;
+    append_pose(a, B.initial_pose);
+    append_pose(a, B.pose);
+    meta.arrays["body_" + std::to_string(b)] = a;
+  }
+  const auto flags = sim.crossing_flags();
+  meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
+  // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
+  // start its solver): without it a restart in contact would not continue bit for bit.
+  for (std::size_t k = 0; k < sim.drivers().size(); ++k) {
+    auto state = sim.drivers()[k]->state();
+    if (!state.empty()) meta.arrays["driver_" + std::to_string(k)] = std::move(state);
+  }
+  write_checkpoint<D>(file, sim.particles(), meta);
+}
+
+template <int D>
+CheckpointMeta read_simulation_checkpoint(const std::filesystem::path& file, Simulation<D>& sim) {
+  CheckpointMeta meta;
+  ParticleSet<D> particles;
+  read_checkpoint<D>(file, particles, meta);
+  // Every body's state is checked before anything of sim is touched.
+  for (std::size_t b = 0; b < sim.boundaries().size(); ++b) {
+    if (!sim.boundaries()[b].rigid) continue;
+    const auto it = meta.arrays.find("body_" + std::to_string(b));
+    if (it == meta.arrays.end() || it->second.size() != 2 * pose_size<D>)
+      throw std::runtime_error("checkpoint '" + file.string() + "' has no state of body '" +
+                               sim.boundaries()[b].name + "'");
+  }
+  sim.particles() = std::move(particles);
+  sim.restore(meta.time, meta.step);
+  for (std::size_t b = 0; b < sim.boundaries().size(); ++b) {
+    if (!sim.boundaries()[b].rigid) continue;
+    const auto& a = meta.arrays.at("body_" + std::to_string(b));
+    std::size_t at = 0;
+    const RigidPose<D> initial = read_pose<D>(a, at);
+    const RigidPose<D> pose = read_pose<D>(a, at);
+    sim.restore_body(static_cast<std::int32_t>(b), initial, pose);
+  }
+  if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
+    sim.set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
+  // A checkpoint written before drivers kept a state has none: they start from the poses alone.
+  for (std::size_t k = 0; k < sim.drivers().size(); ++k) {
+    const auto it = meta.arrays.find("driver_" + std::to_string(k));
+    if (it != meta.arrays.end()) sim.drivers()[k]->restore_state(it->second);
+  }
+  return meta;
+}
+
+template void write_simulation_checkpoint<2>(const std::filesystem::path&, const Simulation<2>&,
+                                             const std::map<std::string, std::vector<double>>&);
+template void write_simulation_checkpoint<3>(const std::filesystem::path&, const Simulation<3>&,
+                                             const std::map<std::string, std::vector<double>>&);
+template CheckpointMeta read_simulation_checkpoint<2>(const std::filesystem::path&, Simulation<2>&);
+template CheckpointMeta read_simulation_checkpoint<3>(const std::filesystem::path&, Simulation<3>&);
+
+}  // namespace sph::io
