@@ -18,7 +18,7 @@ CaseDefinition<2> dam_break_case() {
   def.defaults.c0 = 40;
   def.defaults.end_time = 2.5;
   def.defaults.snapshot_interval = 0.05;
-  def.defaults.lj_strength = 5 * 9.81 * 0.6;  // 5 g H (DESIGN.md)
+  def.defaults.treatment.numbers["lj_strength"] = 5 * 9.81 * 0.6;  // 5 g H (DESIGN.md)
   // The fixed-wall default: Adami et al.'s generalized wall without the kernel gradient correction.
   // With KGC on, every pressure-carrying treatment reads the wall low near the floor after the
   // surge (p* 0.1-0.3 at 6-30 mm where the converged solution has 0.8-0.9) and generalized_wall
@@ -31,7 +31,7 @@ CaseDefinition<2> dam_break_case() {
   // 0.2-0.7 dx into the floor beside the right wall after the surge at dx = 0.005 m, one at
   // dx = 0.01 m; with it none at 0.01 m, and P1 at 0.16 m closer to De Courcy et al. (window RMS
   // 0.089 against 0.116).
-  def.defaults.wall_contact = "on";
+  def.defaults.treatment.words["wall_contact"] = "on";
   // Buchner's sensors on the right wall (declared at the default tank.length; `derive` moves them
   // onto the wall of the tank actually built).
   // P1_buchner at 0.2 H = 0.12 m is where PySPH and SPHinXsys read Buchner's P1 curve; W6, W30, W60

@@ -17,7 +17,7 @@ CaseDefinition<2> still_water_case() {
   def.defaults.end_time = 2.0;
   def.defaults.snapshot_interval = 0.5;
   def.defaults.probe_interval = 1e-3;
-  def.defaults.lj_strength = 5 * 9.81 * 0.6;
+  def.defaults.treatment.numbers["lj_strength"] = 5 * 9.81 * 0.6;
   def.defaults.probes = {{"bottom", {0.6, 0.0}, {0.0, 1.0}}};
   def.declare = [](ParameterSet& p) {
     p.declare_real("tank.length", 1.2, "m", "tank length (inner), filled with water", 0.01, 1e3);

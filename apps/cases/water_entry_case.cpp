@@ -44,7 +44,6 @@ CaseDefinition<2> water_entry_case() {
   // cylinder: at dx = 1 cm no slip ends 27% short of Sun et al.'s depth at t* = 1.9
   // (RMS error 0.16 of the depth, against 0.022 with free slip; paper-strict repulsion and
   // virtual pressure).
-  def.defaults.slip = "free_slip";
   // The body's treatment as measured best for bodies (docs/water_entry.md): the soft repulsion of
   // eq (15) on approaching fluid (the paper's words: "a repulsive force on fluid particles
   // approaching solid boundaries"; at rest it would hold the fluid off the body and bias its
@@ -53,10 +52,10 @@ CaseDefinition<2> water_entry_case() {
   // particles crept up to 0.7 dx into the tank's floor at dx = 2.5 mm); and the virtual
   // particles' pressure carried from the fluid with g minus the body's acceleration (Adami et
   // al. 2012, eq 27). At dx = 1 cm: RMS 0.012 against 0.022 with the paper-strict
-  // repulsion = "always", virtual_pressure = "interpolated". The same options as
-  // coupling::body_treatment_options(), here as case keys.
-  def.defaults.repulsion = "approaching_contact";
-  def.defaults.virtual_pressure = "hydrostatic";
+  // repulsion = "always", virtual_pressure = "interpolated". The preset is
+  // coupling::body_treatment_options(), written out once there; here it becomes the
+  // defaults of the case keys slip, repulsion and virtual_pressure.
+  def.defaults.treatment = coupling::body_treatment_options();
   def.defaults.probes = {};
   def.declare = [](ParameterSet& p) {
     p.declare_real("water.length", 2.0, "m", "length of the water (and of the tank)", 0.01, 1e3);

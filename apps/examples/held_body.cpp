@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
   };
   word("--slip", "slip", "no_slip or free_slip (default free_slip)");
   word("--interpolation", "interpolation", "coupled_dynamic: mls or shepard");
-  word("--virtual-pressure", "pressure", "coupled_dynamic: interpolated or hydrostatic");
+  word("--virtual-pressure", "virtual_pressure", "coupled_dynamic: interpolated or hydrostatic");
   word("--repulsion", "repulsion", "coupled_dynamic: always, approaching, contact or approaching_contact");
   number("--repulsive-depth", "repulsive_depth", "coupled_dynamic: depth of the repulsive line [dx]");
   number("--repulsion-scale", "repulsion_scale", "coupled_dynamic: factor on eq 15");

@@ -39,25 +39,21 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_real("cfl_viscous", 0.125, "", "dt <= cfl_viscous h^2 / nu", 1e-3, 1);
   p.declare_real("end_time", d.end_time, "s", "simulated time at which the run stops", 0, 1e6);
   p.declare_choice("boundary", d.boundary, boundary_treatment_names(), "solid boundary treatment of the walls");
-  p.declare_choice("interpolation", "mls", {"shepard", "mls"},
-                   "coupled_dynamic: how virtual particles take density and velocity from the fluid (eqs 21-24)");
-  p.declare_choice("slip", d.slip, {"no_slip", "free_slip"},
-                   "coupled_dynamic, generalized_wall, ghost_mirror: wall condition on the velocity");
-  p.declare_choice("repulsion", d.repulsion, {"always", "approaching", "contact", "approaching_contact"},
-                   "coupled_dynamic: soft repulsive force (eq 15) on every fluid neighbour (always), only on approaching ones, less its value at the spacing dx on those closer than dx (contact), or eq 15 on approaching ones and the contact force on the rest (approaching_contact)");
-  p.declare_choice("virtual_pressure", d.virtual_pressure, {"interpolated", "hydrostatic"},
-                   "coupled_dynamic: virtual particles' pressure from their interpolated density (eq 19), or the "
-                   "fluid's pressure carried to them with g minus the wall's acceleration (Adami 2012, eq 27)");
-  p.declare_choice("wall_diffusion", d.wall_diffusion, {"off", "on"},
-                   "dynamic: the fluid's density diffusion (density_diffusion, delta) also acts on the wall particles' "
-                   "density, which then relaxes toward the water above them instead of keeping an impact's compression");
-  p.declare_choice("wall_contact", d.wall_contact, {"off", "on"},
-                   "generalized_wall: each dummy particle also pushes fluid closer to it than dx with the contact form "
-                   "of the soft repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)");
-  p.declare_real("repulsion_scale", 1, "", "coupled_dynamic: factor on the soft repulsive force (1 = the paper, 0 = off)",
-                 0, 100);
-  p.declare_real("lj_strength", d.lj_strength, "m^2/s^2",
-                 "repulsive_lj: D of eq (10), of the order of the largest velocity squared", 0, 1e9);
+  // The treatments' options, as each treatment declares them (sph/boundary/registry.hpp), with
+  // the case's own defaults where it sets one (SolverDefaults::treatment).
+  for (const auto& o : boundary_treatment_options()) {
+    std::string users;
+    for (const auto& t : o.treatments) users += (users.empty() ? "" : ", ") + t;
+    const std::string description = users + ": " + o.description;
+    if (o.is_word()) {
+      const auto it = d.treatment.words.find(o.key);
+      p.declare_choice(o.key, it == d.treatment.words.end() ? o.default_word : it->second, o.choices, description);
+    } else {
+      const auto it = d.treatment.numbers.find(o.key);
+      p.declare_real(o.key, it == d.treatment.numbers.end() ? o.default_number : it->second, o.unit, description,
+                     o.min, o.max);
+    }
+  }
   p.declare_probes("probes", d.probes, "m",
                    "pressure probes: list of { name, at = [x, y], normal = [nx, ny] (optional, into the fluid), size = face length "
                    "(optional, 2D: the mean over a sensor face that long, across the normal) }, "
@@ -105,14 +101,10 @@ Settings<D> settings_from(const ParameterSet& p) {
 
 TreatmentOptions treatment_options(const ParameterSet& p) {
   TreatmentOptions o;
-  o.words["interpolation"] = p.string("interpolation");
-  o.words["slip"] = p.string("slip");
-  o.numbers["lj_strength"] = p.real("lj_strength");
-  o.words["repulsion"] = p.string("repulsion");
-  o.numbers["repulsion_scale"] = p.real("repulsion_scale");
-  o.words["pressure"] = p.string("virtual_pressure");
-  o.words["wall_diffusion"] = p.string("wall_diffusion");
-  o.words["contact"] = p.string("wall_contact");
+  for (const auto& option : boundary_treatment_options()) {
+    if (option.is_word()) o.words[option.key] = p.string(option.key);
+    else o.numbers[option.key] = p.real(option.key);
+  }
   return o;
 }
 

@@ -17,14 +17,11 @@ struct SolverDefaults {
   std::vector<double> snapshot_times;  ///< extra snapshots (the paper's figure times)
   double probe_interval = 5e-4;
   std::string boundary = "dynamic";
-  std::string slip = "no_slip";  ///< coupled_dynamic and generalized_wall: no_slip or free_slip
-  std::string repulsion = "always";               ///< coupled_dynamic: always, approaching, contact or approaching_contact
-  std::string virtual_pressure = "interpolated";  ///< coupled_dynamic: interpolated or hydrostatic
   bool kgc = true;        ///< kernel gradient correction
   bool kgc_walls = true;  ///< KGC also in fluid-wall pairs
-  std::string wall_diffusion = "off";  ///< dynamic: density diffusion on the wall particles (off, on)
-  std::string wall_contact = "off";    ///< generalized_wall: contact spring on fluid closer than dx (off, on)
-  double lj_strength = 30;  ///< D of eq (10), of the order of the largest velocity squared
+  /// The case's defaults of the treatments' options (sph::boundary_treatment_options()), where
+  /// they differ from the treatments' own: e.g. the water entry's body preset.
+  TreatmentOptions treatment;
   std::vector<Probe> probes;
 };
 
@@ -37,7 +34,7 @@ void declare_solver_keys(ParameterSet& params, int dimension, const SolverDefaul
 template <int D>
 Settings<D> settings_from(const ParameterSet& params);
 
-/// The options of the boundary treatments (interpolation, slip, lj_strength).
+/// The options of the boundary treatments, every declared key (sph::boundary_treatment_options()).
 TreatmentOptions treatment_options(const ParameterSet& params);
 
 }  // namespace sph::app

@@ -471,13 +471,13 @@ TEST_CASE("boundary: a fluid particle shot at 3 m/s does not cross the wall", "[
   SECTION("coupled_dynamic, mls") { check_shot("coupled_dynamic", {{}, {{"interpolation", "mls"}}}); }
   SECTION("coupled_dynamic, shepard") { check_shot("coupled_dynamic", {{}, {{"interpolation", "shepard"}}}); }
   SECTION("coupled_dynamic, contact repulsion, hydrostatic virtual pressure") {
-    check_shot("coupled_dynamic", {{}, {{"repulsion", "contact"}, {"pressure", "hydrostatic"}}});
+    check_shot("coupled_dynamic", {{}, {{"repulsion", "contact"}, {"virtual_pressure", "hydrostatic"}}});
   }
   SECTION("coupled_dynamic, approaching repulsion, hydrostatic virtual pressure") {
-    check_shot("coupled_dynamic", {{}, {{"repulsion", "approaching"}, {"pressure", "hydrostatic"}}});
+    check_shot("coupled_dynamic", {{}, {{"repulsion", "approaching"}, {"virtual_pressure", "hydrostatic"}}});
   }
   SECTION("coupled_dynamic, approaching_contact repulsion, hydrostatic virtual pressure (the water entry's)") {
-    check_shot("coupled_dynamic", {{}, {{"repulsion", "approaching_contact"}, {"pressure", "hydrostatic"}}});
+    check_shot("coupled_dynamic", {{}, {{"repulsion", "approaching_contact"}, {"virtual_pressure", "hydrostatic"}}});
   }
   SECTION("repulsive_lj, D = 30 m^2/s^2") { check_shot("repulsive_lj", {{{"lj_strength", 30.0}}, {}}); }
   SECTION("generalized_wall") { check_shot("generalized_wall", {}); }
@@ -607,7 +607,7 @@ TEST_CASE("coupled_dynamic with hydrostatic virtual pressure carries still water
   const sph::Real H = 0.3;
   const auto tank = sph::box_tank<2>(sph::Vec<2>::Zero(), sph::Vec<2>(0.4, 0.4), 3 * s.h());
   sph::TreatmentOptions o;
-  o.words["pressure"] = "hydrostatic";
+  o.words["virtual_pressure"] = "hydrostatic";
   sim.add_boundary("tank", sph::make_boundary_treatment<2>("coupled_dynamic", o), tank);
   sph::fill_box<2>(sim.particles(), s, sph::Vec<2>::Zero(), sph::Vec<2>(0.4, H), {&tank});
   sph::set_hydrostatic<2>(sim.particles(), s, H);
@@ -725,7 +725,7 @@ TEST_CASE("wall pressure from the fluid's momentum balance uses g minus the wall
       const Real H = Real(0.3);
       const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.4)), 3 * s.h());
       sph::TreatmentOptions o;
-      o.words["pressure"] = "hydrostatic";
+      o.words["virtual_pressure"] = "hydrostatic";
       sph::RigidPose<2> pose;
       pose.centre = Vec<2>(Real(0.2), Real(0.2));
       if (falling) pose.acceleration = s.gravity;
@@ -765,13 +765,41 @@ TEST_CASE("boundary: an unknown treatment option value is an error naming the va
   const sph::TreatmentOptions bad_slip{{}, {{"slip", "partial"}}};
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_slip), Contains("partial"));
   // Before, any word but "hydrostatic" was silently read as the interpolated virtual pressure.
-  const sph::TreatmentOptions bad_pressure{{}, {{"pressure", "hydrostatc"}}};
+  const sph::TreatmentOptions bad_pressure{{}, {{"virtual_pressure", "hydrostatc"}}};
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("coupled_dynamic", bad_pressure),
                     Contains("hydrostatc") && Contains("interpolated, hydrostatic"));
   for (const std::string ok : {"interpolated", "hydrostatic"})
-    CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"pressure", ok}}}));
+    CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"virtual_pressure", ok}}}));
   for (const std::string ok : {"always", "approaching", "contact", "approaching_contact"})
     CHECK_NOTHROW(sph::make_boundary_treatment<2>("coupled_dynamic", {{}, {{"repulsion", ok}}}));
+}
+
+TEST_CASE("boundary: every treatment checks each option it declares and takes its default", "[boundary]") {
+  // Generated from the declarations (sph::boundary_treatment_options()), so a treatment added
+  // with its options is covered without a line here.
+  using Catch::Matchers::Contains;
+  REQUIRE_FALSE(sph::boundary_treatment_options().empty());
+  for (const auto& o : sph::boundary_treatment_options()) {
+    REQUIRE_FALSE(o.treatments.empty());
+    for (const auto& t : o.treatments) {
+      CAPTURE(t, o.key);
+      sph::TreatmentOptions bad, good, nan;
+      if (o.is_word()) {
+        bad.words[o.key] = "no_such_choice";
+        good.words[o.key] = o.default_word;
+        CHECK_THROWS_WITH(sph::make_boundary_treatment<2>(t, bad),
+                          Contains(t) && Contains(o.key) && Contains("no_such_choice") && Contains(o.choices.front()));
+      } else {
+        bad.numbers[o.key] = o.max + 1 + std::abs(o.max);
+        nan.numbers[o.key] = std::numeric_limits<double>::quiet_NaN();
+        good.numbers[o.key] = o.default_number;
+        CHECK_THROWS_WITH(sph::make_boundary_treatment<2>(t, bad), Contains(t) && Contains(o.key) && Contains("outside"));
+        CHECK_THROWS_WITH(sph::make_boundary_treatment<2>(t, nan), Contains(o.key) && Contains("outside"));
+      }
+      CHECK_NOTHROW(sph::make_boundary_treatment<2>(t, good));
+      CHECK_NOTHROW(sph::make_boundary_treatment<3>(t, good));
+    }
+  }
 }
 
 namespace {
@@ -908,7 +936,7 @@ TEST_CASE("generalized_wall with contact: a fluid particle closer than dx to a d
     const Real layers = std::ceil(2 * s.h() / s.dx);
     const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.3), Real(0.2)), layers * s.dx);
     sph::TreatmentOptions o;
-    o.words["contact"] = contact ? "on" : "off";
+    o.words["wall_contact"] = contact ? "on" : "off";
     sim.add_boundary("tank", sph::make_boundary_treatment<2>("generalized_wall", o), tank);
     // Directly above the dummy particle nearest to (0.15, -dx/2), the first layer under the floor.
     auto& P = sim.particles();

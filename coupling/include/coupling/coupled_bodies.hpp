@@ -47,11 +47,11 @@ namespace coupling {
 ///   - repulsion = approaching_contact: eq (15) on approaching fluid, only its excess over the
 ///     value at the spacing dx on the rest, so a body at rest is left alone (a neutrally buoyant
 ///     cylinder stays within 0.0057 D for 1 s) and slowly pushed fluid cannot creep in;
-///   - pressure = hydrostatic: the virtual pressure carried from the fluid with g - a_body.
+///   - virtual_pressure = hydrostatic: the virtual pressure carried from the fluid with g - a_body.
 /// The water_entry case's defaults are the same three keys.
 inline sph::TreatmentOptions body_treatment_options() {
   sph::TreatmentOptions o;
-  o.words = {{"slip", "free_slip"}, {"repulsion", "approaching_contact"}, {"pressure", "hydrostatic"}};
+  o.words = {{"slip", "free_slip"}, {"repulsion", "approaching_contact"}, {"virtual_pressure", "hydrostatic"}};
   return o;
 }
 

@@ -6,6 +6,7 @@
 #include <sph/boundary/repulsive_lj_monaghan1994.hpp>
 
 #include <functional>
+#include <sstream>
 #include <stdexcept>
 #include <utility>
 
@@ -13,87 +14,178 @@ namespace sph {
 
 namespace {
 
-std::string word(const TreatmentOptions& o, const std::string& key, const std::string& fallback) {
-  const auto it = o.words.find(key);
-  return it == o.words.end() ? fallback : it->second;
+TreatmentOption word_option(std::string key, std::vector<std::string> choices, std::string def, std::string description) {
+  TreatmentOption o;
+  o.key = std::move(key);
+  o.choices = std::move(choices);
+  o.default_word = std::move(def);
+  o.description = std::move(description);
+  return o;
 }
-double number(const TreatmentOptions& o, const std::string& key, double fallback) {
-  const auto it = o.numbers.find(key);
-  return it == o.numbers.end() ? fallback : it->second;
-}
-bool no_slip(const TreatmentOptions& o) {
-  const auto s = word(o, "slip", "no_slip");
-  if (s != "no_slip" && s != "free_slip")
-    throw std::invalid_argument("unknown slip condition '" + s + "' (known: no_slip, free_slip)");
-  return s == "no_slip";
-}
-Repulsion repulsion(const TreatmentOptions& o) {
-  const auto s = word(o, "repulsion", "always");
-  if (s == "always") return Repulsion::always;
-  if (s == "approaching") return Repulsion::approaching;
-  if (s == "contact") return Repulsion::contact;
-  if (s == "approaching_contact") return Repulsion::approaching_contact;
-  throw std::invalid_argument("unknown repulsion '" + s + "' (known: always, approaching, contact, approaching_contact)");
-}
-// coupled_dynamic's virtual pressure: interpolated from the fluid (eqs 21-24) or hydrostatic.
-bool hydrostatic_virtual_pressure(const TreatmentOptions& o) {
-  const auto s = word(o, "pressure", "interpolated");
-  if (s != "interpolated" && s != "hydrostatic")
-    throw std::invalid_argument("unknown virtual pressure '" + s + "' (known: interpolated, hydrostatic)");
-  return s == "hydrostatic";
+TreatmentOption number_option(std::string key, double def, double min, double max, std::string unit,
+                              std::string description) {
+  TreatmentOption o;
+  o.key = std::move(key);
+  o.default_number = def;
+  o.min = min;
+  o.max = max;
+  o.unit = std::move(unit);
+  o.description = std::move(description);
+  return o;
 }
 
-template <int D>
-using Factory = std::function<std::unique_ptr<BoundaryTreatment<D>>(const TreatmentOptions&)>;
+// Options more than one treatment reads.
+const TreatmentOption slip_option = word_option("slip", {"no_slip", "free_slip"}, "no_slip", "wall condition on the velocity");
+
+/// The values a factory reads: the given ones, checked against the declarations, or the defaults.
+class Values {
+ public:
+  Values(const std::string& treatment, const std::vector<TreatmentOption>& declared, const TreatmentOptions& given)
+      : declared_(declared), given_(given) {
+    for (const auto& d : declared) {
+      if (d.is_word()) {
+        const auto it = given.words.find(d.key);
+        if (it == given.words.end()) continue;
+        bool known = false;
+        for (const auto& c : d.choices) known = known || c == it->second;
+        if (known) continue;
+        std::string list;
+        for (const auto& c : d.choices) list += (list.empty() ? "" : ", ") + c;
+        throw std::invalid_argument(treatment + ": unknown " + d.key + " '" + it->second + "' (known: " + list + ")");
+      } else {
+        const auto it = given.numbers.find(d.key);
+        if (it == given.numbers.end()) continue;
+        if (!(it->second >= d.min && it->second <= d.max)) {
+          std::ostringstream m;
+          m << treatment << ": " << d.key << " = " << it->second << " is outside [" << d.min << ", " << d.max << "]";
+          throw std::invalid_argument(m.str());
+        }
+      }
+    }
+  }
+  const std::string& word(const std::string& key) const {
+    const auto& d = find(key);
+    const auto it = given_.words.find(key);
+    return it == given_.words.end() ? d.default_word : it->second;
+  }
+  Real number(const std::string& key) const {
+    const auto& d = find(key);
+    const auto it = given_.numbers.find(key);
+    return Real(it == given_.numbers.end() ? d.default_number : it->second);
+  }
+
+ private:
+  const TreatmentOption& find(const std::string& key) const {
+    for (const auto& d : declared_)
+      if (d.key == key) return d;
+    throw std::logic_error("treatment option '" + key + "' read but not declared");
+  }
+  const std::vector<TreatmentOption>& declared_;
+  const TreatmentOptions& given_;
+};
 
 template <int D>
-const std::vector<std::pair<std::string, Factory<D>>>& registry() {
-  static const std::vector<std::pair<std::string, Factory<D>>> r = {
+struct Registration {
+  std::string name;
+  std::vector<TreatmentOption> options;
+  std::function<std::unique_ptr<BoundaryTreatment<D>>(const Values&)> make;
+};
+
+template <int D>
+const std::vector<Registration<D>>& registry() {
+  static const std::vector<Registration<D>> r = {
       {"coupled_dynamic",
-       [](const TreatmentOptions& o) -> std::unique_ptr<BoundaryTreatment<D>> {
+       {word_option("interpolation", {"mls", "shepard"}, "mls",
+                    "how virtual particles take density and velocity from the fluid (eqs 21-24)"),
+        slip_option,
+        word_option("repulsion", {"always", "approaching", "contact", "approaching_contact"}, "always",
+                    "soft repulsive force (eq 15) on every fluid neighbour (always), only on approaching ones, less "
+                    "its value at the spacing dx on those closer than dx (contact), or eq 15 on approaching ones and "
+                    "the contact force on the rest (approaching_contact)"),
+        word_option("virtual_pressure", {"interpolated", "hydrostatic"}, "interpolated",
+                    "virtual particles' pressure from their interpolated density (eq 19), or the fluid's pressure "
+                    "carried to them with g minus the wall's acceleration (Adami 2012, eq 27)"),
+        number_option("repulsion_scale", 1, 0, 100, "", "factor on the soft repulsive force (1 = the paper, 0 = off)"),
+        number_option("repulsive_depth", 0.5, 0, 10, "dx", "depth of the line of repulsive particles below the surface")},
+       [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
          typename CoupledDynamicBoundary<D>::Options c;
-         c.interpolation = parse_interpolation(word(o, "interpolation", "mls"));
-         c.slip = no_slip(o) ? Slip::no_slip : Slip::free_slip;
-         c.repulsion_scale = Real(number(o, "repulsion_scale", 1.0));
-         c.repulsive_depth_dx = Real(number(o, "repulsive_depth", 0.5));
-         c.repulsion = repulsion(o);
-         c.hydrostatic_pressure = hydrostatic_virtual_pressure(o);
+         c.interpolation = parse_interpolation(v.word("interpolation"));
+         c.slip = v.word("slip") == "no_slip" ? Slip::no_slip : Slip::free_slip;
+         c.repulsion_scale = v.number("repulsion_scale");
+         c.repulsive_depth_dx = v.number("repulsive_depth");
+         const auto& r = v.word("repulsion");
+         c.repulsion = r == "always" ? Repulsion::always
+                       : r == "approaching" ? Repulsion::approaching
+                       : r == "contact" ? Repulsion::contact
+                                        : Repulsion::approaching_contact;
+         c.hydrostatic_pressure = v.word("virtual_pressure") == "hydrostatic";
          return std::make_unique<CoupledDynamicBoundary<D>>(c);
        }},
       {"dynamic",
-       [](const TreatmentOptions& o) {
-         const auto s = word(o, "wall_diffusion", "off");
-         if (s != "off" && s != "on")
-           throw std::invalid_argument("unknown wall_diffusion '" + s + "' (known: off, on)");
-         return std::make_unique<DynamicBoundary<D>>(s == "on");
+       {word_option("wall_diffusion", {"off", "on"}, "off",
+                    "the fluid's density diffusion (density_diffusion, delta) also acts on the wall particles' density, "
+                    "which then relaxes toward the water above them instead of keeping an impact's compression")},
+       [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
+         return std::make_unique<DynamicBoundary<D>>(v.word("wall_diffusion") == "on");
        }},
       {"repulsive_lj",
-       [](const TreatmentOptions& o) {
-         return std::make_unique<RepulsiveLJBoundary<D>>(Real(number(o, "lj_strength", 30.0)));
+       {number_option("lj_strength", 30, 0, 1e9, "m^2/s^2", "D of eq (10), of the order of the largest velocity squared")},
+       [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
+         return std::make_unique<RepulsiveLJBoundary<D>>(v.number("lj_strength"));
        }},
       {"generalized_wall",
-       [](const TreatmentOptions& o) {
-         const auto s = word(o, "contact", "off");
-         if (s != "off" && s != "on") throw std::invalid_argument("unknown contact '" + s + "' (known: off, on)");
-         return std::make_unique<GeneralizedWallBoundary<D>>(no_slip(o), s == "on");
+       {slip_option,
+        word_option("wall_contact", {"off", "on"}, "off",
+                    "each dummy particle also pushes fluid closer to it than dx with the contact form of the soft "
+                    "repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)")},
+       [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
+         return std::make_unique<GeneralizedWallBoundary<D>>(v.word("slip") == "no_slip", v.word("wall_contact") == "on");
        }},
-      {"ghost_mirror", [](const TreatmentOptions& o) { return std::make_unique<GhostMirrorBoundary<D>>(no_slip(o)); }},
+      {"ghost_mirror",
+       {slip_option},
+       [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
+         return std::make_unique<GhostMirrorBoundary<D>>(v.word("slip") == "no_slip");
+       }},
   };
   return r;
 }
+
 }  // namespace
 
 std::vector<std::string> boundary_treatment_names() {
   std::vector<std::string> names;
-  for (const auto& [name, factory] : registry<2>()) names.push_back(name);
+  for (const auto& r : registry<2>()) names.push_back(r.name);
   return names;
+}
+
+const std::vector<TreatmentOption>& boundary_treatment_options() {
+  static const std::vector<TreatmentOption> all = [] {
+    std::vector<TreatmentOption> out;
+    for (const auto& r : registry<2>()) {
+      for (const auto& o : r.options) {
+        TreatmentOption* same = nullptr;
+        for (auto& e : out)
+          if (e.key == o.key) same = &e;
+        if (!same) {
+          out.push_back(o);
+          same = &out.back();
+        } else if (same->choices != o.choices || same->default_word != o.default_word ||
+                   same->default_number != o.default_number || same->min != o.min || same->max != o.max) {
+          throw std::logic_error("treatment option '" + o.key + "' declared differently by " + r.name);
+        }
+        same->treatments.push_back(r.name);
+      }
+    }
+    return out;
+  }();
+  return all;
 }
 
 template <int D>
 std::unique_ptr<BoundaryTreatment<D>> make_boundary_treatment(const std::string& name,
                                                               const TreatmentOptions& options) {
-  for (const auto& [n, factory] : registry<D>())
-    if (n == name) return factory(options);
+  for (const auto& r : registry<D>())
+    if (r.name == name) return r.make(Values(name, r.options, options));
   std::string known;
   for (const auto& n : boundary_treatment_names()) known += (known.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown boundary treatment '" + name + "' (known: " + known + ")");
