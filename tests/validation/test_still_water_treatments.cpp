@@ -65,7 +65,7 @@ StillWater run_still_water(const std::string& treatment, const std::string& repu
 }  // namespace
 
 TEST_CASE("still water: no treatment lets a particle through a wall in 2 s", "[validation]") {
-  for (const std::string treatment : {"dynamic", "coupled_dynamic", "generalized_wall", "ghost_mirror", "repulsive_lj"}) {
+  for (const std::string& treatment : sph::boundary_treatment_names()) {  // every registered one
     const auto r = run_still_water(treatment);
     INFO(treatment << ": bottom pressure error " << 100 * r.bottom_error << " %, near-wall noise " << r.noise);
     CHECK(r.max_inside == 0);
