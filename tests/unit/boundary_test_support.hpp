@@ -1,10 +1,24 @@
 #pragma once
 // What the boundary-treatment test files share: names, the precision switch, one OpenMP thread.
-#include <sph/real.hpp>
+#include <sph/boundary/detail/interpolation.hpp>
+#include <sph/boundary/detail/repulsive_force_liu2012.hpp>
+#include <sph/boundary/registry.hpp>
+#include <sph/geometry.hpp>
+#include <sph/kernel.hpp>
+#include <sph/particles.hpp>
+#include <sph/settings.hpp>
+#include <sph/simulation.hpp>
 
 #include <omp.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
 #include <type_traits>
+#include <vector>
 
 namespace boundary_tests {
 
@@ -23,3 +37,10 @@ struct OneThread {
 };
 
 }  // namespace boundary_tests
+
+using boundary_tests::OneThread;
+using boundary_tests::real_is_float;
+using sph::Interpolation;
+using sph::Kind;
+using sph::Real;
+using sph::Vec;

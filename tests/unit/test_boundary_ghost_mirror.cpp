@@ -4,36 +4,6 @@
 
 #include "boundary_test_support.hpp"
 
-#include <sph/boundary/detail/interpolation.hpp>
-#include <sph/boundary/registry.hpp>
-#include <sph/boundary/detail/repulsive_force_liu2012.hpp>
-#include <sph/geometry.hpp>
-#include <sph/kernel.hpp>
-#include <sph/particles.hpp>
-#include <sph/settings.hpp>
-#include <sph/simulation.hpp>
-
-#include <omp.h>
-
-#include <algorithm>
-#include <cmath>
-#include <cstdint>
-#include <limits>
-#include <random>
-#include <string>
-#include <type_traits>
-#include <vector>
-
-namespace {
-
-using boundary_tests::OneThread;
-using boundary_tests::real_is_float;
-using sph::Interpolation;
-using sph::Kind;
-using sph::Real;
-using sph::Vec;
-}  // namespace
-
 // ------------------------------------------------------------------------------------------------
 // ghost_mirror (eq 12)
 // ------------------------------------------------------------------------------------------------
