@@ -14,7 +14,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Dependencies (Debian 12 packages, see DESIGN.md) ---------------------------------------------
+# Dependencies (Debian 12 packages, see docs/design.md) ---------------------------------------------
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
@@ -37,7 +37,7 @@ add_subdirectory(coupling)
 if(SPH_BUILD_APPS)
   pkg_check_modules(TOMLPP REQUIRED IMPORTED_TARGET tomlplusplus)
   find_package(CLI11 CONFIG REQUIRED)
-  # The plot scripts need Debian's matplotlib/h5py, served by /usr/bin/python3 (DESIGN.md).
+  # The plot scripts need Debian's matplotlib/h5py, served by /usr/bin/python3 (docs/design.md).
   find_program(SPH_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
   if(NOT SPH_PYTHON)
     find_program(SPH_PYTHON NAMES python3)

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages the project builds with (see DESIGN.md "Dependencies").
+# Installs the Debian 12 packages the project builds with (see docs/design.md, "Dependencies").
 # Idempotent: apt is only touched when a package is missing, so a second run costs nothing.
 set -euo pipefail
 packages=(

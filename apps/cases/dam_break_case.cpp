@@ -18,7 +18,7 @@ CaseDefinition<2> dam_break_case() {
   def.defaults.c0 = 40;
   def.defaults.end_time = 2.5;
   def.defaults.snapshot_interval = 0.05;
-  def.defaults.treatment.numbers["lj_strength"] = 5 * 9.81 * 0.6;  // 5 g H (DESIGN.md)
+  def.defaults.treatment.numbers["lj_strength"] = 5 * 9.81 * 0.6;  // 5 g H (docs/design.md)
   // The fixed-wall default: Adami et al.'s generalized wall without the kernel gradient correction.
   // With KGC on, every pressure-carrying treatment reads the wall low near the floor after the
   // surge (p* 0.1-0.3 at 6-30 mm where the converged solution has 0.8-0.9) and generalized_wall

@@ -31,7 +31,7 @@ CaseDefinition<2> dam_break_obstacle_case() {
   def.defaults.snapshot_times = {0.37, 0.8, 1.31, 1.67};  // the paper's Figure 12
   // The impact peaks last a few ms: sample finer than the dam break's 0.5 ms.
   def.defaults.probe_interval = 2e-4;
-  def.defaults.treatment.numbers["lj_strength"] = 5 * 9.81 * 1.2;  // 5 g H, H the column height 2.4 Ho (DESIGN.md)
+  def.defaults.treatment.numbers["lj_strength"] = 5 * 9.81 * 1.2;  // 5 g H, H the column height 2.4 Ho (docs/design.md)
   // On the face from the toe O = (3, 0) to the apex (2.5, 0.5) (Ho = 0.5 m): OP1 = 17.68 cm and
   // OP2 = 35.35 cm along it, a quarter and half of its length; the normal points out of the
   // obstacle into the fluid under the face, so each probe reads probe_offset dx inside the fluid.

@@ -6,7 +6,7 @@ namespace sph::app {
 
 void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d) {
   p.declare_real("dx", d.dx, "m", "initial particle spacing", 1e-4, 1.0);
-  p.declare_real("h_over_dx", 1.33, "", "smoothing length h in units of dx (DESIGN.md: 1.2-1.33)", 0.5, 3.0);
+  p.declare_real("h_over_dx", 1.33, "", "smoothing length h in units of dx (1.2-1.33 is usual)", 0.5, 3.0);
   p.declare_choice("kernel", "wendland_c2", {"cubic_spline", "wendland_c2"},
                    "smoothing kernel (support radius 2h)");
   p.declare_choice("eos", "linear", {"linear", "tait"},

@@ -1,6 +1,6 @@
 #pragma once
 /// CoupledBodies: the two-way coupling of Bullet rigid bodies with a libsph simulation
-/// (DESIGN.md, "Rigid bodies through Bullet"; Liu, Shao & Chang 2012, section 5.3).
+/// (docs/design.md, "Rigid bodies through Bullet"; Liu, Shao & Chang 2012, section 5.3).
 ///
 /// Each coupled body is a btRigidBody plus its virtual particles in the simulation, laid by any
 /// boundary treatment and held in body coordinates. At every stage of the SPH step the fluid's

@@ -2,7 +2,7 @@
 /// RigidWorld: owns a Bullet btDiscreteDynamicsWorld (Dbvt broadphase, sequential impulse solver)
 /// whose gravity is the SPH case's (build it from Settings::gravity, so that the bodies and the
 /// fluid fall alike). The per-step exchange with libsph (forces to Bullet, poses back
-/// to the virtual particles) is CoupledBodies (coupled_bodies.hpp); see DESIGN.md "Rigid bodies
+/// to the virtual particles) is CoupledBodies (coupled_bodies.hpp); see docs/design.md, "Rigid bodies
 /// through Bullet".
 ///
 /// In 2D a body is its outline extruded over a unit depth along z (|z| <= 0.5 m), so its mass and

@@ -2,7 +2,7 @@
 /// Equations of state of weakly compressible SPH.
 ///
 /// The paper's eq (7), p = c^2 rho, is read as p = c0^2 (rho - rho0): the background pressure
-/// c0^2 rho0 would hold a free surface together by tension (DESIGN.md). Tait (gamma = 7) is
+/// c0^2 rho0 would hold a free surface together by tension (docs/design.md). Tait (gamma = 7) is
 /// p = B ((rho/rho0)^gamma - 1) with B = c0^2 rho0 / gamma, which has the same slope at rho0.
 #include <sph/real.hpp>
 

@@ -1,6 +1,6 @@
 #pragma once
 /// Rigid motion of a wall or body: its pose and velocities, the load the fluid puts on it, and the
-/// kinematics that carry its virtual particles along (DESIGN.md, "Rigid bodies through Bullet"):
+/// kinematics that carry its virtual particles along (docs/design.md, "Rigid bodies through Bullet"):
 ///   x_k = x_c + R r_k,   v_k = v_c + omega x (x_k - x_c),
 /// with r_k the particle's position in body coordinates (ParticleSet::x_body).
 ///

@@ -1,7 +1,7 @@
 #pragma once
 /// The solid boundary treatment (SBT) interface: a strategy the time step calls, one instance per
 /// wall or body. The fluid-fluid equations never branch on the treatment; each treatment owns the
-/// fields of its virtual particles and its own fluid-wall terms (STYLE.md, items 2 and 3).
+/// fields of its virtual particles and its own fluid-wall terms (docs/design.md, "Boundary treatments").
 ///
 /// Once per step, before the neighbour search: before_neighbour_search(), for treatments whose
 /// virtual particles follow the fluid (ghost_mirror regenerates its mirror images there).
