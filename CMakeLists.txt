@@ -6,6 +6,7 @@ option(SPH_USE_FLOAT "Store and compute particle data in single precision (float
 option(SPH_BUILD_APPS "Build the applications in apps/" ON)
 option(SPH_BUILD_TESTS "Build the Catch2 tests in tests/" ON)
 option(SPH_NATIVE "Compile for the host CPU (-march=native)" OFF)
+option(SPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (for tests, not for runs)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -26,6 +27,13 @@ add_library(sph_warnings INTERFACE)
 target_compile_options(sph_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(SPH_NATIVE)
   target_compile_options(sph_warnings INTERFACE -march=native)
+endif()
+if(SPH_SANITIZE)
+  # Every target links sph_warnings, so the flags reach libraries, apps and tests alike; any
+  # report is an error (-fno-sanitize-recover), so a test that triggers one fails.
+  set(SPH_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  target_compile_options(sph_warnings INTERFACE ${SPH_SANITIZE_FLAGS})
+  target_link_options(sph_warnings INTERFACE ${SPH_SANITIZE_FLAGS})
 endif()
 
 include(GNUInstallDirs)
