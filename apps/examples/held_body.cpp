@@ -44,19 +44,22 @@ int main(int argc, char** argv) {
   cli.add_option("--boundary", boundary, "the body's boundary treatment")
       ->check(CLI::IsMember(boundary_treatment_names()))
       ->capture_default_str();
-  auto word = [&](const char* flag, const char* key, const char* what) {
-    cli.add_option_function<std::string>(flag, [&o, key](const std::string& v) { o.words[key] = v; }, what);
-  };
-  auto number = [&](const char* flag, const char* key, const char* what) {
-    cli.add_option_function<double>(flag, [&o, key](double v) { o.numbers[key] = v; }, what)
-        ->check(CLI::Range(0.0, 100.0));
-  };
-  word("--slip", "slip", "no_slip or free_slip (default free_slip)");
-  word("--interpolation", "interpolation", "coupled_dynamic: mls or shepard");
-  word("--virtual-pressure", "virtual_pressure", "coupled_dynamic: interpolated or hydrostatic");
-  word("--repulsion", "repulsion", "coupled_dynamic: always, approaching, contact or approaching_contact");
-  number("--repulsive-depth", "repulsive_depth", "coupled_dynamic: depth of the repulsive line [dx]");
-  number("--repulsion-scale", "repulsion_scale", "coupled_dynamic: factor on eq 15");
+  // One flag per treatment option, from the treatments' own declarations (key with '-' for '_',
+  // e.g. --virtual-pressure), checked again by make_boundary_treatment below.
+  for (const auto& opt : boundary_treatment_options()) {
+    std::string flag = "--" + opt.key;
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    std::string users;
+    for (const auto& t : opt.treatments) users += (users.empty() ? "" : ", ") + t;
+    const std::string what = users + ": " + opt.description;
+    const std::string key = opt.key;
+    if (opt.is_word())
+      cli.add_option_function<std::string>(flag, [&o, key](const std::string& v) { o.words[key] = v; }, what)
+          ->check(CLI::IsMember(opt.choices));
+    else
+      cli.add_option_function<double>(flag, [&o, key](double v) { o.numbers[key] = v; }, what)
+          ->check(CLI::Range(opt.min, opt.max));
+  }
   cli.add_option("--dx", dx, "particle spacing [m]")->check(CLI::Range(1e-4, 0.05))->capture_default_str();
   cli.add_option("--c0", c0, "numerical sound speed [m/s]")->check(CLI::Range(0.1, 1e4))->capture_default_str();
   cli.add_option("--kgc", kgc, "kernel gradient correction (0 or 1)")->capture_default_str();
