@@ -20,17 +20,17 @@ CaseDefinition<2> dam_break_case() {
   def.defaults.snapshot_interval = 0.05;
   def.defaults.treatment.numbers["lj_strength"] = 5 * 9.81 * 0.6;  // 5 g H (docs/design.md)
   // The fixed-wall default: Adami et al.'s generalized wall without the kernel gradient correction.
-  // With KGC on, every pressure-carrying treatment reads the wall low near the floor after the
-  // surge (p* 0.1-0.3 at 6-30 mm where the converged solution has 0.8-0.9) and generalized_wall
-  // lets fluid into the floor; without it generalized_wall is leak-free at dx = 0.02 m, its floor
-  // carries the water column above it and the wall pressure grows toward the floor
-  // (docs/boundary_treatments.md, "Near the floor after the surge"; studies/near_wall).
+  // With KGC on, every pressure-carrying treatment reads the wall far below the converged solution
+  // near the floor after the surge and generalized_wall lets fluid into the floor; without it
+  // generalized_wall is leak-free at dx = 0.02 m, its floor carries the water column above it and
+  // the wall pressure grows toward the floor (docs/boundary_treatments.md, "Why these defaults";
+  // the runs: studies/near_wall/results.md, "Near the floor after the surge").
   def.defaults.boundary = "generalized_wall";
   def.defaults.kgc = false;
-  // With its contact spring (zero for fluid at rest on the wall): without it six particles crept
-  // 0.2-0.7 dx into the floor beside the right wall after the surge at dx = 0.005 m, one at
-  // dx = 0.01 m; with it none at 0.01 m, and P1 at 0.16 m closer to De Courcy et al. (window RMS
-  // 0.089 against 0.116).
+  // With its contact spring (zero for fluid at rest on the wall): without it particles crept into
+  // the floor beside the right wall after the surge at dx = 0.01 and 0.005 m; with it none, and P1
+  // at 0.16 m is closer to De Courcy et al.'s window means (studies/near_wall/results.md, "Keeping
+  // the fluid out of the pressure-only walls").
   def.defaults.treatment.words["wall_contact"] = "on";
   // Buchner's sensors on the right wall (declared at the default tank.length; `derive` moves them
   // onto the wall of the tank actually built).

@@ -41,18 +41,18 @@ CaseDefinition<2> water_entry_case() {
   // Free slip: at Re = V0 D / nu = 3e5 the boundary layer (about D / sqrt(Re) = 0.2 mm) is far
   // below dx, and a no-slip wall with the artificial viscosity acts as a friction of kinematic
   // viscosity alpha c0 h / 8 (5e-3 m^2/s at dx = 1 cm, 5000 times water's) that brakes the
-  // cylinder: at dx = 1 cm no slip ends 27% short of Sun et al.'s depth at t* = 1.9
-  // (RMS error 0.16 of the depth, against 0.022 with free slip; paper-strict repulsion and
-  // virtual pressure).
+  // cylinder short of Sun et al.'s depth (docs/water_entry.md, "Defaults and why": no slip against
+  // free slip at dx = 1 cm with the paper-strict repulsion and virtual pressure).
   // The body's treatment as measured best for bodies (docs/water_entry.md): the soft repulsion of
   // eq (15) on approaching fluid (the paper's words: "a repulsive force on fluid particles
   // approaching solid boundaries"; at rest it would hold the fluid off the body and bias its
   // load), and on the rest only what exceeds its value at the spacing dx, so that fluid pushed
-  // slowly by the water behind it cannot creep into a wall (with the approaching rule alone, 16
-  // particles crept up to 0.7 dx into the tank's floor at dx = 2.5 mm); and the virtual
-  // particles' pressure carried from the fluid with g minus the body's acceleration (Adami et
-  // al. 2012, eq 27). At dx = 1 cm: RMS 0.012 against 0.022 with the paper-strict
-  // repulsion = "always", virtual_pressure = "interpolated". The preset is
+  // slowly by the water behind it cannot creep into a wall (with the approaching rule alone fluid
+  // crept into the tank's floor at dx = 2.5 mm: docs/water_entry.md, "Why `approaching` was
+  // replaced"); and the virtual particles' pressure carried from the fluid with g minus the
+  // body's acceleration (Adami et al. 2012, eq 27). Better than the paper-strict
+  // repulsion = "always", virtual_pressure = "interpolated" at dx = 2, 1 and 0.5 cm
+  // (docs/water_entry.md, "Defaults and why", and its convergence tables). The preset is
   // coupling::body_treatment_options(), written out once there; here it becomes the
   // defaults of the case keys slip, repulsion and virtual_pressure.
   def.defaults.treatment = coupling::body_treatment_options();

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The near-wall screening at dx = 0.02 m (H/dx = 30), every option set of the fixed-wall choice to
-# t = 1.5 s on one thread (about 30 s each): the table of docs/boundary_treatments.md, "Near the
+# t = 1.5 s on one thread (about 30 s each): the table of studies/near_wall/results.md, "Near the
 # floor after the surge", second table.
 #   studies/near_wall/screen.sh [BUILD_DIR]          (from the repository root; default build)
 # Runs go to out/s02_<name> and are kept (studies/study_lib.sh); then prints studies/near_wall/table.py

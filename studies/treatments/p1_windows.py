@@ -8,7 +8,7 @@ y = 0.16 m (data/experiments, see its source line), and every run (probes.csv co
 default P1): the mean of p* = p/(rho g H) over the samples with lo <= t* < hi of each window,
 where t* = t sqrt(g/H). A window a series does not reach to its end prints "-".
 This is how the ramp of P1 after impact is compared window by window
-(docs/boundary_treatments.md, "An independent code read at the same height").
+(studies/treatments/results.md, "An independent code read at the same height").
 """
 import argparse
 import math

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The dam-break runs, tables and figures of docs/boundary_treatments.md, in one command:
+# The dam-break runs, tables and figures of studies/treatments/results.md, in one command:
 #   studies/treatments/treatments_study.sh [BUILD_DIR]        (default build; run from the repository root)
 # Runs dam_break for every treatment at dx = 0.01 m (to the case's 2.5 s, into out/db_<run>) and
 # dx = 0.005 m (to 1.6 s, t* = 6.5, into out/db005_<run>), where <run> is the treatment's key or

@@ -46,8 +46,9 @@ TEST_CASE("dynamic with wall_diffusion: a compressed floor relaxes toward the wa
   INFO("floor density excess after 400 steps (0.1 s): continuity alone " << off << ", with wall_diffusion " << on);
   // Measured: 0.35% of the 2% left by continuity alone (the over-pressure pushes the water up, and
   // the divergence brings part of it back), 0.12% with wall_diffusion. Where the surge has pushed
-  // the water off the floor there is no such divergence: the dam break's floor kept 10-20 times
-  // the column above without the option and 1-5 times with it (docs/boundary_treatments.md).
+  // the water off the floor there is no such divergence: the dam break's floor kept many times the
+  // pressure of the column above, less with the option (studies/near_wall/results.md, "Near the
+  // floor after the surge").
   CHECK(off > 0.002);     // part of the compression stays
   CHECK(on < 0.5 * off);  // the diffusion takes away more than half of what stays
   CHECK_THROWS_WITH(sph::make_boundary_treatment<2>("dynamic", {{}, {{"wall_diffusion", "maybe"}}}),

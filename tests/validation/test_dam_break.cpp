@@ -140,9 +140,10 @@ TEST_CASE("dam break at dx = 0.02 m, default walls: P1 follows De Courcy et al.'
 // P1 after impact against an independent code: TrixiParticles.jl's own weakly compressible SPH
 // reference run (H/dx = 40, Adami 2012 walls, Molteni-Colagrossi diffusion, c0 = 20 sqrt(gH)),
 // read on the right wall at the experiment's P1 height (data/experiments, its source line). Both
-// codes ramp after impact instead of jumping to the experiment's 0.69 (docs/boundary_treatments.md,
-// "An independent code read at the same height"); this checks that our default walls keep reading
-// that ramp as the peer does, in the ramp (t* 3-3.5) and after it (t* 3.5-5.5).
+// codes ramp after impact instead of jumping to the experiment's 0.69
+// (studies/treatments/results.md, "An independent code read at the same height"); this checks
+// that our default walls keep reading that ramp as the peer does, in the ramp (t* 3-3.5) and
+// after it (t* 3.5-5.5).
 TEST_CASE("dam break with dynamic walls and KGC at dx = 0.02 m: P1 after impact reads as an independent WCSPH code's",
           "[validation]") {
   static const DamBreakRun r = run_dam_break("dynamic", {"kgc=true"});

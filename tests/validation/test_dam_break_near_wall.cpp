@@ -7,10 +7,10 @@
 //   depth of the fluid in the bin (its particle count times dx^2 over the bin's width);
 // - along the right wall the fluid's pressure does not fall toward the floor;
 // - no fluid particle is ever inside a wall (Simulation::ever_entered, checked at every step).
-// Before the fix, dynamic walls read 7-20 times the column under the passed surge (their density
+// Before the fix, dynamic walls read many times the column under the passed surge (their density
 // pumped up by the impact and nothing to bring it back) and pushed the water off the floor, so the
-// pressure at the wall fell toward the floor (docs/boundary_treatments.md, "Near the floor after the
-// surge"; studies/near_wall).
+// pressure at the wall fell toward the floor (studies/near_wall/results.md, "Near the floor after
+// the surge"; the bounds below give the figures they are set from).
 #include <catch2/catch.hpp>
 
 #include "cases/dam_break_case.hpp"

@@ -8,8 +8,8 @@
 // obstacle's height: the raw samples carry a water-hammer spike of order rho c0 U (1000 x 50 x 6 =
 // 300 kPa; 294 kPa at dx = 0.01 m) whose height is set by the artificial sound speed and which
 // changes with dx without settling (raw peaks 110, 159, 294, 206 kPa at dx = 0.04, 0.02, 0.01,
-// 0.005 m). The 10 ms mean settles under the dynamic treatment (103.3, 111.3, 111.0, 106.4 kPa) but
-// not under the paper-strict coupled one tested here (84.1, 119.5, 127.7, 77.1 kPa): see the bound.
+// 0.005 m). The 10 ms mean settles under the dynamic treatment but not under the paper-strict
+// coupled one tested here (docs/dam_break_obstacle.md, "Results"): see the bound.
 #include <catch2/catch.hpp>
 
 #include "cases/dam_break_obstacle_case.hpp"

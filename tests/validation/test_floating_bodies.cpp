@@ -46,14 +46,14 @@ Float release_cylinder(double rho_body, double y0, double duration, double dx = 
   auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
   const auto solid = circle_solid(Vec<2>(Real(xc), Real(y0)), Real(r), s.dx);
   // Free slip, as in the water entry: no boundary layer is resolved at D/dx = 20, and a no-slip
-  // wall with artificial viscosity pushes the fluid off the body (measured with the body held
-  // still at mid-depth, dx = 1 cm: vertical load 1.081 of the buoyancy with no slip, 0.988 with
-  // free slip, mean over 0.5-1 s; apps/held_body).
+  // wall with artificial viscosity pushes the fluid off the body (the load on the body held still
+  // at mid-depth with no slip and with free slip: docs/water_entry.md, "Bodies at rest";
+  // apps/held_body).
   // The body treatment of the water_entry case (coupling::body_treatment_options: free slip,
   // approaching_contact repulsion, hydrostatic virtual pressure; docs/water_entry.md). With the
   // paper-strict options (repulsion always, MLS virtual pressure) the neutrally buoyant cylinder
-  // below sinks 0.10 D in 1 s: the repulsion holds the fluid off the body at rest and biases its
-  // load (apps/held_body --release 1).
+  // below sinks: the repulsion holds the fluid off the body at rest and biases its load
+  // (apps/held_body --release 1; docs/water_entry.md, "Bodies at rest").
   bodies->attach(sim, body, "cylinder", make_boundary_treatment<2>("coupled_dynamic", coupling::body_treatment_options()),
                  solid);
   fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});

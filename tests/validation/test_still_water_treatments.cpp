@@ -76,7 +76,7 @@ TEST_CASE("still water: no treatment lets a particle through a wall in 2 s", "[v
       // hydrostatic; the mean over 0.5 s (8 periods 4H/c0 of the tank's acoustic mode) removes
       // the ringing. coupled_dynamic and repulsive_lj push the first fluid row off the wall with
       // their repulsive force even at rest; their bottom pressure is reported in
-      // docs/boundary_treatments.md, not asserted.
+      // docs/boundary_treatments.md, "Still water", not asserted.
       CHECK(std::abs(r.bottom_error) < 0.03);
     }
   }
@@ -84,9 +84,9 @@ TEST_CASE("still water: no treatment lets a particle through a wall in 2 s", "[v
 
 TEST_CASE("still water: coupled_dynamic with the contact repulsion reads hydrostatic at the bottom", "[validation]") {
   // repulsion = "contact" subtracts eq (15)'s value at the lattice spacing, so at rest it no
-  // longer holds the first row off the wall (docs/boundary_treatments.md: -0.40% with the MLS
-  // virtual pressure, -11.2% as the paper writes it). The same 3% bound as the treatments that
-  // carry the fluid's pressure into the wall.
+  // longer holds the first row off the wall (its bottom pressure against the paper's reading:
+  // studies/still_water/results.md, "Four readings of the soft repulsion"). The same 3% bound as
+  // the treatments that carry the fluid's pressure into the wall.
   const auto r = run_still_water("coupled_dynamic", "contact");
   INFO("coupled_dynamic, contact: bottom pressure error " << 100 * r.bottom_error << " %, near-wall noise " << r.noise);
   CHECK(r.max_inside == 0);

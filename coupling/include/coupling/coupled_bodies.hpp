@@ -46,7 +46,8 @@ namespace coupling {
 ///     no-slip wall with artificial viscosity acts as a strong friction;
 ///   - repulsion = approaching_contact: eq (15) on approaching fluid, only its excess over the
 ///     value at the spacing dx on the rest, so a body at rest is left alone (a neutrally buoyant
-///     cylinder stays within 0.0057 D for 1 s) and slowly pushed fluid cannot creep in;
+///     cylinder stays put: docs/water_entry.md, "Bodies at rest") and slowly pushed fluid cannot
+///     creep in;
 ///   - virtual_pressure = hydrostatic: the virtual pressure carried from the fluid with g - a_body.
 /// The water_entry case's defaults are the same three keys.
 inline sph::TreatmentOptions body_treatment_options() {

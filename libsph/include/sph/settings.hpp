@@ -35,11 +35,11 @@ struct Settings {
   bool wall_artificial_viscosity = true;
   /// Whether fluid in tension (p < 0, gauge) pulls on wall particles; every treatment keeps its
   /// own pressure >= 0. Off: in a fluid-virtual pair the fluid particle's pressure enters the
-  /// momentum term as max(p_i, 0), so a wall only pushes. Off stops a splash particle at
-  /// p = -42 kPa from being drawn 0.25 dx into the obstacle's apex (obstacle case, dx = 0.04 m,
-  /// contact repulsion), but it also cuts the real suction on a body: the water entry at
-  /// D/dx = 11 goes from RMS 0.012 to 0.066 and a neutrally buoyant cylinder drifts 0.12 D
-  /// instead of 0.0057 D (docs/boundary_treatments.md has the commands). So on by default.
+  /// momentum term as max(p_i, 0), so a wall only pushes. Off stops a splash particle in tension
+  /// from being drawn into the obstacle's apex (obstacle case, dx = 0.04 m, contact repulsion),
+  /// but it also cuts the real suction on a body: the water entry and a neutrally buoyant
+  /// cylinder both do worse (studies/treatments/results.md, "Four readings of the soft
+  /// repulsion", with the commands). So on by default.
   bool wall_tension = true;
   bool kernel_gradient_correction = true;
   /// Whether the corrected gradient L_i grad W_ij is also used in the fluid's pairs with wall and
@@ -49,7 +49,8 @@ struct Settings {
   /// KGC falls back to the plain gradient where |det| of the uncorrected matrix is below this
   /// (free surface, sparse neighbourhoods); for a full neighbourhood det is about 1. At 0.3 the
   /// rows just under a free surface are corrected from a one-sided support and still water ends
-  /// 1% (2D) to 12% (3D, 6 particles deep) below hydrostatic; at 0.5 both are within 1%.
+  /// below hydrostatic, in 3D far more than in 2D; at 0.5 both are close to it (docs/design.md,
+  /// "Kernel gradient correction").
   Real kgc_min_determinant = Real(0.5);
   DensityDiffusion diffusion = DensityDiffusion::none;
   Real delta = Real(0.1);           ///< density diffusion coefficient

@@ -42,8 +42,8 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     ///  - approaching: only fluid approaching the repulsive particle ((v_i - v_wall) . x_ij < 0),
     ///    one reading of the paper's words ("a repulsive force on fluid particles approaching solid
     ///    boundaries"). Nothing at rest, but it is a ratchet, not a spring: a particle pushed slowly
-    ///    by the fluid behind it creeps in (water entry at dx = 2.5 mm: 16 particles up to 0.7 dx
-    ///    into the tank's floor by t = 0.2 s).
+    ///    by the fluid behind it creeps in (it let fluid into the tank's floor in the water entry
+    ///    at dx = 2.5 mm: docs/water_entry.md, "Why `approaching` was replaced").
     ///  - contact: eq (15) less its value at the lattice spacing dx, on every neighbour closer than
     ///    dx, so that a particle at the spacing of the initial lattice feels nothing and one pushed
     ///    closer meets a force that grows like 1/r (a conservative, velocity-free spring).
@@ -54,9 +54,9 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     /// hydrostatically to them, p_v = sum_f W_vf (p_f + rho_f g . (x_v - x_f)) / sum_f W_vf (the
     /// wall pressure of Adami et al. 2012 for a wall at rest), density from the EOS, instead of the
     /// density by eq (19). Option `pressure = "hydrostatic"`. On a moving body g becomes g - a_v,
-    /// a_v the rigid motion's acceleration at the particle. Measured with a cylinder held still at
-    /// mid-depth (dx = 1 cm, c0 = 20, free slip): the load rings at +-5% of the buoyancy instead
-    /// of +-80%, with a mean of 1.030 instead of 0.988 (1.006 without KGC).
+    /// a_v the rigid motion's acceleration at the particle. On a cylinder held still at mid-depth
+    /// the load rings far less than with eq (19)'s pressure (docs/water_entry.md, "The hydrostatic
+    /// virtual pressure alone").
     bool hydrostatic_pressure = false;
   };
   explicit CoupledDynamicBoundary(const Options& options) : options_(options) {}

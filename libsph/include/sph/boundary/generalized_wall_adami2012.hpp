@@ -12,8 +12,9 @@
 /// (RigidPose::acceleration_at, which the coupling sets from the body's last load).
 ///
 /// The pressure alone lets a fluid particle be squeezed between the fluid above it and a dummy
-/// particle below (the Wendland gradient vanishes at r -> 0): in the dam break at dx = 0.005 m
-/// six particles crept 0.2-0.7 dx into the floor beside the right wall after the surge. With
+/// particle below (the Wendland gradient vanishes at r -> 0): in the dam break fluid crept into
+/// the floor beside the right wall after the surge (studies/near_wall/results.md, "Keeping the
+/// fluid out of the pressure-only walls"). With
 /// `contact` (our addition, off by default in the library) each dummy particle also pushes a fluid
 /// particle closer to it than the lattice spacing with the contact form of Liu et al.'s soft
 /// repulsive force (eq 15 less its value at dx, liu2012::contact_factor). A fluid particle at

@@ -2,7 +2,10 @@
 /// Mirrored ghost particles (Colagrossi & Landrini 2003), the conventional ghost treatment of the
 /// paper's section 3.3, eq (12): every fluid particle i within the kernel support 2h of a straight
 /// wall has a ghost g at its mirror image across the wall,
-///   x_g = 2 x_w - x_i,   p_g = p_i,   rho_g = rho_i,   m_g = m_i,
+///   x_g = 2 x_w - x_i,   rho_g = rho_i,   m_g = m_i,
+///   p_g = max(0, p_i + rho_i (g - a_w) . (x_g - x_i))   (the hydrostatic step across the wall;
+///         the paper's p_g = p_i imposes dp/dn = 0 where the normal momentum equation gives
+///         rho (g - a_w) . n, and lets gravity press the first row into a floor),
 ///   free slip: v_g,t = v_i,t, v_g,n = -v_i,n;   no slip: v_g = -v_i,
 /// velocities relative to the wall's own (v_g = v_wall + mirrored (v_i - v_wall) on a moving wall).
 /// Near a corner where two walls meet at a right angle a particle within 2h of both also gets the
@@ -34,8 +37,9 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
   /// Never: a fluid particle in tension and its own image (p_g = p_i) would draw each other
-  /// together across the wall; measured at dx = 0.02 m in the dam break, 6 particles crossed
-  /// with the tension in the mirror pairs and none without.
+  /// together across the wall; in the dam break particles crossed with the tension in the mirror
+  /// pairs and none without (studies/near_wall/results.md, "Keeping the fluid out of the
+  /// pressure-only walls").
   bool fluid_tension_enters() const override { return false; }
   void before_neighbour_search(StageContext<D>& ctx) override;
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }

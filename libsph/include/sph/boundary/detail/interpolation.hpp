@@ -9,7 +9,7 @@
 /// Density follows eq (19), rho_i = sum_j m_j W^new_ij. Velocity is always the Shepard average
 /// sum_j V_j v_j W^S_ij (the treatment mirrors it, eq 20): with the MLS weights the velocity
 /// gradient at the wall is extrapolated into it and amplified by the mirroring, and still water
-/// in a tank blew up within 0.02 s (measured: 2D tank, dx = 0.01 m, c0 = 20 m/s).
+/// in a tank blew up (docs/boundary_treatments.md, "Choices made": MLS for density only).
 #include <sph/kernel.hpp>
 #include <sph/particles.hpp>
 
