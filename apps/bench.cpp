@@ -1,63 +1,150 @@
-// Benchmark: the dam break for a fixed number of steps.
-//   bench [--steps N] [--dx DX] [--threads T] [--set key=value]...
-// Prints particles, steps, wall seconds, threads, mean neighbours per particle, peak RSS and, as
-// its last line, particle_steps_per_second=<value> (all particles x steps / wall seconds).
-// The defaults are the configuration closest to DualSPHysics 5.4's (Wendland C2, h = 1.414 dx,
-// artificial viscosity, density diffusion, dynamic walls). Not a test: nothing is asserted.
+// Benchmark: any case for a fixed number of steps (or to its end), timed phase by phase.
+//   bench [--case dam_break|dam_break_obstacle|still_water|water_entry] [CASE.toml]
+//         [--steps N | --to-end] [--threads T] [--dx DX] [--set key=value]...
+// Without --case it times the dam break in the configuration closest to DualSPHysics 5.4's
+// (Wendland C2, h = 1.414 dx, artificial viscosity, density diffusion, dynamic walls, no KGC),
+// the figure docs/benchmark.md has tracked from the start; with --case, the case as its app runs
+// it (its embedded default, or CASE.toml, plus the --set overrides), bodies and Bullet included.
+// Without --threads it runs once on 1 thread and once on 2. For each run it prints the wall time
+// of every phase of the step (sph::Phase), then particles, steps, wall seconds, mean neighbours,
+// peak memory and, as its last line, particle_steps_per_second=<value> (all particles x steps /
+// wall seconds, of the last run). Output (snapshots, probes) is not timed here: the apps'
+// --profile reports it. Not a test: nothing is asserted.
 #include "cases/dam_break_case.hpp"
+#include "cases/dam_break_obstacle_case.hpp"
+#include "cases/still_water_case.hpp"
+#include "cases/water_entry_case.hpp"
 
 #include <omp.h>
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <map>
+#include <vector>
 
 using namespace sph::app;
 
+namespace {
+
+/// The value of `--case NAME` or `--case=NAME` in argv, read before the case's keys exist.
+std::string case_name(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--case") == 0 && i + 1 < argc) return argv[i + 1];
+    if (std::strncmp(argv[i], "--case=", 7) == 0) return argv[i] + 7;
+  }
+  return "";
+}
+
+struct Run {
+  int threads = 0;
+  long long steps = 0;
+  std::size_t particles = 0, fluid = 0;
+  double wall = 0, simulated = 0, neighbours = 0;
+  sph::PhaseTimes phases;
+};
+
+Run time_run(const CaseDefinition<2>& def, const ParameterSet& params, int threads, long long steps, bool to_end) {
+  omp_set_num_threads(threads);
+  auto sim = def.build(params);
+  sim->initialize();
+  sim->reset_phase_times();
+  const double end = params.real("end_time");
+  Run r;
+  r.threads = threads;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (to_end ? sim->time() < end - 1e-12 : r.steps < steps) {
+    sim->step();
+    ++r.steps;
+    if (sim->failure()) throw std::runtime_error(*sim->failure());
+  }
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.particles = sim->particles().size();
+  r.fluid = sim->particles().count(sph::Kind::fluid);
+  r.simulated = sim->time();
+  r.neighbours = sim->neighbours().mean_neighbours();
+  r.phases = sim->phase_times();
+  return r;
+}
+
+void print_run(const Run& r) {
+  std::printf("\n# %d thread%s: %lld steps to t = %.6g s in %.3f s wall\n", r.threads, r.threads == 1 ? "" : "s",
+              r.steps, r.simulated, r.wall);
+  std::printf("%-16s %10s %7s\n", "phase", "seconds", "share");
+  for (std::size_t k = 0; k < r.phases.seconds.size(); ++k)
+    std::printf("%-16s %10.3f %6.1f%%\n", std::string(sph::phase_names[k]).c_str(), r.phases.seconds[k],
+                100 * r.phases.seconds[k] / r.wall);
+  const double other = r.wall - r.phases.total();
+  std::printf("%-16s %10.3f %6.1f%%\n", "unaccounted", other, 100 * other / r.wall);
+  std::printf("particle_steps_per_second_threads%d=%.0f\n", r.threads, double(r.particles) * double(r.steps) / r.wall);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   return run_guarded([&]() -> int {
-    const auto def = dam_break_case();
+    const std::map<std::string, CaseDefinition<2> (*)()> cases = {{"dam_break", dam_break_case},
+                                                                   {"dam_break_obstacle", dam_break_obstacle_case},
+                                                                   {"still_water", still_water_case},
+                                                                   {"water_entry", water_entry_case}};
+    const std::string name = case_name(argc, argv);
+    if (!name.empty() && !cases.count(name)) {
+      std::string known;
+      for (const auto& [k, v] : cases) known += (known.empty() ? "" : ", ") + k;
+      throw CaseError("--case " + name + ": not a case (one of " + known + ")");
+    }
+    const auto def = cases.at(name.empty() ? "dam_break" : name)();
     ParameterSet params = case_parameters(def);
-    params.set_override("kernel=wendland_c2");
-    params.set_override("h_over_dx=1.414");
-    params.set_override("density_diffusion=fourtakas");
-    params.set_override("boundary=dynamic");
-    params.set_override("kgc=false");
-    CommandLine cli("bench", "Times the dam break for --steps steps; last line particle_steps_per_second=<value>.");
+    if (name.empty()) {
+      params.set_override("kernel=wendland_c2");
+      params.set_override("h_over_dx=1.414");
+      params.set_override("density_diffusion=fourtakas");
+      params.set_override("boundary=dynamic");
+      params.set_override("kgc=false");
+    }
+    CommandLine cli("bench", "Times a case phase by phase for --steps steps (or --to-end) on 1 and 2 threads; last "
+                             "line particle_steps_per_second=<value>.");
     long long steps = 200;
-    double dx = 0.01;
+    double dx = 0;
+    bool to_end = false;
+    std::string case_option;
+    cli.app()
+        .add_option("--case", case_option, "the case to time (default: the dam break in DualSPHysics' configuration)")
+        ->check(CLI::IsMember({"dam_break", "dam_break_obstacle", "still_water", "water_entry"}));
     cli.app().add_option("--steps", steps, "number of time steps")->check(CLI::PositiveNumber);
+    cli.app().add_flag("--to-end", to_end, "run to the case's end_time instead of --steps steps (time to solution)");
     cli.app().add_option("--dx", dx, "particle spacing [m] (same as --set dx=...)")->check(CLI::PositiveNumber);
     if (auto rc = cli.parse(argc, argv, params)) return *rc;
-    if (!params.is_set("dx") || cli.app().count("--dx")) params.set_override("dx=" + std::to_string(dx));
-    if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);
+    if (cli.app().count("--dx")) params.set_override("dx=" + std::to_string(dx));
+    if (def.derive) def.derive(params);
 
-    auto sim = def.build(params);
-    sim->initialize();
-    const auto t0 = std::chrono::steady_clock::now();
-    for (long long s = 0; s < steps; ++s) {
-      sim->step();
-      if (sim->failure()) {
-        std::cerr << "error: " << *sim->failure() << "\n";
-        return 3;
-      }
+    const std::vector<int> threads = cli.options.threads > 0 ? std::vector<int>{cli.options.threads} : std::vector<int>{1, 2};
+    std::printf("case=%s\n", def.name.c_str());
+    std::printf("precision=%s\n", sizeof(sph::Real) == 4 ? "float" : "double");
+    std::printf("kernel=%s h_over_dx=%g dx=%g boundary=%s kgc=%s\n", params.string("kernel").c_str(),
+                params.real("h_over_dx"), params.real("dx"), params.string("boundary").c_str(),
+                params.boolean("kgc") ? "true" : "false");
+    std::vector<Run> runs;
+    for (int t : threads) {
+      runs.push_back(time_run(def, params, t, steps, to_end));
+      print_run(runs.back());
     }
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    const auto n = sim->particles().size();
-    std::printf("precision=%s\n", sizeof(sph::Real) == 4 ? "float" : "double");
-    std::printf("kernel=%s h_over_dx=%g dx=%g boundary=%s\n", params.string("kernel").c_str(),
-                params.real("h_over_dx"), params.real("dx"), params.string("boundary").c_str());
-    std::printf("particles=%zu fluid=%zu\n", n, sim->particles().count(sph::Kind::fluid));
-    std::printf("steps=%lld\n", steps);
-    std::printf("simulated_time=%g\n", sim->time());
-    std::printf("wall_seconds=%.3f\n", wall);
-    std::printf("threads=%d\n", omp_get_max_threads());
-    std::printf("mean_neighbours=%.2f\n", sim->neighbours().mean_neighbours());
-    std::printf("peak_rss_mib=%.1f\n", double(usage.ru_maxrss) / 1024.0);
-    std::printf("particle_steps_per_second=%.0f\n", double(n) * double(steps) / wall);
+    const Run& last = runs.back();
+    const double rss_mib = double(usage.ru_maxrss) / 1024.0;
+    std::printf("\nparticles=%zu fluid=%zu\n", last.particles, last.fluid);
+    std::printf("steps=%lld\n", last.steps);
+    std::printf("simulated_time=%g\n", last.simulated);
+    std::printf("wall_seconds=%.3f\n", last.wall);
+    std::printf("threads=%d\n", last.threads);
+    if (runs.size() > 1) std::printf("speedup=%.2f\n", runs.front().wall / last.wall);
+    std::printf("mean_neighbours=%.2f\n", last.neighbours);
+    std::printf("peak_rss_mib=%.1f\n", rss_mib);
+    std::printf("peak_bytes_per_particle=%.0f\n", rss_mib * 1024 * 1024 / double(last.particles));
+    std::printf("particle_steps_per_second=%.0f\n", double(last.particles) * double(last.steps) / last.wall);
     return 0;
   });
 }

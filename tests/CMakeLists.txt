@@ -22,3 +22,9 @@ add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
           -DMAIN_BINARY_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS unit)
+
+# The benchmark app runs any case and ends with its figure (a smoke test: nothing is timed).
+add_test(NAME bench_water_entry
+  COMMAND $<TARGET_FILE:bench> --case water_entry --steps 3 --threads 1 --set dx=0.02 --set body.diameter=0.11)
+set_tests_properties(bench_water_entry PROPERTIES LABELS unit
+  PASS_REGULAR_EXPRESSION "fluid_sums +[0-9.]+.*particle_steps_per_second=[0-9]+")

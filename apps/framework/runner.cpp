@@ -154,6 +154,8 @@ class Run {
     const long long step0 = sim_->step_count();
     const double t0 = sim_->time();
     const double progress_every = params_.real("output.progress_interval");
+    sim_->reset_phase_times();
+    double output_seconds = 0;  // probes, snapshots, checkpoints inside the loop
     while (sim_->time() < end_time - 1e-12) {
       sim_->step();
       const double t = sim_->time();
@@ -164,6 +166,7 @@ class Run {
                   << "the last state is in " << (dir_ / "particles.xdmf").string() << "\n";
         return 3;
       }
+      const auto output0 = std::chrono::steady_clock::now();
       if (probe_clock_.due(t)) {
         sample();
         probe_clock_.advance(t);
@@ -180,6 +183,7 @@ class Run {
         checkpoint_clock_.advance(t);
       }
       const auto now = std::chrono::steady_clock::now();
+      output_seconds += std::chrono::duration<double>(now - output0).count();
       const double since = std::chrono::duration<double>(now - last_progress).count();
       if (since >= progress_every) {
         last_progress = now;
@@ -205,7 +209,11 @@ class Run {
             << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
             << "\nrestarted = " << (opt_.restart ? "true" : "false")
             << "\n# distinct fluid particles found inside a wall or body at any step of the run\nfluid_ever_inside = "
-            << sim_->ever_entered() << "\n";
+            << sim_->ever_entered() << "\n"
+            << "\n# wall seconds in each phase of the steps (sph::Phase) and in the output, this leg\n[phases]\n";
+    for (std::size_t k = 0; k < sim_->phase_times().seconds.size(); ++k)
+      summary << phase_names[k] << " = " << sim_->phase_times().seconds[k] << "\n";
+    summary << "output = " << output_seconds << "\n";
     io::write_text_atomically(dir_ / "summary.toml", summary.str());
     if (def_.report) def_.report(params_, dir_);
     if (def_.figures && params_.boolean("output.figures")) def_.figures(params_, dir_);

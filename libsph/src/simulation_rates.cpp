@@ -144,25 +144,32 @@ void Simulation<D>::evaluate_rates(double t) {
   // The fluid's pressure first: treatments that carry it into the wall (generalized_wall's eq 27,
   // coupled_dynamic's hydrostatic virtual pressure) must read p = EOS(rho) of this stage's
   // densities, not those of the step's start, or the wall lags the fluid by half a step.
+  {
+    PhaseTimer timer(phase_times_, Phase::virtual_update);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
-    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
-  for (auto& b : boundaries_) {
-    auto ctx = context(b, t);
-    b.treatment->update_virtual(ctx);
-  }
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    p_rho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
-    volume_[i] = P.m[i] / P.rho[i];
-    if (P.kind[i] != Kind::fluid) {
-      accel_[i].setZero();
-      drho_[i] = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+    for (auto& b : boundaries_) {
+      auto ctx = context(b, t);
+      b.treatment->update_virtual(ctx);
     }
-    wall_force_[i].setZero();
   }
-  if (settings_.kernel_gradient_correction) compute_kgc();
-  fluid_rates();
+  {
+    PhaseTimer timer(phase_times_, Phase::fluid_sums);
+#pragma omp parallel for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      p_rho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+      volume_[i] = P.m[i] / P.rho[i];
+      if (P.kind[i] != Kind::fluid) {
+        accel_[i].setZero();
+        drho_[i] = 0;
+      }
+      wall_force_[i].setZero();
+    }
+    if (settings_.kernel_gradient_correction) compute_kgc();
+    fluid_rates();
+  }
+  PhaseTimer timer(phase_times_, Phase::boundary_forces);
   for (auto& b : boundaries_) {
     if (b.rigid) body_reactions(b);
     auto ctx = context(b, t);

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,7 +33,10 @@ template <int D>
 void Simulation<D>::step() {
   if (!initialized_) throw std::logic_error("Simulation::step before initialize");
   auto& P = particles_;
-  rebuild_neighbours();
+  {
+    PhaseTimer timer(phase_times_, Phase::neighbours);
+    rebuild_neighbours();
+  }
   const std::size_t n = P.size();
   accel_.resize(n);
   drho_.resize(n);
@@ -42,6 +46,7 @@ void Simulation<D>::step() {
 
   // Stage 1: rates at t^n, then the half step to t^n + dt/2.
   evaluate_rates(time_);
+  std::optional<PhaseTimer> timer(std::in_place, phase_times_, Phase::integration);
   const double dt = stable_dt();
   dt_ = dt;
   const Real half = Real(0.5 * dt);
@@ -55,14 +60,20 @@ void Simulation<D>::step() {
     P.x[i] = x0_[i] + half * v0_[i];
     P.v[i] = v0_[i] + half * accel_[i];
   }
+  timer.reset();
+  timer.emplace(phase_times_, Phase::bodies);
   advance_drivers(time_, dt, false);
+  timer.reset();
+  timer.emplace(phase_times_, Phase::integration);
   for (auto& b : boundaries_) {
     auto ctx = context(b, time_ + 0.5 * dt);
     b.treatment->after_density_update(ctx);
   }
+  timer.reset();
 
   // Stage 2: rates at the midpoint, then the full step from t^n.
   evaluate_rates(time_ + 0.5 * dt);
+  timer.emplace(phase_times_, Phase::integration);
   const Real full = Real(dt);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -71,7 +82,11 @@ void Simulation<D>::step() {
     P.v[i] = v0_[i] + full * accel_[i];
     P.x[i] = x0_[i] + half * (v0_[i] + P.v[i]);
   }
+  timer.reset();
+  timer.emplace(phase_times_, Phase::bodies);
   advance_drivers(time_, dt, true);
+  timer.reset();
+  timer.emplace(phase_times_, Phase::integration);
   time_ += dt;
   ++step_;
   for (auto& b : boundaries_) {
@@ -84,6 +99,8 @@ void Simulation<D>::step() {
   for (std::size_t i = 0; i < n; ++i)
     if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
   check_state();
+  timer.reset();
+  PhaseTimer crossings(phase_times_, Phase::crossings);
   track_crossings();
 }
 

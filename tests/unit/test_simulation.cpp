@@ -11,6 +11,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -326,4 +327,26 @@ TEST_CASE("simulation: a library user restarts from write_simulation_checkpoint 
     CHECK(a.v[i] == b.v[i]);
     CHECK(a.rho[i] == b.rho[i]);
   }
+}
+
+TEST_CASE("simulation: phase times account for the steps' wall time without a gap or an overlap", "[simulation]") {
+  // The phases are consecutive, so their sum can neither exceed the wall time of the steps (an
+  // overlap would count a stretch twice) nor fall far below it (a gap would leave a phase untimed).
+  // Not a speed test: only the bookkeeping is checked.
+  const auto s = base_settings<2>();
+  auto sim = make_tank<2>(s, small_2d());
+  sim->reset_phase_times();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < 20; ++k) sim->step();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& times = sim->phase_times();
+  for (double v : times.seconds) CHECK(v >= 0);
+  CHECK(times[sph::Phase::fluid_sums] > 0);
+  CHECK(times[sph::Phase::neighbours] > 0);
+  CHECK(times.total() <= wall);
+  // What is left between the timers (the work arrays' resize, loop overhead) is a few percent of
+  // a step on this 2-core machine; half the wall time leaves room for a busy machine.
+  CHECK(times.total() >= 0.5 * wall);
+  sim->reset_phase_times();
+  CHECK(sim->phase_times().total() == 0);
 }

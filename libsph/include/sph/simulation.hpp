@@ -7,6 +7,7 @@
 #include <sph/kernel.hpp>
 #include <sph/neighbour_grid.hpp>
 #include <sph/particles.hpp>
+#include <sph/phase_times.hpp>
 #include <sph/rigid_motion.hpp>
 #include <sph/settings.hpp>
 
@@ -119,6 +120,9 @@ class Simulation {
   double time() const { return time_; }
   long long step_count() const { return step_; }
   double last_dt() const { return dt_; }
+  /// Wall time spent in each phase of step() since the start (or the last reset_phase_times()).
+  const PhaseTimes& phase_times() const { return phase_times_; }
+  void reset_phase_times() { phase_times_ = PhaseTimes{}; }
 
   /// Empty while every fluid particle is finite and inside the domain; otherwise a message that
   /// names the particle, where and when. Checked after each step; the step sets it, the caller
@@ -187,6 +191,7 @@ class Simulation {
   long long step_ = 0;
   bool initialized_ = false;
   std::optional<std::string> failure_;
+  PhaseTimes phase_times_;
 };
 
 extern template class Simulation<2>;

@@ -68,29 +68,12 @@ class Context {
   // cols == 0 writes a 1-D dataset of `rows` values.
   void write_dataset(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
                      const void* data, hsize_t rows, hsize_t cols = 0) const {
-    const hsize_t dims[2] = {rows, cols};
-    Handle space(H5Screate_simple(cols == 0 ? 1 : 2, dims, nullptr), H5Sclose);
-    if (!space.valid()) fail("cannot create dataspace for dataset '" + name + "'");
-    Handle set(H5Dcreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT,
-                          H5P_DEFAULT),
-               H5Dclose);
-    if (!set.valid()) fail("cannot create dataset '" + name + "'");
-    // HDF5 rejects a null buffer even for zero elements, and there is nothing to write anyway.
-    if (rows * (cols == 0 ? 1 : cols) > 0 &&
-        H5Dwrite(set.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-      fail("cannot write dataset '" + name + "'");
-    if (!set.close()) fail("cannot close dataset '" + name + "'");
+    detail::write_dataset(loc, name, file_type, mem_type, data, rows, cols, [this](const std::string& w) { fail(w); });
   }
 
   void write_attribute(hid_t loc, const std::string& name, hid_t file_type, hid_t mem_type,
                        const void* value) const {
-    Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-    if (!space.valid()) fail("cannot create dataspace for attribute '" + name + "'");
-    Handle attr(H5Acreate2(loc, name.c_str(), file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT),
-                H5Aclose);
-    if (!attr.valid()) fail("cannot create attribute '" + name + "'");
-    if (H5Awrite(attr.get(), mem_type, value) < 0) fail("cannot write attribute '" + name + "'");
-    if (!attr.close()) fail("cannot close attribute '" + name + "'");
+    detail::write_attribute(loc, name, file_type, mem_type, value, [this](const std::string& w) { fail(w); });
   }
 
   /// Rows of a dataset that must have `cols` columns (cols == 0: a 1-D dataset).
