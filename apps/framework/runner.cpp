@@ -232,9 +232,12 @@ class Run {
                           "' exists and is not empty; pass --overwrite to replace it or choose another --out");
         fs::remove_all(dir_);
       }
-      fs::create_directories(dir_);
     }
-    fs::create_directories(dir_ / "snapshots");
+    // A folder that cannot be made is a bad --out (exit 2), said before any work.
+    std::error_code ec;
+    fs::create_directories(dir_ / "snapshots", ec);
+    if (ec)
+      throw CaseError("--out '" + dir_.string() + "': cannot create the output folder (" + ec.message() + ")");
     io::write_text_atomically(dir_ / "case.toml", "# effective case of " + def_.name +
                                                       " (every key; read back by --restart)\n" +
                                                       params_.to_toml());

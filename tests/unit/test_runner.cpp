@@ -188,3 +188,19 @@ TEST_CASE("runner: the dam break's default probes stay on the right wall, x = ta
   REQUIRE(own_params.probes("probes").size() == 1);
   CHECK(own_params.probes("probes")[0].at == std::vector<double>{1.5, 0.1});
 }
+
+TEST_CASE("runner: an output folder that cannot be created is exit code 2, before any work", "[runner]") {
+  // Below a plain file no folder can be made, whoever runs the test (root included).
+  const auto dir = scratch("unwritable");
+  fs::create_directories(dir);
+  std::ofstream(dir / "file") << "not a folder\n";
+  const fs::path out = dir / "file" / "out";
+  std::ostringstream err;
+  std::streambuf* saved = std::cerr.rdbuf(err.rdbuf());
+  const int rc = run(coarse(out, 0.01));
+  std::cerr.rdbuf(saved);
+  CHECK(rc == 2);
+  INFO(err.str());
+  CHECK(err.str().find("--out '" + out.string() + "': cannot create the output folder") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
