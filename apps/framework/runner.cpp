@@ -306,8 +306,11 @@ class Run {
   }
 
   void checkpoint() {
-    io::write_simulation_checkpoint<D>(dir_ / "checkpoint.h5", *sim_);
+    // The time series first: a run killed at any instant then has on disk a checkpoint at t_c and
+    // series that reach at least t_c, which --restart cuts back to t_c and continues. (The other
+    // order loses the rows since the last flush if the kill falls between the two writes.)
     flush();
+    io::write_simulation_checkpoint<D>(dir_ / "checkpoint.h5", *sim_);
   }
 
   const CaseDefinition<D>& def_;

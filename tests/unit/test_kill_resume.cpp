@@ -1,0 +1,147 @@
+// A run killed with SIGKILL after its first checkpoint and resumed with --restart ends bit for
+// bit where an uninterrupted run ends (issue 17, item 1): every array of the final checkpoint,
+// and every time series (no row lost or repeated by the kill). The interrupted run is a separate
+// process of the installed app, as a user's job on a shared machine would be.
+#include <catch2/catch.hpp>
+
+#include <sph/io/checkpoint.hpp>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+namespace fs = std::filesystem;
+using namespace sph;
+
+namespace {
+
+fs::path scratch(const std::string& name) {
+  static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
+  auto p = fs::temp_directory_path() / ("sph_kill_" + stamp) / name;
+  fs::remove_all(p);
+  fs::create_directories(p.parent_path());
+  return p;
+}
+
+pid_t spawn(const std::string& app, const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    // The child: its own output out of the test's way, then the app.
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    setenv("OMP_NUM_THREADS", "1", 1);
+    std::vector<std::string> all{app};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : all) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(app.c_str(), argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_for(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run(const std::string& app, const std::vector<std::string>& args) { return wait_for(spawn(app, args)); }
+
+std::string text(const fs::path& file) {
+  std::ifstream in(file, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+/// Every array of two checkpoints, particle by particle in id order: the number that differ.
+std::size_t differing(const fs::path& a_file, const fs::path& b_file) {
+  ParticleSet<2> a, b;
+  io::CheckpointMeta ma, mb;
+  io::read_checkpoint<2>(a_file, a, ma);
+  io::read_checkpoint<2>(b_file, b, mb);
+  if (ma.step != mb.step || ma.time != mb.time || a.size() != b.size()) return a.size() + 1;
+  std::map<std::uint32_t, std::size_t> ib;
+  for (std::size_t j = 0; j < b.size(); ++j) ib[b.id[j]] = j;
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const std::size_t j = ib.at(a.id[i]);
+    const bool same = a.x[i] == b.x[j] && a.v[i] == b.v[j] && a.rho[i] == b.rho[j] && a.p[i] == b.p[j] &&
+                      a.m[i] == b.m[j] && a.kind[i] == b.kind[j] && a.body[i] == b.body[j] &&
+                      a.normal[i] == b.normal[j] && a.x_body[i] == b.x_body[j] &&
+                      a.normal_body[i] == b.normal_body[j] && a.v_wall[i] == b.v_wall[j];
+    if (!same) ++n;
+  }
+  return n;
+}
+
+/// Runs `app` uninterrupted, and again killed (SIGKILL) as soon as its first checkpoint exists,
+/// then resumed with --restart; checks the two end the same and the time series agree.
+void kill_and_resume(const std::string& app, const std::vector<std::string>& args,
+                     const std::vector<std::string>& series) {
+  const auto whole = scratch(fs::path(app).filename().string() + "_whole");
+  const auto killed = scratch(fs::path(app).filename().string() + "_killed");
+  auto with_out = [&](const fs::path& out) {
+    std::vector<std::string> a{"--out", out.string()};
+    a.insert(a.end(), args.begin(), args.end());
+    return a;
+  };
+  REQUIRE(run(app, with_out(whole)) == 0);
+
+  const pid_t pid = spawn(app, with_out(killed));
+  bool exited_first = false;
+  while (!fs::exists(killed / "checkpoint.h5")) {
+    int status = 0;
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      exited_first = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  }
+  REQUIRE_FALSE(exited_first);  // the run must still be going when its first checkpoint appears
+  kill(pid, SIGKILL);
+  REQUIRE(wait_for(pid) == 128 + SIGKILL);
+  // What the kill left: a readable checkpoint (written to a temporary file, then renamed), and no
+  // final summary.
+  CHECK_FALSE(fs::exists(killed / "summary.toml"));
+
+  REQUIRE(run(app, {"--restart", killed.string()}) == 0);
+  CHECK(differing(whole / "checkpoint.h5", killed / "checkpoint.h5") == 0);  // bit for bit
+  for (const auto& name : series) {
+    INFO(name);
+    CHECK(text(whole / name) == text(killed / name));
+  }
+}
+
+}  // namespace
+
+TEST_CASE("a dam break killed after its first checkpoint resumes to the same end, bit for bit", "[restart][kill]") {
+  // 24 x 12 fluid particles; a checkpoint every 0.02 s of simulated time, about 2 s of wall time
+  // in all, so the kill lands early in the run.
+  kill_and_resume(SPH_DAM_BREAK_APP,
+                  {"--set", "dx=0.05", "--set", "end_time=1.0", "--set", "output.figures=false", "--set",
+                   "output.checkpoint_interval=0.02", "--set", "output.snapshot_interval=0.25"},
+                  {"probes.csv", "front.csv", "walls.csv"});
+}
+
+TEST_CASE("a water entry killed after its first checkpoint resumes to the same end, bit for bit, its body too",
+          "[restart][kill]") {
+  // The cylinder is a Bullet body: its pose, velocities and the solver's cache are in the
+  // checkpoint; bodies.csv records its pose and load at every sample.
+  kill_and_resume(SPH_WATER_ENTRY_APP,
+                  {"--set", "dx=0.02", "--set", "body.diameter=0.11", "--set", "end_time=0.2", "--set",
+                   "output.figures=false", "--set", "output.checkpoint_interval=0.01", "--set",
+                   "output.snapshot_interval=0.1"},
+                  {"bodies.csv", "penetration.csv", "walls.csv"});
+}
