@@ -145,3 +145,14 @@ TEST_CASE("a water entry killed after its first checkpoint resumes to the same e
                    "output.snapshot_interval=0.1"},
                   {"bodies.csv", "penetration.csv", "walls.csv"});
 }
+
+TEST_CASE("a body resting on the floor, killed mid-contact, resumes to the same end, bit for bit", "[restart][kill]") {
+  // A cylinder of density 3000 dropped into 0.12 m of water reaches the tank's floor at about
+  // 0.06 s and rests there: the first checkpoint (0.1 s) and so the kill fall during the contact,
+  // whose Bullet manifold the checkpoint carries (BodyDriver::state).
+  kill_and_resume(SPH_WATER_ENTRY_APP,
+                  {"--set", "dx=0.02", "--set", "body.diameter=0.11", "--set", "water.depth=0.12", "--set",
+                   "body.density=3000", "--set", "end_time=0.3", "--set", "output.figures=false", "--set",
+                   "output.checkpoint_interval=0.1", "--set", "output.snapshot_interval=0.1"},
+                  {"bodies.csv", "penetration.csv", "walls.csv"});
+}
