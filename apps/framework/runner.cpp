@@ -115,9 +115,11 @@ class Run {
         xdmf_(dir_ / "particles.xdmf", D), probes_({"t"}) {}
 
   int execute() {
-    prepare_folder();
+    // Everything that can be wrong with the input is found before the output folder is touched.
     sim_ = def_.build(params_);
     probes_def_ = probe_points<D>(params_);
+    check_probes();
+    prepare_folder();
     std::vector<std::string> header{"t"};
     for (const auto& p : probes_def_) header.push_back(p.name);
     probes_ = io::TimeSeries(header);
@@ -241,6 +243,27 @@ class Run {
     io::write_text_atomically(dir_ / "case.toml", "# effective case of " + def_.name +
                                                       " (every key; read back by --restart)\n" +
                                                       params_.to_toml());
+  }
+
+  /// A probe must read in the fluid's domain, outside every fixed wall: one in a wall or beyond the
+  /// tank would read a wall particle's pressure or nothing, silently.
+  void check_probes() const {
+    const auto& S = sim_->settings();
+    auto where = [](const Vec<D>& x) {
+      std::string s = "(";
+      for (int d = 0; d < D; ++d) s += (d ? ", " : "") + number_text(x[d]);
+      return s + ")";
+    };
+    for (const auto& p : probes_def_)
+      for (const auto& x : p.samples) {
+        if ((x.array() < S.domain_lo.array()).any() || (x.array() > S.domain_hi.array()).any())
+          throw CaseError("probes: probe '" + p.name + "' reads at " + where(x) + " m, outside the domain " +
+                          where(S.domain_lo) + " - " + where(S.domain_hi) + " m");
+        for (const auto& b : sim_->boundaries())
+          if (!b.rigid && b.solid.signed_distance && b.solid.signed_distance(x) > 0)
+            throw CaseError("probes: probe '" + p.name + "' reads at " + where(x) + " m, inside the wall '" + b.name +
+                            "' (give `at` on the wall's surface and `normal` into the fluid)");
+      }
   }
 
   void restore() {

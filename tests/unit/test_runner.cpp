@@ -136,6 +136,9 @@ TEST_CASE("runner: bad input stops before any work with exit code 2", "[runner]"
   CHECK(run({write("syntax.toml", "dx = = 2\n"), "--out", out}) == 2);
   CHECK(run({"--out", out, "--set", "kernel=gaussian"}) == 2);
   CHECK(run({"--out", out, "--set", "column.length=5.0"}) == 2);  // longer than the tank
+  CHECK(run({"--out", out, "--set", "probes=[{name=\"X\", at=[9.0, 0.1]}]"}) == 2);   // beyond the tank
+  CHECK(run({"--out", out, "--set", "probes=[{name=\"Y\", at=[3.3, 0.1]}]"}) == 2);   // inside its right wall
+  CHECK_FALSE(fs::exists(dir / "out"));  // no folder left behind: the input is checked first
   CHECK(run({"--restart", (dir / "nothing").string()}) == 2);
   CHECK_FALSE(fs::exists(dir / "out" / "probes.csv"));  // nothing was run
 }
