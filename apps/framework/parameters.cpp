@@ -386,9 +386,13 @@ void ParameterSet::set_value(const ParamSpec& s, ParamValue value, const std::st
   const std::string unit = s.unit.empty() ? "" : " (" + s.unit + ")";
   const auto check_range = [&](double x) {
     // Written so that NaN fails too.
-    if (!(x >= s.min && x <= s.max))
-      throw CaseError(head + format_value(value, false) + " is out of range " + range_text(s) + unit +
-                      line_note(line));
+    if (!(x >= s.min && x <= s.max)) {
+      const std::string why = std::isfinite(x) || !range_text(s).empty() ? " is out of range " + range_text(s)
+                                                                         : s.type == ParamType::real
+                                                                               ? " is not a finite number"
+                                                                               : " has a component that is not finite";
+      throw CaseError(head + format_value(value, false) + why + unit + line_note(line));
+    }
   };
   switch (s.type) {
     case ParamType::real: check_range(std::get<double>(value)); break;

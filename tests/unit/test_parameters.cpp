@@ -460,3 +460,17 @@ TEST_CASE("parameters: run_guarded exit codes") {
   CHECK(codes == std::vector<int>{0, 2, 1});
   CHECK_THAT(err, Contains("error: bad case") && Contains("error: disk full"));
 }
+
+TEST_CASE("parameters: NaN and infinite values are refused, named as such where no range is declared") {
+  ParameterSet p = make_params();
+  // A bounded real: NaN fails the range check (written so that NaN cannot pass), inf too.
+  for (const char* v : {"nan", "inf", "-inf"}) {
+    const std::string msg = case_error([&] { p.load_string(std::string("dx = ") + v + "\n", "nan.toml"); });
+    CHECK_THAT(msg, Contains("nan.toml") && Contains("key 'dx'") && Contains("out of range"));
+  }
+  // An unbounded vector: no range to quote, so the message says what is wrong.
+  const std::string vmsg = case_error([&] { p.load_string("gravity = [0.0, inf]\n", "inf.toml"); });
+  CHECK_THAT(vmsg, Contains("inf.toml") && Contains("key 'gravity'") && Contains("has a component that is not finite"));
+  const std::string nmsg = case_error([&] { p.load_string("gravity = [nan, -9.81]\n", "nan2.toml"); });
+  CHECK_THAT(nmsg, Contains("nan2.toml") && Contains("not finite"));
+}
