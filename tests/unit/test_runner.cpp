@@ -207,3 +207,34 @@ TEST_CASE("runner: an output folder that cannot be created is exit code 2, befor
   CHECK(err.str().find("--out '" + out.string() + "': cannot create the output folder") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
+
+TEST_CASE("runner: a full disk stops the run with exit 1 naming the file; the last checkpoint stays readable",
+          "[runner]") {
+  // A full disk, file by file: the temporary file the next write would create is a link to
+  // /dev/full, where every write fails with ENOSPC.
+  const std::string file = GENERATE(as<std::string>{}, "checkpoint.h5", "probes.csv");
+  CAPTURE(file);
+  const auto dir = scratch("full_" + file);
+  REQUIRE(run(coarse(dir, 0.1)) == 0);
+  ParticleSet<2> before;
+  io::CheckpointMeta meta_before;
+  io::read_checkpoint<2>(dir / "checkpoint.h5", before, meta_before);
+
+  fs::create_symlink("/dev/full", dir / ("." + file + ".tmp"));
+  std::ostringstream err;
+  std::streambuf* saved = std::cerr.rdbuf(err.rdbuf());
+  const int rc = run({"--restart", dir.string(), "--set", "end_time=0.2"});
+  std::cerr.rdbuf(saved);
+  INFO(err.str());
+  CHECK(rc == 1);
+  CHECK(err.str().find(file) != std::string::npos);
+  // The failed write left no temporary behind and the checkpoint of t = 0.1 s as it was.
+  CHECK_FALSE(fs::exists(fs::symlink_status(dir / ("." + file + ".tmp"))));
+  ParticleSet<2> after;
+  io::CheckpointMeta meta_after;
+  REQUIRE_NOTHROW(io::read_checkpoint<2>(dir / "checkpoint.h5", after, meta_after));
+  CHECK(meta_after.time == meta_before.time);
+  CHECK(after.x == before.x);
+  // And the run continues once there is room again.
+  CHECK(run({"--restart", dir.string(), "--set", "end_time=0.2"}) == 0);
+}

@@ -66,7 +66,7 @@ void write_text_atomically(const fs::path& target, const std::string& text) {
       throw std::runtime_error("cannot create " + temporary.string() + ": " + std::strerror(errno));
     out.write(text.data(), static_cast<std::streamsize>(text.size()));
     out.close();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+    if (!out) throw std::runtime_error("cannot write " + temporary.string() + ": " + std::strerror(errno));
   });
 }
 
