@@ -40,7 +40,7 @@ CaseDefinition<2> still_water_case() {
   };
   def.series = [](const ParameterSet& p) {
     const double dx = p.real("dx"), L = p.real("tank.length"), H = p.real("water.depth");
-    const double rho0 = p.real("rho0"), g = 9.81;
+    const double rho0 = p.real("rho0"), g = -p.vector("gravity")[1];
     TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls", "near_wall_noise"}, [=](const Simulation<2>& sim) {
                               const auto& P = sim.particles();
                               double sum = 0;
@@ -56,7 +56,16 @@ CaseDefinition<2> still_water_case() {
                               return std::vector<double>{double(sim.entered()),
                                                          n ? std::sqrt(sum / double(n)) : 0.0};
                             }};
-    return std::vector<TimeSeriesSpec<2>>{walls};
+    // The fluid's kinetic energy per metre of depth, sum m v^2 / 2: still water that stays still
+    // lets it decay after the start-up (the reliability issue's 20 s run).
+    TimeSeriesSpec<2> energy{"energy.csv", {"kinetic_energy"}, [](const Simulation<2>& sim) {
+                               const auto& P = sim.particles();
+                               double e = 0;
+                               for (std::size_t i = 0; i < P.size(); ++i)
+                                 if (P.kind[i] == Kind::fluid) e += 0.5 * double(P.m[i]) * double(P.v[i].squaredNorm());
+                               return std::vector<double>{e};
+                             }};
+    return std::vector<TimeSeriesSpec<2>>{walls, energy};
   };
   return def;
 }
