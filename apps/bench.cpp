@@ -8,8 +8,8 @@
 // Without --threads it runs once on 1 thread and once on 2. For each run it prints the wall time
 // of every phase of the step (sph::Phase), then particles, steps, wall seconds, mean neighbours,
 // peak memory and, as its last line, particle_steps_per_second=<value> (all particles x steps /
-// wall seconds, of the last run). Output (snapshots, probes) is not timed here: the apps'
-// --profile reports it. Not a test: nothing is asserted.
+// wall seconds, of the last run). Output (snapshots, probes) is not timed here: every app writes
+// its phases and its output time into summary.toml ([phases]). Not a test: nothing is asserted.
 #include "cases/dam_break_case.hpp"
 #include "cases/dam_break_obstacle_case.hpp"
 #include "cases/still_water_case.hpp"
@@ -89,10 +89,12 @@ int main(int argc, char** argv) {
                                                                    {"dam_break_obstacle", dam_break_obstacle_case},
                                                                    {"still_water", still_water_case},
                                                                    {"water_entry", water_entry_case}};
+    std::vector<std::string> names;
+    for (const auto& [k, v] : cases) names.push_back(k);
     const std::string name = case_name(argc, argv);
     if (!name.empty() && !cases.count(name)) {
       std::string known;
-      for (const auto& [k, v] : cases) known += (known.empty() ? "" : ", ") + k;
+      for (const auto& k : names) known += (known.empty() ? "" : ", ") + k;
       throw CaseError("--case " + name + ": not a case (one of " + known + ")");
     }
     const auto def = cases.at(name.empty() ? "dam_break" : name)();
@@ -112,7 +114,7 @@ int main(int argc, char** argv) {
     std::string case_option;
     cli.app()
         .add_option("--case", case_option, "the case to time (default: the dam break in DualSPHysics' configuration)")
-        ->check(CLI::IsMember({"dam_break", "dam_break_obstacle", "still_water", "water_entry"}));
+        ->check(CLI::IsMember(names));
     cli.app().add_option("--steps", steps, "number of time steps")->check(CLI::PositiveNumber);
     cli.app().add_flag("--to-end", to_end, "run to the case's end_time instead of --steps steps (time to solution)");
     cli.app().add_option("--dx", dx, "particle spacing [m] (same as --set dx=...)")->check(CLI::PositiveNumber);
