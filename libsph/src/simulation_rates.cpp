@@ -11,28 +11,6 @@
 
 namespace sph {
 
-template <int D>
-void Simulation<D>::compute_kgc() {
-  const std::size_t n = particles_.size();
-  kgc_.resize(n);
-  const auto& P = particles_;
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
-    // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so the
-    // corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
-    Mat<D> M = Mat<D>::Zero();
-    for (std::uint32_t j : grid_.neighbours(i)) {
-      if (!in_sums_[j]) continue;
-      const Vec<D> xij = P.x[i] - P.x[j];
-      const Real F = kernel_.F(xij.norm());
-      M.noalias() -= (P.m[j] / P.rho[j] * F) * xij * xij.transpose();
-    }
-    const Real det = M.determinant();
-    kgc_[i] = std::abs(det) > settings_.kgc_min_determinant ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
-  }
-}
-
 namespace {
 
 /// Constants of the pair terms between fluid particles, and between a fluid and a virtual
@@ -52,13 +30,25 @@ PairConstants wall_pair_constants(const Settings<D>& settings, const Kernel<D>& 
 }
 
 
+/// What the pair loop keeps of one neighbour j of i between the correction's pass and the sums'
+/// pass, so that the distance and the kernel factor are evaluated once per pair.
+template <int D>
+struct PairGeometry {
+  Vec<D> xij;  ///< x_i - x_j
+  Real r2;     ///< |x_ij|^2
+  Real F;      ///< (dW/dr)/r of the plain kernel
+  std::uint32_t j;
+};
+
 /// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
-/// time, so the pair loop has no branch on them.
+/// time, so the pair loop has no branch on them. With the kernel gradient correction, each fluid
+/// particle's matrix L_i is built from the same neighbours just before its sums (it needs only
+/// i's own neighbours), and stored in kgc for the bodies' reactions.
 template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
 void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
                 const Settings<D>& settings, const std::vector<std::uint8_t>& in_sums,
                 const std::vector<Real>& p_rho2, const std::vector<Real>& volume,
-                const std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
+                std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
   const std::size_t n = P.size();
   const Real h = kernel.h();
   const PairConstants k = fluid_pair_constants(settings, kernel);
@@ -68,44 +58,66 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
   const Vec<D> g_rho_c2 = settings.gravity * (settings.eos.rho0 / (settings.eos.c0 * settings.eos.c0));
   const Vec<D> gravity = settings.gravity;
   const bool kgc_walls = settings.kgc_walls;
+  const Real min_det = settings.kgc_min_determinant;
+  if constexpr (KGC) kgc.resize(n);
 
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
-    const Vec<D> xi = P.x[i], vi = P.v[i];
-    const Real rhoi = P.rho[i], pri = p_rho2[i];
-    // p_i / rho_i^2 in a pair with a virtual particle whose treatment keeps the fluid's tension
-    // out (in_sums bit 1: Settings::wall_tension off, or BoundaryTreatment::fluid_tension_enters).
-    const Real pri_pushing = std::max(pri, Real(0));
-    Vec<D> a = Vec<D>::Zero();
-    Real dr = 0, diff = 0;
-    for (std::uint32_t j : grid.neighbours(i)) {
-      if (!in_sums[j]) continue;
-      const Vec<D> xij = xi - P.x[j];
-      const Real r2 = xij.squaredNorm();
-      const Real F = kernel.template F_of<K>(std::sqrt(r2));
-      Vec<D> grad = F * xij;
-      const bool fluid_j = P.kind[j] == Kind::fluid;
-      if constexpr (KGC) {
-        if (fluid_j || kgc_walls) grad = kgc[i] * grad;
+#pragma omp parallel
+  {
+    std::vector<PairGeometry<D>> pairs;  // this thread's neighbours of its current i
+    pairs.reserve(64);
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      if (P.kind[i] != Kind::fluid) continue;
+      const Vec<D> xi = P.x[i], vi = P.v[i];
+      pairs.clear();
+      for (std::uint32_t j : grid.neighbours(i)) {
+        if (!in_sums[j]) continue;
+        const Vec<D> xij = xi - P.x[j];
+        const Real r2 = xij.squaredNorm();
+        pairs.push_back({xij, r2, kernel.template F_of<K>(std::sqrt(r2)), j});
       }
-      const Vec<D> vij = vi - P.v[j];
-      const Real mj = P.m[j];
-      dr += mj * vij.dot(grad);  // eq (5)
-      a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j],
-                                (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
-      if constexpr (DIFFUSION) {
-        if (fluid_j) {
-          // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
-          // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
-          Real d = P.rho[j] - rhoi;
-          if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
-          diff -= 2 * d * F * r2 / (r2 + k.eta2) * volume[j];
+      Mat<D> L;
+      if constexpr (KGC) {
+        // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so
+        // the corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
+        Mat<D> M = Mat<D>::Zero();
+        for (const auto& q : pairs) M.noalias() -= (volume[q.j] * q.F) * q.xij * q.xij.transpose();
+        L = std::abs(M.determinant()) > min_det ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
+        kgc[i] = L;
+      }
+      const Real rhoi = P.rho[i], pri = p_rho2[i];
+      // p_i / rho_i^2 in a pair with a virtual particle whose treatment keeps the fluid's tension
+      // out (in_sums bit 1: Settings::wall_tension off, or BoundaryTreatment::fluid_tension_enters).
+      const Real pri_pushing = std::max(pri, Real(0));
+      Vec<D> a = Vec<D>::Zero();
+      Real dr = 0, diff = 0;
+      for (const auto& q : pairs) {
+        const std::uint32_t j = q.j;
+        const Vec<D>& xij = q.xij;
+        const Real r2 = q.r2, F = q.F;
+        Vec<D> grad = F * xij;
+        const bool fluid_j = P.kind[j] == Kind::fluid;
+        if constexpr (KGC) {
+          if (fluid_j || kgc_walls) grad = L * grad;
+        }
+        const Vec<D> vij = vi - P.v[j];
+        const Real mj = P.m[j];
+        dr += mj * vij.dot(grad);  // eq (5)
+        a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j],
+                                  (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
+        if constexpr (DIFFUSION) {
+          if (fluid_j) {
+            // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
+            // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
+            Real d = P.rho[j] - rhoi;
+            if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
+            diff -= 2 * d * F * r2 / (r2 + k.eta2) * volume[j];
+          }
         }
       }
+      accel[i] = a + gravity;
+      drho[i] = dr + delta_h_c0 * diff;
     }
-    accel[i] = a + gravity;
-    drho[i] = dr + delta_h_c0 * diff;
   }
 }
 
@@ -166,7 +178,6 @@ void Simulation<D>::evaluate_rates(double t) {
       }
       wall_force_[i].setZero();
     }
-    if (settings_.kernel_gradient_correction) compute_kgc();
     fluid_rates();
   }
   PhaseTimer timer(phase_times_, Phase::boundary_forces);
@@ -222,7 +233,6 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
 }
 
 #define SPH_RATES(D)                                        \
-  template void Simulation<D>::compute_kgc();               \
   template void Simulation<D>::fluid_rates();               \
   template void Simulation<D>::evaluate_rates(double);      \
   template void Simulation<D>::body_reactions(Boundary<D>&);

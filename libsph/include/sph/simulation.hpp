@@ -154,7 +154,6 @@ class Simulation {
  private:
   void rebuild_neighbours();
   void evaluate_rates(double t);
-  void compute_kgc();
   void fluid_rates();
   double stable_dt() const;
   void shepard_filter();
