@@ -78,7 +78,9 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
     const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
     auto& idx = block_indices_[static_cast<std::size_t>(t)];
     auto& cnt = block_counts_[static_cast<std::size_t>(t)];
-    idx.clear();
+    // idx is written past its used part without a branch per candidate (below), so it keeps
+    // its size between builds and grows geometrically; `used` is its filled length.
+    std::size_t used = 0;
     cnt.assign(end - begin, 0);
     for (std::size_t i = begin; i < end; ++i) {
       const Vec<D> xi = x[i];
@@ -91,7 +93,7 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
       }
       const std::int64_t x_lo = std::max<std::int64_t>(k[0] - 1, 0);
       const std::int64_t x_hi = std::min<std::int64_t>(k[0] + 1, ncell_[0] - 1);
-      const std::size_t before = idx.size();
+      const std::size_t before = used;
       // Iterate the 3^(D-1) rows of cells; each row of three x-cells is contiguous in sorted_.
       constexpr int rows = D == 2 ? 3 : 9;
       for (int r = 0; r < rows; ++r) {
@@ -111,14 +113,20 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
         const std::int64_t row = cell * ncell_[0];
         const std::uint32_t jb = cell_start_[row + x_lo];
         const std::uint32_t je = cell_start_[row + x_hi + 1];
+        if (used + (je - jb) > idx.size()) idx.resize(std::max<std::size_t>(2 * idx.size(), used + (je - jb)));
+        std::uint32_t* out = idx.data();
+        // About a third of the candidates are kept, in no predictable pattern: every candidate is
+        // written and the fill advances only if it is a neighbour, so the loop has no branch to
+        // mispredict (it was 28% of the dam break's time with the branch).
         for (std::uint32_t s = jb; s < je; ++s) {
           const std::uint32_t j = sorted_[s];
-          if (j == i) continue;
-          if ((x[j] - xi).squaredNorm() < r2max) idx.push_back(j);
+          out[used] = j;
+          used += static_cast<std::size_t>((j != i) & ((x[j] - xi).squaredNorm() < r2max));
         }
       }
-      cnt[i - begin] = static_cast<std::uint32_t>(idx.size() - before);
+      cnt[i - begin] = static_cast<std::uint32_t>(used - before);
     }
+    idx.resize(used);
   }
   offsets_[0] = 0;
   std::size_t i = 0;
