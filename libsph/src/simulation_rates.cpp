@@ -102,8 +102,9 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
         }
         const Vec<D> vij = vi - P.v[j];
         const Real mj = P.m[j];
+        const Real inv_r2_eta2 = Real(1) / (r2 + k.eta2);
         dr += mj * vij.dot(grad);  // eq (5)
-        a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, vij, grad, F, rhoi, P.rho[j],
+        a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, inv_r2_eta2, vij, grad, F, rhoi, P.rho[j],
                                   (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
         if constexpr (DIFFUSION) {
           if (fluid_j) {
@@ -111,7 +112,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
             // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
             Real d = P.rho[j] - rhoi;
             if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
-            diff -= 2 * d * F * r2 / (r2 + k.eta2) * volume[j];
+            diff -= 2 * d * F * r2 * inv_r2_eta2 * volume[j];
           }
         }
       }
@@ -225,8 +226,8 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
       Vec<D> grad = F * xij;
       if (kgc) grad = kgc_[i] * grad;
       const Vec<D> vij = P.v[i] - P.v[j];
-      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, vij, grad, F, P.rho[i], P.rho[j],
-                                          pi_rho2(i), p_rho2_[j], P.m[j]);
+      f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, Real(1) / (r2 + k_wall.eta2), vij, grad, F, P.rho[i],
+                                          P.rho[j], pi_rho2(i), p_rho2_[j], P.m[j]);
     }
     wall_force_[j] += f;
   }

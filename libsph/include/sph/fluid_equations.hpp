@@ -3,6 +3,8 @@
 /// that the fluid's sums and the reaction on a wall or body (coupling) evaluate the same thing.
 #include <sph/real.hpp>
 
+#include <algorithm>
+
 namespace sph {
 
 /// Constants of the pair terms for one stage.
@@ -16,23 +18,22 @@ struct PairConstants {
 /// Acceleration of particle i due to neighbour j (everything but gravity and wall-specific forces):
 /// the symmetric pressure term of eq (6), Morris's laminar viscosity (second term of eq (6)) and
 /// Monaghan's artificial viscosity with the linear term only (alpha, paper section 2).
-/// grad is grad_i W_ij (possibly corrected), F_plain the uncorrected (dW/dr)/r.
-/// p_rho2_* are p / rho^2.
+/// grad is grad_i W_ij (possibly corrected), F_plain the uncorrected (dW/dr)/r, inv_r2_eta2 is
+/// 1 / (r^2 + eta^2) (the caller shares it with the density diffusion), p_rho2_* are p / rho^2.
+/// Written with two divisions per pair (1/(r^2 + eta^2) and 1/(rho_i + rho_j)) and no branch:
+/// the pair loop is bound by its arithmetic, and the sign of v_ij . x_ij is unpredictable.
 template <int D>
-inline Vec<D> pair_acceleration(const PairConstants& k, const Vec<D>& xij, Real r2, const Vec<D>& vij,
-                                const Vec<D>& grad, Real F_plain, Real rho_i, Real rho_j,
+inline Vec<D> pair_acceleration(const PairConstants& k, const Vec<D>& xij, Real r2, Real inv_r2_eta2,
+                                const Vec<D>& vij, const Vec<D>& grad, Real F_plain, Real rho_i, Real rho_j,
                                 Real p_rho2_i, Real p_rho2_j, Real m_j) {
-  Real coef = -m_j * (p_rho2_i + p_rho2_j);
-  const Real vx = vij.dot(xij);
-  if (vx < 0) {
-    // Pi_ij = -alpha c0 h (v_ij . x_ij) / ((r^2 + eta^2) rho_mean); a_i -= m_j Pi_ij grad W
-    const Real rho_mean = Real(0.5) * (rho_i + rho_j);
-    coef += m_j * k.alpha_c0_h * vx / ((r2 + k.eta2) * rho_mean);
-  }
+  const Real inv_rs = Real(1) / (rho_i + rho_j);
+  // Pi_ij = -alpha c0 h (v_ij . x_ij) / ((r^2 + eta^2) rho_mean) for approaching pairs (v.x < 0),
+  // zero otherwise; 1 / rho_mean = 2 / (rho_i + rho_j). a_i -= m_j (p_i/rho_i^2 + p_j/rho_j^2 + Pi_ij) grad W.
+  const Real vx_approach = std::min(vij.dot(xij), Real(0));
+  const Real coef = m_j * (2 * k.alpha_c0_h * vx_approach * inv_r2_eta2 * inv_rs - (p_rho2_i + p_rho2_j));
   // Morris: 4 m_j (mu_i + mu_j) (x_ij . grad W) / ((rho_i + rho_j)^2 (r^2 + eta^2)) v_ij, with
   // x_ij . grad W = F r^2 from the plain gradient (the correction is for first derivatives).
-  const Real rs = rho_i + rho_j;
-  const Real visc = 8 * m_j * k.mu * F_plain * r2 / (rs * rs * (r2 + k.eta2));
+  const Real visc = 8 * m_j * k.mu * F_plain * r2 * inv_r2_eta2 * inv_rs * inv_rs;
   return coef * grad + visc * vij;
 }
 
