@@ -65,6 +65,7 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
   const int nthreads = omp_get_max_threads();
   block_indices_.resize(static_cast<std::size_t>(nthreads));
   block_counts_.resize(static_cast<std::size_t>(nthreads));
+  block_used_.resize(static_cast<std::size_t>(nthreads));
   offsets_.resize(n + 1);
   int used = 1;
 
@@ -79,8 +80,10 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
     auto& idx = block_indices_[static_cast<std::size_t>(t)];
     auto& cnt = block_counts_[static_cast<std::size_t>(t)];
     // idx is written past its used part without a branch per candidate (below), so it keeps
-    // its size between builds and grows geometrically; `used` is its filled length.
-    std::size_t used = 0;
+    // its size between builds (no allocation or zero fill per step) and grows geometrically;
+    // `used` is its filled length.
+    std::size_t& used = block_used_[static_cast<std::size_t>(t)];
+    used = 0;
     cnt.assign(end - begin, 0);
     for (std::size_t i = begin; i < end; ++i) {
       const Vec<D> xi = x[i];
@@ -126,7 +129,6 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
       }
       cnt[i - begin] = static_cast<std::uint32_t>(used - before);
     }
-    idx.resize(used);
   }
   offsets_[0] = 0;
   std::size_t i = 0;
@@ -139,8 +141,9 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
 #pragma omp parallel for schedule(static) num_threads(used)
   for (int t = 0; t < used; ++t) {
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(used);
-    std::copy(block_indices_[static_cast<std::size_t>(t)].begin(),
-              block_indices_[static_cast<std::size_t>(t)].end(), indices_.begin() + offsets_[begin]);
+    const auto& idx = block_indices_[static_cast<std::size_t>(t)];
+    std::copy(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(block_used_[static_cast<std::size_t>(t)]),
+              indices_.begin() + offsets_[begin]);
   }
 }
 

@@ -43,6 +43,7 @@ class NeighbourGrid {
   std::vector<std::uint32_t> offsets_, indices_;
   std::vector<std::vector<std::uint32_t>> block_indices_;
   std::vector<std::vector<std::uint32_t>> block_counts_;
+  std::vector<std::size_t> block_used_;      // filled length of each block_indices_
 };
 
 extern template class NeighbourGrid<2>;
