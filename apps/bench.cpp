@@ -1,11 +1,13 @@
 // Benchmark: any case for a fixed number of steps (or to its end), timed phase by phase.
 //   bench [--case dam_break|dam_break_obstacle|still_water|water_entry] [CASE.toml]
-//         [--steps N | --to-end] [--threads T] [--dx DX] [--set key=value]...
+//         [--steps N | --to-end] [--from T] [--threads T] [--dx DX] [--set key=value]...
 // Without --case it times the dam break in the configuration closest to DualSPHysics 5.4's
 // (Wendland C2, h = 1.414 dx, artificial viscosity, density diffusion, dynamic walls, no KGC),
 // the figure docs/benchmark.md has tracked from the start; with --case, the case as its app runs
 // it (its embedded default, or CASE.toml, plus the --set overrides), bodies and Bullet included.
-// Without --threads it runs once on 1 thread and once on 2. For each run it prints the wall time
+// Without --threads it runs once on 1 thread and once on 2. With --from T the case first runs
+// untimed to t = T, so the timing sees a developed flow (from the initial lattice the neighbour
+// search is unrepresentatively cheap: every branch repeats). For each run it prints the wall time
 // of every phase of the step (sph::Phase), then particles, steps, wall seconds, mean neighbours,
 // peak memory and, as its last line, particle_steps_per_second=<value> (all particles x steps /
 // wall seconds, of the last run). Output (snapshots, probes) is not timed here: every app writes
@@ -23,6 +25,7 @@
 #include <cstring>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <vector>
 
 using namespace sph::app;
@@ -46,27 +49,37 @@ struct Run {
   sph::PhaseTimes phases;
 };
 
-Run time_run(const CaseDefinition<2>& def, const ParameterSet& params, int threads, long long steps, bool to_end) {
+/// Times `steps` steps (or to the case's end) of sim on `threads` threads.
+Run time_run(sph::Simulation<2>& sim, const ParameterSet& params, int threads, long long steps, bool to_end) {
   omp_set_num_threads(threads);
-  auto sim = def.build(params);
-  sim->initialize();
-  sim->reset_phase_times();
+  sim.reset_phase_times();
   const double end = params.real("end_time");
   Run r;
   r.threads = threads;
   const auto t0 = std::chrono::steady_clock::now();
-  while (to_end ? sim->time() < end - 1e-12 : r.steps < steps) {
-    sim->step();
+  while (to_end ? sim.time() < end - 1e-12 : r.steps < steps) {
+    sim.step();
     ++r.steps;
-    if (sim->failure()) throw std::runtime_error(*sim->failure());
+    if (sim.failure()) throw std::runtime_error(*sim.failure());
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.particles = sim->particles().size();
-  r.fluid = sim->particles().count(sph::Kind::fluid);
-  r.simulated = sim->time();
-  r.neighbours = sim->neighbours().mean_neighbours();
-  r.phases = sim->phase_times();
+  r.particles = sim.particles().size();
+  r.fluid = sim.particles().count(sph::Kind::fluid);
+  r.simulated = sim.time();
+  r.neighbours = sim.neighbours().mean_neighbours();
+  r.phases = sim.phase_times();
   return r;
+}
+
+/// A fresh simulation of the case, advanced untimed to simulated time `from` on all threads.
+std::unique_ptr<sph::Simulation<2>> started(const CaseDefinition<2>& def, const ParameterSet& params, double from) {
+  auto sim = def.build(params);
+  sim->initialize();
+  while (sim->time() < from) {
+    sim->step();
+    if (sim->failure()) throw std::runtime_error(*sim->failure());
+  }
+  return sim;
 }
 
 void print_run(const Run& r) {
@@ -118,6 +131,12 @@ int main(int argc, char** argv) {
     cli.app().add_option("--steps", steps, "number of time steps")->check(CLI::PositiveNumber);
     cli.app().add_flag("--to-end", to_end, "run to the case's end_time instead of --steps steps (time to solution)");
     cli.app().add_option("--dx", dx, "particle spacing [m] (same as --set dx=...)")->check(CLI::PositiveNumber);
+    double from = 0;
+    cli.app()
+        .add_option("--from", from,
+                    "simulated time [s] to run untimed first, so the timing sees the developed flow, not the initial "
+                    "lattice; the thread counts then continue the same run one after another")
+        ->check(CLI::NonNegativeNumber);
     if (auto rc = cli.parse(argc, argv, params)) return *rc;
     if (cli.app().count("--dx")) params.set_override("dx=" + std::to_string(dx));
     if (def.derive) def.derive(params);
@@ -128,9 +147,16 @@ int main(int argc, char** argv) {
     std::printf("kernel=%s h_over_dx=%g dx=%g boundary=%s kgc=%s\n", params.string("kernel").c_str(),
                 params.real("h_over_dx"), params.real("dx"), params.string("boundary").c_str(),
                 params.boolean("kgc") ? "true" : "false");
+    if (from > 0) std::printf("from=%g\n", from);
     std::vector<Run> runs;
+    std::unique_ptr<sph::Simulation<2>> sim;
     for (int t : threads) {
-      runs.push_back(time_run(def, params, t, steps, to_end));
+      // From t = 0 each thread count times a fresh run; from a developed flow they share one.
+      if (!sim || from == 0) {
+        omp_set_num_threads(threads.back());
+        sim = started(def, params, from);
+      }
+      runs.push_back(time_run(*sim, params, t, steps, to_end));
       print_run(runs.back());
     }
     rusage usage{};

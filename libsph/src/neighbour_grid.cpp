@@ -82,8 +82,7 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
     // idx is written past its used part without a branch per candidate (below), so it keeps
     // its size between builds (no allocation or zero fill per step) and grows geometrically;
     // `used` is its filled length.
-    std::size_t& used = block_used_[static_cast<std::size_t>(t)];
-    used = 0;
+    std::size_t used = 0;  // a local, not block_used_[t]: the threads' counters share a cache line
     cnt.assign(end - begin, 0);
     for (std::size_t i = begin; i < end; ++i) {
       const Vec<D> xi = x[i];
@@ -129,6 +128,7 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
       }
       cnt[i - begin] = static_cast<std::uint32_t>(used - before);
     }
+    block_used_[static_cast<std::size_t>(t)] = used;
   }
   offsets_[0] = 0;
   std::size_t i = 0;

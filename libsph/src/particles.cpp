@@ -37,7 +37,9 @@ namespace {
 template <class T>
 void apply_order(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
   scratch.resize(order.size());
-  for (std::size_t i = 0; i < order.size(); ++i) scratch[i] = a[order[i]];
+  const std::size_t n = order.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = a[order[i]];
   a.swap(scratch);
 }
 }  // namespace
