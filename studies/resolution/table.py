@@ -1,0 +1,123 @@
+#!/usr/bin/env python3
+"""The dam break's resolution study (issue 16): window means of the wall probes against their
+references, at each dx, for every treatment, and the observed order of convergence of the RMS.
+
+usage: table.py [--out out] [--H 0.6] [--markdown]
+Reads out/res_<treatment>_<dx>/probes.csv (studies/resolution/run.sh). For each run:
+- P1 (y = 0.16 m, 8.4 mm face): mean p* over t* 2.6-2.8, 2.8-3.0, 3.0-3.5, 3.5-4.5, 4.5-5.5 and
+  the RMS of their difference from the same windows of De Courcy et al. 2024 (delta-SPH,
+  H/dx = 400, read at 0.16 m: the converged 2D answer there);
+- P1_buchner (y = 0.12 m, where PySPH and SPHinXsys put the probe they compare with Buchner's P1)
+  against Buchner 2002's P1, same windows, RMS;
+- P2 (y = 0.584 m) against Buchner 2002's P2, windows 3.5-4.5 and 4.5-5.5 (it is wetted from
+  t* ~ 3.1), RMS;
+- P1_face90: P1 read over Buchner's own 90 mm face centred at 0.16 m, mean over t* 3.5-5.5;
+- the observed order of convergence of each RMS between successive halvings of dx,
+  log2(RMS(2 dx) / RMS(dx)) (undefined where the RMS does not fall).
+A run that stopped early is marked with the t* it reached; its windows past that are blank.
+"""
+import argparse
+import glob
+import math
+import os
+import sys
+
+here = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(here, "..", "..", "apps", "scripts"))
+from sph_data import DATA, G, RHO, read_csv, window_means  # noqa: E402
+
+WINDOWS = [(2.6, 2.8), (2.8, 3.0), (3.0, 3.5), (3.5, 4.5), (4.5, 5.5)]
+P2_WINDOWS = [(3.5, 4.5), (4.5, 5.5)]
+
+
+def rms(ours, ref):
+    got = [(m, r) for m, r in zip(ours, ref) if m is not None and r is not None]
+    if len(got) < len(ref):
+        return None  # a run that stopped before the last window has no comparable RMS
+    return math.sqrt(sum((m - r) ** 2 for m, r in got) / len(got))
+
+
+def order(coarse, fine):
+    if coarse is None or fine is None or fine <= 0 or coarse <= fine:
+        return None
+    return math.log2(coarse / fine)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--out", default="out")
+    ap.add_argument("--H", type=float, default=0.6)
+    a = ap.parse_args()
+    scale, tscale = RHO * G * a.H, math.sqrt(G / a.H)
+    dc = read_csv(os.path.join(DATA, "damb_decourcy2024_dsph_h400_y160mm.csv"))
+    ref_p1 = window_means(dc["t_star"], dc["p_star"], WINDOWS)
+    b1 = read_csv(os.path.join(DATA, "damb_buchner2002_exp_P1_trixiparticles.csv"))
+    ref_b1 = window_means(b1["time"], b1["P1"], WINDOWS)
+    b2 = read_csv(os.path.join(DATA, "damb_buchner2002_exp_P2_trixiparticles.csv"))
+    ref_b2 = window_means(b2["time"], b2["P2"], P2_WINDOWS)
+
+    runs = {}
+    for path in sorted(glob.glob(os.path.join(a.out, "res_*_*"))):
+        if not os.path.isdir(path):
+            continue
+        name = os.path.basename(path)[4:]
+        treatment, dx = name.rsplit("_", 1)
+        probes = os.path.join(path, "probes.csv")
+        if not os.path.exists(probes):
+            continue
+        p = read_csv(probes)
+        ts = [t * tscale for t in p["t"]]
+        star = lambda c: [x / scale for x in p[c]]  # noqa: E731
+        r = {"t_end": ts[-1], "finished": os.path.exists(os.path.join(path, "summary.toml"))}
+        r["p1"] = window_means(ts, star("P1"), WINDOWS)
+        r["rms_p1"] = rms(r["p1"], ref_p1)
+        r["b1"] = window_means(ts, star("P1_buchner"), WINDOWS)
+        r["rms_b1"] = rms(r["b1"], ref_b1)
+        r["b2"] = window_means(ts, star("P2"), P2_WINDOWS)
+        r["rms_b2"] = rms(r["b2"], ref_b2)
+        r["face90"] = window_means(ts, star("P1_face90"), [(3.5, 5.5)])[0] if "P1_face90" in p else None
+        inside = None
+        if r["finished"]:
+            for line in open(os.path.join(path, "summary.toml")):
+                if line.startswith("fluid_ever_inside"):
+                    inside = line.split("=")[1].strip()
+        r["inside"] = inside
+        runs.setdefault(treatment, {})[float(dx)] = r
+
+    f = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
+    print("P1 at 0.16 m against De Courcy et al. 2024 (H/dx = 400), window means of p*:\n")
+    print("| treatment | dx [m] | H/dx | ever inside | " + " | ".join(f"{lo}-{hi}" for lo, hi in WINDOWS)
+          + " | RMS | order |")
+    print("|---" * (len(WINDOWS) + 6) + "|")
+    print("| De Courcy et al. 2024 | - | 400 | - | " + " | ".join(f(v) for v in ref_p1) + " | - | - |")
+    for treatment in sorted(runs):
+        prev = None
+        for dx in sorted(runs[treatment], reverse=True):
+            r = runs[treatment][dx]
+            inside = r["inside"] if r["finished"] else f"stopped at t* = {r['t_end']:.2f}"
+            o = order(prev, r["rms_p1"]) if prev is not None else None
+            print(f"| {treatment} | {dx:g} | {0.6 / dx:.0f} | {inside} | " + " | ".join(f(v) for v in r["p1"])
+                  + f" | {f(r['rms_p1'])} | {'-' if o is None else f'{o:.2f}'} |")
+            prev = r["rms_p1"]
+    print("\nBuchner 2002's P1 against our P1_buchner (0.12 m), P2 (0.584 m) against Buchner's P2, "
+          "and P1 over Buchner's 90 mm face (window means of p*):\n")
+    print("| treatment | dx [m] | " + " | ".join(f"P1_buchner {lo}-{hi}" for lo, hi in WINDOWS)
+          + " | RMS | order | " + " | ".join(f"P2 {lo}-{hi}" for lo, hi in P2_WINDOWS)
+          + " | RMS | order | P1_face90 3.5-5.5 |")
+    print("|---" * (len(WINDOWS) + len(P2_WINDOWS) + 7) + "|")
+    print("| Buchner 2002 | - | " + " | ".join(f(v) for v in ref_b1) + " | - | - | "
+          + " | ".join(f(v) for v in ref_b2) + " | - | - | - |")
+    for treatment in sorted(runs):
+        prev1 = prev2 = None
+        for dx in sorted(runs[treatment], reverse=True):
+            r = runs[treatment][dx]
+            o1 = order(prev1, r["rms_b1"]) if prev1 is not None else None
+            o2 = order(prev2, r["rms_b2"]) if prev2 is not None else None
+            print(f"| {treatment} | {dx:g} | " + " | ".join(f(v) for v in r["b1"]) + f" | {f(r['rms_b1'])} | "
+                  + ("-" if o1 is None else f"{o1:.2f}") + " | " + " | ".join(f(v) for v in r["b2"])
+                  + f" | {f(r['rms_b2'])} | " + ("-" if o2 is None else f"{o2:.2f}") + f" | {f(r['face90'])} |")
+            prev1, prev2 = r["rms_b1"], r["rms_b2"]
+
+
+if __name__ == "__main__":
+    main()
