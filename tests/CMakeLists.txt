@@ -4,8 +4,9 @@ file(GLOB UNIT_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(unit_tests main.cpp ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE sph sph_case coupling hdf5::hdf5 Catch2::Catch2 sph_warnings)
 target_compile_definitions(unit_tests PRIVATE SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
+                           SPH_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
                            SPH_DAM_BREAK_APP="$<TARGET_FILE:dam_break>" SPH_WATER_ENTRY_APP="$<TARGET_FILE:water_entry>")
-# The kill-and-resume tests run the apps as separate processes.
+# The kill-and-resume and bad-input tests run the apps as separate processes.
 add_dependencies(unit_tests dam_break water_entry)
 # One OpenMP thread per test: ctest -j2 runs two at once on two cores (tests that compare thread
 # counts set them themselves).

@@ -77,6 +77,10 @@ CaseDefinition<2> water_entry_case() {
     if (xc - r < 0 || xc + r > L)
       throw CaseError("body.x = " + number_text(xc) + " m puts the cylinder (D = " + number_text(D) +
                       " m) outside the tank [0, water.length = " + number_text(L) + " m]");
+    if (yc - r < 0)
+      throw CaseError("body.gap = " + number_text(p.real("body.gap")) + " m puts the cylinder's lowest point at y = " +
+                      number_text(yc - r) + " m, through the floor (water.depth = " + number_text(H) +
+                      " m, body.diameter = " + number_text(D) + " m)");
     if (yc + r > Ht)
       throw CaseError("the cylinder's top (" + number_text(yc + r) + " m) is above tank.height = " + number_text(Ht) + " m");
     if (D < 4 * s.dx)

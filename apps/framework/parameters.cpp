@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -443,6 +444,27 @@ void ParameterSet::set_value(const ParamSpec& s, ParamValue value, const std::st
   }
   values_[s.key] = std::move(value);
   set_[s.key] = true;  // declare() resets this for the default
+  origin_[s.key] = origin + line_note(line);
+}
+
+std::string ParameterSet::origin_of(const std::string& key) const {
+  spec(key);
+  return set_.at(key) ? origin_.at(key) : "the default";
+}
+
+std::string ParameterSet::with_origins(const std::string& message) const {
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '.'; };
+  std::string notes;
+  for (const auto& s : specs_) {
+    bool named = false;
+    for (std::size_t at = message.find(s.key); at != std::string::npos && !named; at = message.find(s.key, at + 1)) {
+      const std::size_t end = at + s.key.size();
+      named = (at == 0 || !word(message[at - 1])) && (end == message.size() || !word(message[end]) ||
+                                                       (message[end] == '.' && (end + 1 == message.size() || !word(message[end + 1]))));
+    }
+    if (named) notes += (notes.empty() ? "" : "; ") + s.key + ": " + origin_of(s.key);
+  }
+  return notes.empty() ? message : message + " [" + notes + "]";
 }
 
 std::string ParameterSet::suggestion(const std::string& unknown) const {
@@ -535,6 +557,18 @@ void ParameterSet::load_file(const std::filesystem::path& file) {
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw CaseError("cannot read case file '" + file.string() + "'");
+  // A file with nothing but blanks and comments is valid TOML, but a case file given on purpose
+  // sets something: an empty one is a file cut short or the wrong file, not a request for the
+  // defaults (which running without a case file gives).
+  std::istringstream lines(text.str());
+  bool sets_something = false;
+  for (std::string line; !sets_something && std::getline(lines, line);) {
+    const auto first = line.find_first_not_of(" \t\r");
+    sets_something = first != std::string::npos && line[first] != '#';
+  }
+  if (!sets_something)
+    throw CaseError("case file '" + file.string() +
+                    "' is empty (it sets no key); run without a case file for the case's embedded default");
   load_document(text.str(), "case file '" + file.string() + "'");
 }
 

@@ -83,6 +83,13 @@ class ParameterSet {
   const std::vector<Probe>& probes(const std::string& key) const;
   /// True when the value came from a file or an override rather than the default.
   bool is_set(const std::string& key) const;
+  /// Where the value of `key` came from: "case file 'x.toml' (line 3)", "--set" or "the default".
+  std::string origin_of(const std::string& key) const;
+  /// `message` (a case's own check, e.g. "column.length = 5 m exceeds tank.length = 3.22 m") with
+  /// the origin of every declared key it names appended, so that the user learns which file,
+  /// line or override to edit: "... [column.length: case file 'x.toml' (line 2); tank.length: the
+  /// default]". Unchanged when it names no key.
+  std::string with_origins(const std::string& message) const;
   /// A default that follows other keys (e.g. probes on a wall at x = tank.length): replaces the
   /// value of `key` when no file or override set it, checked as any value, and leaves is_set()
   /// false. Does nothing when the key was set.
@@ -110,6 +117,7 @@ class ParameterSet {
   std::map<std::string, std::size_t> index_;
   std::map<std::string, ParamValue> values_;
   std::map<std::string, bool> set_;
+  std::map<std::string, std::string> origin_;  // origin of each value set from a file or --set
 };
 
 }  // namespace sph::app

@@ -374,10 +374,17 @@ int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
       params.load_file(dir / "case.toml");
       for (const auto& s : cli.options.sets) params.set_override(s);
     }
-    if (def.derive) def.derive(params);
-    if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);
-    Run<D> run(def, std::move(params), cli.options);
-    return run.execute();
+    // The case's own checks (a column longer than its tank, a body through a wall) name keys
+    // and values; with_origins adds the file and line or the --set each came from.
+    const ParameterSet given = params;
+    try {
+      if (def.derive) def.derive(params);
+      if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);
+      Run<D> run(def, std::move(params), cli.options);
+      return run.execute();
+    } catch (const CaseError& e) {
+      throw CaseError(given.with_origins(e.what()));
+    }
   });
 }
 

@@ -1,6 +1,8 @@
 #include <sph/io/simulation_checkpoint.hpp>
 
+#include <map>
 #include <stdexcept>
+#include <utility>
 #include <string>
 
 namespace sph::io {
@@ -71,6 +73,21 @@ CheckpointMeta read_simulation_checkpoint(const std::filesystem::path& file, Sim
   CheckpointMeta meta;
   ParticleSet<D> particles;
   read_checkpoint<D>(file, particles, meta);
+  // The particles must be this case's: as many of each kind in each boundary as the case builds.
+  // (A checkpoint of another case, or of this one at another dx, would otherwise run on, with
+  // body indices the case does not have.)
+  const auto census = [](const ParticleSet<D>& p) {
+    std::map<std::pair<int, std::int32_t>, std::size_t> n;
+    for (std::size_t i = 0; i < p.size(); ++i) ++n[{static_cast<int>(p.kind[i]), p.body[i]}];
+    return n;
+  };
+  if (census(particles) != census(sim.particles()))
+    throw std::runtime_error("checkpoint '" + file.string() + "' is not of this case: it holds " +
+                             std::to_string(particles.size()) + " particles (" +
+                             std::to_string(particles.count(Kind::fluid)) + " fluid), the case builds " +
+                             std::to_string(sim.particles().size()) + " (" +
+                             std::to_string(sim.particles().count(Kind::fluid)) +
+                             " fluid) or another split among its walls and bodies");
   // Every body's state is checked before anything of sim is touched.
   for (std::size_t b = 0; b < sim.boundaries().size(); ++b) {
     if (!sim.boundaries()[b].rigid) continue;
