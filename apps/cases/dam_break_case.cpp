@@ -2,6 +2,7 @@
 
 #include <sph/boundary/registry.hpp>
 #include <sph/geometry.hpp>
+#include <sph/probes.hpp>
 
 #include <algorithm>
 #include <sstream>
@@ -47,6 +48,10 @@ CaseDefinition<2> dam_break_case() {
     p.declare_real("tank.height", 1.8, "m", "tank height (inner; the tank is closed)", 0.01, 1e3);
     p.declare_real("column.length", 1.2, "m", "water column length, against the left wall", 0.001, 1e3);
     p.declare_real("column.height", 0.6, "m", "water column height H", 0.001, 1e3);
+    p.declare_bool("wall_loads", false,
+                   "write wall_loads.csv: the fluid's horizontal force on the right wall (the sum of the pair "
+                   "reactions), on the whole tank, the fluid's momentum, and the pressure read along the right "
+                   "wall integrated over its height (a conservation check; costs the walls' reaction sums)");
   };
   def.derive = [](ParameterSet& p) {
     // The default probes follow the right wall, x = tank.length, at Buchner's heights.
@@ -64,6 +69,7 @@ CaseDefinition<2> dam_break_case() {
     const Real margin = 3 * s.h();
     s.domain_lo = Vec<2>(-margin, -margin);
     s.domain_hi = Vec<2>(L + margin, Ht + margin);
+    s.wall_loads = p.boolean("wall_loads");
     auto sim = std::make_unique<Simulation<2>>(s);
     fill_box<2>(sim->particles(), s, Vec<2>(0, 0), Vec<2>(a, H));
     set_hydrostatic<2>(sim->particles(), s, H);
@@ -84,7 +90,33 @@ CaseDefinition<2> dam_break_case() {
     TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls"}, [](const Simulation<2>& sim) {
                               return std::vector<double>{double(sim.entered())};
                             }};
-    return std::vector<TimeSeriesSpec<2>>{front, walls};
+    std::vector<TimeSeriesSpec<2>> series{front, walls};
+    if (p.boolean("wall_loads")) {
+      // Per metre of depth. Fx_right: the sum of the horizontal forces on the wall particles
+      // beyond x = L (the right wall, its corners included); Fx_tank: on every wall particle;
+      // Px_fluid: sum m v_x of the fluid (so dPx/dt = -Fx_tank - ... gravity has no x part);
+      // p_dy_right: the pressure read as the probes read it at x = L, y = (k + 1/2) dx, summed
+      // times dx up to the tank's height.
+      const Real L = Real(p.real("tank.length")), Ht = Real(p.real("tank.height"));
+      series.push_back({"wall_loads.csv", {"Fx_right", "Fx_tank", "Px_fluid", "p_dy_right"},
+                        [dx, L, Ht](const Simulation<2>& sim) {
+                          const auto& P = sim.particles();
+                          const auto& f = sim.wall_force();
+                          double right = 0, tank = 0, px = 0, integral = 0;
+                          for (std::size_t i = 0; i < P.size(); ++i) {
+                            if (P.kind[i] == Kind::fluid) {
+                              px += double(P.m[i]) * double(P.v[i].x());
+                            } else if (i < f.size()) {
+                              tank += double(f[i].x());
+                              if (P.x[i].x() > L) right += double(f[i].x());
+                            }
+                          }
+                          for (Real y = dx / 2; y < Ht; y += dx)
+                            integral += double(probe_pressure<2>(P, sim.kernel(), Vec<2>(L, y))) * double(dx);
+                          return std::vector<double>{right, tank, px, integral};
+                        }});
+    }
+    return series;
   };
   def.figures = [](const ParameterSet& p, const std::filesystem::path& dir) {
     run_plot_script("plot_dam_break.py", {dir.string(), std::to_string(p.real("column.height"))});

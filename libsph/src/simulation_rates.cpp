@@ -183,11 +183,12 @@ void Simulation<D>::evaluate_rates(double t) {
   }
   PhaseTimer timer(phase_times_, Phase::boundary_forces);
   for (auto& b : boundaries_) {
-    if (b.rigid) body_reactions(b);
+    const bool loaded = b.rigid || settings_.wall_loads;
+    if (loaded) body_reactions(b);
     auto ctx = context(b, t);
     b.treatment->add_fluid_forces(ctx);
     if (b.treatment->evolves_density()) b.treatment->density_rates(ctx);
-    if (!b.rigid) continue;
+    if (!loaded) continue;
     // The body's load: the sum of its particles' forces, the torque about its centre (eq 28 of
     // the paper sums the same forces over the body's boundary particles).
     RigidLoad<D> load;

@@ -238,3 +238,32 @@ TEST_CASE("runner: a full disk stops the run with exit 1 naming the file; the la
   // And the run continues once there is room again.
   CHECK(run({"--restart", dir.string(), "--set", "end_time=0.2"}) == 0);
 }
+
+TEST_CASE("runner: wall_loads.csv of water at rest: the right wall carries rho g H^2 / 2, and so do its probes",
+          "[runner]") {
+  // The dam break's tank filled to H = 0.6 m and left at rest for 0.5 s (dx = 0.04 m, 15 particles
+  // deep). The sum of the pair reactions on the right wall must be the hydrostatic thrust
+  // rho g H^2 / 2 = 1765.8 N/m, and so must the pressure read along the wall and integrated; 5%
+  // allows for the kernel's reach at the free surface and the corner at this coarse dx (measured:
+  // generalized_wall -1.7% and +1.9%, dynamic +2.7% and +6.6% for the probes, so the probe
+  // integral of dynamic is checked at 8%).
+  const std::string boundary = GENERATE(as<std::string>{}, "generalized_wall", "dynamic");
+  CAPTURE(boundary);
+  const auto dir = scratch("wall_loads_" + boundary);
+  REQUIRE(run({"--out", dir.string(), "--set", "dx=0.04", "--set", "column.length=3.22", "--set", "end_time=0.5",
+               "--set", "boundary=" + boundary, "--set", "wall_loads=true", "--set", "output.figures=false"}) == 0);
+  std::ifstream in(dir / "wall_loads.csv");
+  std::string line, last;
+  std::getline(in, line);
+  CHECK(line == "t,Fx_right,Fx_tank,Px_fluid,p_dy_right");
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  std::vector<double> v;
+  std::stringstream s(last);
+  for (std::string cell; std::getline(s, cell, ',');) v.push_back(std::stod(cell));
+  REQUIRE(v.size() == 5);
+  const double thrust = 1000 * 9.81 * 0.6 * 0.6 / 2;
+  CHECK(v[1] == Approx(thrust).epsilon(0.05));
+  CHECK(std::abs(v[2]) < 1e-6 * thrust);  // left and right walls balance at rest
+  CHECK(v[4] == Approx(thrust).epsilon(boundary == "dynamic" ? 0.08 : 0.05));
+}

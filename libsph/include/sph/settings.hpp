@@ -41,6 +41,9 @@ struct Settings {
   /// cylinder both do worse (studies/treatments/results.md, "Four readings of the soft
   /// repulsion", with the commands). So on by default.
   bool wall_tension = true;
+  /// Sum the fluid's force on fixed walls too (Boundary::load), not only on bodies: the exact
+  /// reaction of what their virtual particles add to the fluid, for load and conservation checks.
+  bool wall_loads = false;
   bool kernel_gradient_correction = true;
   /// Whether the corrected gradient L_i grad W_ij is also used in the fluid's pairs with wall and
   /// body particles (continuity and momentum), or only between fluid particles, the wall pairs
