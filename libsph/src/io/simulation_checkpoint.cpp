@@ -73,15 +73,18 @@ CheckpointMeta read_simulation_checkpoint(const std::filesystem::path& file, Sim
   CheckpointMeta meta;
   ParticleSet<D> particles;
   read_checkpoint<D>(file, particles, meta);
-  // The particles must be this case's: as many of each kind in each boundary as the case builds.
-  // (A checkpoint of another case, or of this one at another dx, would otherwise run on, with
-  // body indices the case does not have.)
-  const auto census = [](const ParticleSet<D>& p) {
+  // The particles must be this case's: as many wall and body particles in each boundary as sim
+  // has, and as many fluid particles if sim was built with its fluid (a library user may build the
+  // walls alone and take the fluid from the file). A checkpoint of another case, or of this one at
+  // another dx, would otherwise run on, with boundary indices the case does not have.
+  const auto census = [](const ParticleSet<D>& p, bool with_fluid) {
     std::map<std::pair<int, std::int32_t>, std::size_t> n;
-    for (std::size_t i = 0; i < p.size(); ++i) ++n[{static_cast<int>(p.kind[i]), p.body[i]}];
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (with_fluid || p.kind[i] != Kind::fluid) ++n[{static_cast<int>(p.kind[i]), p.body[i]}];
     return n;
   };
-  if (census(particles) != census(sim.particles()))
+  const bool with_fluid = sim.particles().count(Kind::fluid) > 0;
+  if (census(particles, with_fluid) != census(sim.particles(), with_fluid))
     throw std::runtime_error("checkpoint '" + file.string() + "' is not of this case: it holds " +
                              std::to_string(particles.size()) + " particles (" +
                              std::to_string(particles.count(Kind::fluid)) + " fluid), the case builds " +
