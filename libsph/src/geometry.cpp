@@ -141,7 +141,14 @@ std::size_t fill_box(ParticleSet<D>& particles, const Settings<D>& settings, con
                      const Vec<D>& hi, const std::vector<const SolidGeometry<D>*>& solids) {
   const Real rho0 = settings.eos.rho0;
   const Real mass = rho0 * settings.particle_volume();
+  // The global lattice (k + 1/2) dx: for a box on whole multiples of dx these are the points of
+  // [lo, hi] anyway; otherwise the last one could sit on the face itself, half a spacing from a
+  // wall's first particle layer (found by water at rest filled to a 3.22 m wall at dx = 0.04 m).
+  const Vec<D> half = Vec<D>::Constant(Real(0.5) * settings.dx);
   const auto pts = lattice_points<D>(lo, hi, settings.dx, [&](const Vec<D>& p) {
+    if (((p - half).array() < lo.array() - Real(1e-3) * settings.dx).any() ||
+        ((p + half).array() > hi.array() + Real(1e-3) * settings.dx).any())
+      return false;
     for (const auto* s : solids)
       if (s->signed_distance(p) > 0) return false;
     return true;

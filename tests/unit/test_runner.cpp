@@ -241,8 +241,8 @@ TEST_CASE("runner: a full disk stops the run with exit 1 naming the file; the la
 
 TEST_CASE("runner: wall_loads.csv of water at rest: the right wall carries rho g H^2 / 2, and so do its probes",
           "[runner]") {
-  // The dam break's tank filled to H = 0.6 m and left at rest for 0.5 s (dx = 0.04 m, 15 particles
-  // deep). The sum of the pair reactions on the right wall must be the hydrostatic thrust
+  // A 3.2 m tank (80 dx, so the fluid's lattice fills it flush) filled to H = 0.6 m and left at
+  // rest for 0.5 s (dx = 0.04 m, 15 particles deep). The sum of the pair reactions on the right wall must be the hydrostatic thrust
   // rho g H^2 / 2 = 1765.8 N/m, and so must the pressure read along the wall and integrated; 5%
   // allows for the kernel's reach at the free surface and the corner at this coarse dx (measured:
   // generalized_wall -1.7% and +1.9%, dynamic +2.7% and +6.6% for the probes, so the probe
@@ -250,7 +250,7 @@ TEST_CASE("runner: wall_loads.csv of water at rest: the right wall carries rho g
   const std::string boundary = GENERATE(as<std::string>{}, "generalized_wall", "dynamic");
   CAPTURE(boundary);
   const auto dir = scratch("wall_loads_" + boundary);
-  REQUIRE(run({"--out", dir.string(), "--set", "dx=0.04", "--set", "column.length=3.22", "--set", "end_time=0.5",
+  REQUIRE(run({"--out", dir.string(), "--set", "dx=0.04", "--set", "tank.length=3.2", "--set", "column.length=3.2", "--set", "end_time=0.5",
                "--set", "boundary=" + boundary, "--set", "wall_loads=true", "--set", "output.figures=false"}) == 0);
   std::ifstream in(dir / "wall_loads.csv");
   std::string line, last;

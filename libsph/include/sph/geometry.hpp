@@ -54,7 +54,10 @@ template <int D>
 Vec<D> surface_normal(const SolidGeometry<D>& solid, const Vec<D>& p, Real eps);
 
 /// Adds fluid particles on the lattice inside the box [lo, hi] (at rest, density rho0, mass
-/// rho0 dx^D) that lie outside every solid. Returns the number added.
+/// rho0 dx^D) that lie outside every solid. Each particle stands for the cell of side dx around
+/// it, so only points whose whole cell lies in the box are kept: when hi - lo is not a whole
+/// number of dx, no particle is laid on the box's face (where a wall or the free surface is).
+/// Returns the number added.
 template <int D>
 std::size_t fill_box(ParticleSet<D>& particles, const Settings<D>& settings, const Vec<D>& lo,
                      const Vec<D>& hi, const std::vector<const SolidGeometry<D>*>& solids = {});
