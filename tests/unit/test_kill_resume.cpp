@@ -4,11 +4,11 @@
 // process of the installed app, as a user's job on a shared machine would be.
 #include <catch2/catch.hpp>
 
+#include "test_support.hpp"
+
 #include <sph/io/checkpoint.hpp>
 
 #include <signal.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -24,45 +24,10 @@ using namespace sph;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  auto p = fs::temp_directory_path() / ("sph_kill_" + stamp) / name;
-  fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch("kill", name); }
 
-pid_t spawn(const std::string& app, const std::vector<std::string>& args) {
-  const pid_t pid = fork();
-  if (pid == 0) {
-    // The child: its own output out of the test's way, then the app.
-    std::freopen("/dev/null", "w", stdout);
-    std::freopen("/dev/null", "w", stderr);
-    setenv("OMP_NUM_THREADS", "1", 1);
-    std::vector<std::string> all{app};
-    all.insert(all.end(), args.begin(), args.end());
-    std::vector<char*> argv;
-    for (auto& a : all) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(app.c_str(), argv.data());
-    _exit(127);
-  }
-  return pid;
-}
-
-int wait_for(pid_t pid) {
-  int status = 0;
-  waitpid(pid, &status, 0);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-int run(const std::string& app, const std::vector<std::string>& args) { return wait_for(spawn(app, args)); }
-
-std::string text(const fs::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+int run(const std::string& app, const std::vector<std::string>& args) {
+  return test::wait_for(test::spawn_app(app, args));
 }
 
 /// Every array of two checkpoints, particle by particle in id order: the number that differ.
@@ -99,7 +64,7 @@ void kill_and_resume(const std::string& app, const std::vector<std::string>& arg
   };
   REQUIRE(run(app, with_out(whole)) == 0);
 
-  const pid_t pid = spawn(app, with_out(killed));
+  const pid_t pid = test::spawn_app(app, with_out(killed));
   bool exited_first = false;
   while (!fs::exists(killed / "checkpoint.h5")) {
     int status = 0;
@@ -111,7 +76,7 @@ void kill_and_resume(const std::string& app, const std::vector<std::string>& arg
   }
   REQUIRE_FALSE(exited_first);  // the run must still be going when its first checkpoint appears
   kill(pid, SIGKILL);
-  REQUIRE(wait_for(pid) == 128 + SIGKILL);
+  REQUIRE(test::wait_for(pid) == 128 + SIGKILL);
   // What the kill left: a readable checkpoint (written to a temporary file, then renamed), and no
   // final summary.
   CHECK_FALSE(fs::exists(killed / "summary.toml"));
@@ -120,7 +85,7 @@ void kill_and_resume(const std::string& app, const std::vector<std::string>& arg
   CHECK(differing(whole / "checkpoint.h5", killed / "checkpoint.h5") == 0);  // bit for bit
   for (const auto& name : series) {
     INFO(name);
-    CHECK(text(whole / name) == text(killed / name));
+    CHECK(test::file_bytes(whole / name) == test::file_bytes(killed / name));
   }
 }
 

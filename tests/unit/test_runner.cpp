@@ -1,6 +1,8 @@
 // The case runner end to end on a coarse dam break: outputs, restart, and bad input.
 #include <catch2/catch.hpp>
 
+#include "test_support.hpp"
+
 #include "cases/dam_break_case.hpp"
 
 #include <sph/io/checkpoint.hpp>
@@ -19,13 +21,7 @@ using namespace sph;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  auto p = fs::temp_directory_path() / ("sph_runner_" + stamp) / name;
-  fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch("runner", name); }
 
 int run(std::vector<std::string> args) {
   args.insert(args.begin(), "dam_break");

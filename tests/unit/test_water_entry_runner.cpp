@@ -2,6 +2,8 @@
 // carries the cylinder's state (Bullet's included) through the checkpoint.
 #include <catch2/catch.hpp>
 
+#include "test_support.hpp"
+
 #include "cases/water_entry_case.hpp"
 
 #include <sph/io/checkpoint.hpp>
@@ -19,13 +21,7 @@ using namespace sph;
 
 namespace {
 
-fs::path scratch(const std::string& name) {
-  static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
-  auto p = fs::temp_directory_path() / ("sph_water_entry_runner_" + stamp) / name;
-  fs::remove_all(p);
-  fs::create_directories(p.parent_path());
-  return p;
-}
+fs::path scratch(const std::string& name) { return test::scratch("water_entry_runner", name); }
 
 int run(std::vector<std::string> args) {
   args.insert(args.begin(), "water_entry");
