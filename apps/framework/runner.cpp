@@ -208,7 +208,8 @@ class Run {
     std::ostringstream summary;
     summary << "particles = " << sim_->particles().size() << "\nfluid_particles = "
             << sim_->particles().count(Kind::fluid) << "\nsteps = " << sim_->step_count() - step0
-            << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
+            << "\n# neighbour lists built (fewer than steps with a Verlet skin, neighbour_skin)\nneighbour_builds = "
+            << sim_->neighbour_builds() << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
             << "\nrestarted = " << (opt_.restart ? "true" : "false")
             << "\n# distinct fluid particles found inside a wall or body at any step of the run\nfluid_ever_inside = "
             << sim_->ever_entered() << "\n"

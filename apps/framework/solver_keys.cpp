@@ -37,6 +37,9 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_real("cfl_sound", 0.2, "", "dt <= cfl_sound h / (c0 + |v|max)", 1e-3, 1);
   p.declare_real("cfl_force", 0.25, "", "dt <= cfl_force sqrt(h / |a|max)", 1e-3, 1);
   p.declare_real("cfl_viscous", 0.125, "", "dt <= cfl_viscous h^2 / nu", 1e-3, 1);
+  p.declare_real("neighbour_skin", 0.1, "",
+                 "Verlet skin of the neighbour list, a fraction of the support radius 2h: the list is kept over steps "
+                 "until a particle may have moved half of it (0 = rebuilt every step)", 0, 1);
   p.declare_real("end_time", d.end_time, "s", "simulated time at which the run stops", 0, 1e6);
   p.declare_choice("boundary", d.boundary, boundary_treatment_names(), "solid boundary treatment of the walls");
   // The treatments' options, as each treatment declares them (sph/boundary/registry.hpp), with
@@ -96,6 +99,7 @@ Settings<D> settings_from(const ParameterSet& p) {
   s.cfl_sound = Real(p.real("cfl_sound"));
   s.cfl_force = Real(p.real("cfl_force"));
   s.cfl_viscous = Real(p.real("cfl_viscous"));
+  s.neighbour_skin = Real(p.real("neighbour_skin"));
   return s;
 }
 

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace sph {
 
@@ -59,29 +60,35 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
   const Vec<D> gravity = settings.gravity;
   const bool kgc_walls = settings.kgc_walls;
   const Real min_det = settings.kgc_min_determinant;
+  const Real support2 = kernel.support_radius() * kernel.support_radius();
   if constexpr (KGC) kgc.resize(n);
 
 #pragma omp parallel
   {
-    std::vector<PairGeometry<D>> pairs;  // this thread's neighbours of its current i
-    pairs.reserve(64);
+    std::vector<PairGeometry<D>> pairs(64);  // this thread's neighbours of its current i
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xi = P.x[i], vi = P.v[i];
-      pairs.clear();
-      for (std::uint32_t j : grid.neighbours(i)) {
-        if (!in_sums[j]) continue;
+      // The neighbours in the sums and inside the support (the list may hold a Verlet skin
+      // beyond it), kept without a branch per candidate as in the list's build.
+      const auto candidates = grid.neighbours(i);
+      if (pairs.size() < candidates.size()) pairs.resize(2 * candidates.size());
+      std::size_t np = 0;
+      for (std::uint32_t j : candidates) {
         const Vec<D> xij = xi - P.x[j];
         const Real r2 = xij.squaredNorm();
-        pairs.push_back({xij, r2, kernel.template F_of<K>(std::sqrt(r2)), j});
+        pairs[np] = {xij, r2, 0, j};
+        np += static_cast<std::size_t>((in_sums[j] != 0) & (r2 < support2));
       }
+      const std::span<PairGeometry<D>> kept(pairs.data(), np);
+      for (auto& q : kept) q.F = kernel.template F_of<K>(std::sqrt(q.r2));
       Mat<D> L;
       if constexpr (KGC) {
         // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so
         // the corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
         Mat<D> M = Mat<D>::Zero();
-        for (const auto& q : pairs) M.noalias() -= (volume[q.j] * q.F) * q.xij * q.xij.transpose();
+        for (const auto& q : kept) M.noalias() -= (volume[q.j] * q.F) * q.xij * q.xij.transpose();
         L = std::abs(M.determinant()) > min_det ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
         kgc[i] = L;
       }
@@ -91,7 +98,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       const Real pri_pushing = std::max(pri, Real(0));
       Vec<D> a = Vec<D>::Zero();
       Real dr = 0, diff = 0;
-      for (const auto& q : pairs) {
+      for (const auto& q : kept) {
         const std::uint32_t j = q.j;
         const Vec<D>& xij = q.xij;
         const Real r2 = q.r2, F = q.F;

@@ -350,3 +350,74 @@ TEST_CASE("simulation: phase times account for the steps' wall time without a ga
   sim->reset_phase_times();
   CHECK(sim->phase_times().total() == 0);
 }
+
+namespace {
+
+// A 0.1 m column in a 0.3 m tank: it collapses, so the particles move and the list with a skin is
+// rebuilt now and then.
+Case<2> collapsing_2d() { return {Vec<2>(Real(0.3), Real(0.2)), Vec<2>(Real(0.1), Real(0.1))}; }
+
+}  // namespace
+
+TEST_CASE("simulation: a neighbour list with a skin holds every pair in the support while it is used",
+          "[simulation][neighbours]") {
+  auto s = base_settings<2>();
+  s.neighbour_skin = Real(0.1);
+  auto sim = make_tank<2>(s, collapsing_2d());
+  const Real support = sim->kernel().support_radius();
+  std::size_t checked_steps = 0, missing = 0;
+  for (int k = 0; k < 300; ++k) {
+    // The list and positions now; the next step uses this list if it does not build a new one.
+    const auto& P = sim->particles();
+    const std::size_t n = P.size();
+    std::vector<std::vector<std::uint32_t>> list(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      const auto nb = sim->neighbours().neighbours(i);
+      list[i].assign(nb.begin(), nb.end());
+      std::sort(list[i].begin(), list[i].end());
+    }
+    const std::vector<Vec<2>> x = P.x, v = P.v;
+    std::vector<sph::Kind> kind = P.kind;
+    const long long builds = sim->neighbour_builds();
+    sim->step();
+    REQUIRE_FALSE(sim->failure().has_value());
+    if (sim->neighbour_builds() != builds) continue;
+    ++checked_steps;
+    // Both stages' positions: x^n, and the fluid's midpoint x^n + dt/2 v^n.
+    const Real half = Real(0.5 * sim->last_dt());
+    for (int stage = 0; stage < 2; ++stage)
+      for (std::size_t i = 0; i < n; ++i)
+        for (std::size_t j = 0; j < n; ++j) {
+          if (i == j) continue;
+          auto at = [&](std::size_t q) { return kind[q] == sph::Kind::fluid && stage == 1 ? Vec<2>(x[q] + half * v[q]) : x[q]; };
+          if ((at(i) - at(j)).norm() >= support) continue;
+          missing += !std::binary_search(list[i].begin(), list[i].end(), static_cast<std::uint32_t>(j));
+        }
+  }
+  // The column fell for 300 steps: the list was kept over most of them and rebuilt at some
+  // (9 builds in this set-up; at least 4, so the test checks lists built from moving particles).
+  INFO(checked_steps << " steps on a kept list, " << sim->neighbour_builds() << " builds");
+  CHECK(checked_steps > 150);
+  CHECK(sim->neighbour_builds() > 3);
+  CHECK(missing == 0);
+}
+
+TEST_CASE("simulation: a skin changes the result only at round-off", "[simulation][neighbours]") {
+  // The sums skip the skin's pairs (the kernel is zero there), so only the order of the terms
+  // differs: the list is permuted at other steps. Over 300 steps of a collapsing column this
+  // stays at round-off, far below dx.
+  auto s = base_settings<2>();
+  s.neighbour_skin = 0;
+  const auto plain = run<2>(s, collapsing_2d(), 1, 300);
+  s.neighbour_skin = Real(0.1);
+  const auto skin = run<2>(s, collapsing_2d(), 1, 300);
+  Real worst = 0;
+  for (std::size_t k = 0; k < plain.x.size(); ++k) worst = std::max(worst, (plain.x[k] - skin.x[k]).norm());
+  INFO("largest position difference " << worst << " m");
+  CHECK(worst < Real(1e-9));
+  // And it moved: the comparison is of a flow, not of particles at rest.
+  const auto start = run<2>(s, collapsing_2d(), 1, 0);
+  Real moved = 0;
+  for (std::size_t k = 0; k < plain.x.size(); ++k) moved = std::max(moved, (plain.x[k] - start.x[k]).norm());
+  CHECK(moved > Real(0.005));
+}

@@ -114,6 +114,15 @@ class Simulation {
   /// Sets the clock after the particles were read from a checkpoint.
   void restore(double time, long long step);
 
+  /// With a Verlet skin (Settings::neighbour_skin > 0): the positions, in the current particle
+  /// order, from which the neighbour list in use was built; empty when the list is rebuilt every
+  /// step. A checkpoint keeps them so that a restart rebuilds the very same list
+  /// (restore_neighbour_reference, before initialize(true)) and continues bit for bit.
+  const std::vector<Vec<D>>& neighbour_reference() const { return x_ref_; }
+  void restore_neighbour_reference(std::vector<Vec<D>> x_ref) { x_ref_ = std::move(x_ref); }
+  /// Neighbour lists built since the start (the skin's effect: fewer than steps).
+  long long neighbour_builds() const { return builds_; }
+
   /// Advances one time step.
   void step();
 
@@ -153,6 +162,8 @@ class Simulation {
 
  private:
   void rebuild_neighbours();
+  bool neighbour_list_holds() const;
+  void build_neighbour_list(bool permute);
   void evaluate_rates(double t);
   void fluid_rates();
   double stable_dt() const;
@@ -181,6 +192,8 @@ class Simulation {
   std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<Real> rho0_;
+  std::vector<Vec<D>> x_ref_;               // positions the list was built from (with a skin)
+  long long builds_ = 0;
   // By particle id: the boundary a fluid particle was last found inside (+1; 0 = never), and
   // whether that happened since the last reset_entered().
   std::vector<std::int32_t> inside_body_;

@@ -57,6 +57,15 @@ void write_simulation_checkpoint(const std::filesystem::path& file, const Simula
     append_pose(a, B.pose);
     meta.arrays["body_" + std::to_string(b)] = a;
   }
+  // With a Verlet skin, the positions the neighbour list in use was built from: a restart
+  // rebuilds that list, not a new one, and so continues bit for bit.
+  if (const auto& x_ref = sim.neighbour_reference(); !x_ref.empty()) {
+    std::vector<double> a;
+    a.reserve(x_ref.size() * D);
+    for (const auto& x : x_ref)
+      for (int d = 0; d < D; ++d) a.push_back(double(x[d]));
+    meta.arrays["neighbour_reference"] = std::move(a);
+  }
   const auto flags = sim.crossing_flags();
   meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
   // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
@@ -109,6 +118,14 @@ CheckpointMeta read_simulation_checkpoint(const std::filesystem::path& file, Sim
     const RigidPose<D> pose = read_pose<D>(a, at);
     sim.restore_body(static_cast<std::int32_t>(b), initial, pose);
   }
+  std::vector<Vec<D>> x_ref;
+  if (const auto it = meta.arrays.find("neighbour_reference");
+      it != meta.arrays.end() && it->second.size() == sim.particles().size() * D) {
+    x_ref.resize(sim.particles().size());
+    for (std::size_t i = 0; i < x_ref.size(); ++i)
+      for (int d = 0; d < D; ++d) x_ref[i][d] = Real(it->second[i * D + static_cast<std::size_t>(d)]);
+  }
+  sim.restore_neighbour_reference(std::move(x_ref));
   if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
     sim.set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
   // A checkpoint written before drivers kept a state has none: they start from the poses alone.

@@ -77,6 +77,10 @@ class BoundaryTreatment {
   /// and before the neighbour search: the place to move virtual particles that follow the fluid.
   /// ctx.neighbours is stale here and must not be read.
   virtual void before_neighbour_search(StageContext<D>& /*ctx*/) {}
+  /// Whether the neighbour list must be rebuilt every step for this treatment (true where
+  /// before_neighbour_search moves particles by more than their motion, e.g. mirror images that
+  /// are reassigned): otherwise a list with a skin (Settings::neighbour_skin) is kept over steps.
+  virtual bool searches_every_step() const { return false; }
   /// Once, after every particle is laid and the fluid has its initial state.
   virtual void initialize(StageContext<D>& /*ctx*/) {}
   virtual void update_virtual(StageContext<D>& /*ctx*/) {}

@@ -42,6 +42,8 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   /// pressure-only walls").
   bool fluid_tension_enters() const override { return false; }
   void before_neighbour_search(StageContext<D>& ctx) override;
+  /// The images are reassigned to the fluid particles near the walls at every search.
+  bool searches_every_step() const override { return true; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
 

@@ -17,7 +17,8 @@
 namespace sph::io {
 
 /// Writes the simulation's state to `file` (atomically, as write_checkpoint). `extra` adds named
-/// arrays of the caller's own (keys must not start with "body_", "driver_" or be "crossing_flags").
+/// arrays of the caller's own (keys must not start with "body_", "driver_" or be "crossing_flags" or
+/// "neighbour_reference").
 template <int D>
 void write_simulation_checkpoint(const std::filesystem::path& file, const Simulation<D>& sim,
                                  const std::map<std::string, std::vector<double>>& extra = {});
