@@ -66,7 +66,11 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
 #pragma omp parallel
   {
     std::vector<PairGeometry<D>> pairs(64);  // this thread's neighbours of its current i
-#pragma omp for schedule(static)
+    // Chunks handed out as threads free up: the particles are ordered by cell, so a static split
+    // gives one thread the floor's rows, full of fluid, and the other the tall walls' rows, with
+    // little. Each i's sums are made by one thread in its list's order, so any split gives the
+    // same bits.
+#pragma omp for schedule(dynamic, 256)
     for (std::size_t i = 0; i < n; ++i) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xi = P.x[i], vi = P.v[i];
@@ -218,7 +222,7 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
   const bool kgc = settings_.kernel_gradient_correction && settings_.kgc_walls;
   const auto& members = b.members;
   const std::size_t n = members.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
   for (std::size_t q = 0; q < n; ++q) {
     const std::uint32_t j = members[q];
     if (!in_sums_[j]) continue;

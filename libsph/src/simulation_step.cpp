@@ -16,7 +16,10 @@ double Simulation<D>::stable_dt() const {
   if (!settings_.adaptive_dt) return settings_.dt;
   const auto& P = particles_;
   Real vmax2 = 0, amax2 = 0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
+  const std::size_t n = P.size();
+  // A max is exact in any order: the same dt for any number of threads.
+#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
+  for (std::size_t i = 0; i < n; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     vmax2 = std::max(vmax2, P.v[i].squaredNorm());
     amax2 = std::max(amax2, accel_[i].squaredNorm());
@@ -50,11 +53,14 @@ void Simulation<D>::step() {
   const double dt = stable_dt();
   dt_ = dt;
   const Real half = Real(0.5 * dt);
-  x0_ = P.x;
-  v0_ = P.v;
-  rho0_ = P.rho;
+  x0_.resize(n);
+  v0_.resize(n);
+  rho0_.resize(n);
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    x0_[i] = P.x[i];
+    v0_[i] = P.v[i];
+    rho0_[i] = P.rho[i];
     if (evolves_rho_[i]) P.rho[i] = rho0_[i] + half * drho_[i];
     if (P.kind[i] != Kind::fluid) continue;
     P.x[i] = x0_[i] + half * v0_[i];

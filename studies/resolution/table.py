@@ -2,7 +2,10 @@
 """The dam break's resolution study (issue 16): window means of the wall probes against their
 references, at each dx, for every treatment, and the observed order of convergence of the RMS.
 
-usage: table.py [--out out] [--H 0.6] [--markdown]
+usage: table.py [--out out] [--H 0.6] [--write]
+--write puts the tables into the docs between their markers instead of printing them: the full
+tables into studies/resolution/results.md, the summary (RMS per treatment and dx) into
+docs/validation.md and README.md.
 Reads out/res_<treatment>_<dx>/probes.csv (studies/resolution/run.sh). For each run:
 - P1 (y = 0.16 m, 8.4 mm face): mean p* over t* 2.6-2.8, 2.8-3.0, 3.0-3.5, 3.5-4.5, 4.5-5.5 and
   the RMS of their difference from the same windows of De Courcy et al. 2024 (delta-SPH,
@@ -47,6 +50,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--out", default="out")
     ap.add_argument("--H", type=float, default=0.6)
+    ap.add_argument("--write", action="store_true", help="write the tables into the docs")
     a = ap.parse_args()
     scale, tscale = RHO * G * a.H, math.sqrt(G / a.H)
     dc = read_csv(os.path.join(DATA, "damb_decourcy2024_dsph_h400_y160mm.csv"))
@@ -84,28 +88,29 @@ def main():
         r["inside"] = inside
         runs.setdefault(treatment, {})[float(dx)] = r
 
+    out = []
     f = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731
-    print("P1 at 0.16 m against De Courcy et al. 2024 (H/dx = 400), window means of p*:\n")
-    print("| treatment | dx [m] | H/dx | ever inside | " + " | ".join(f"{lo}-{hi}" for lo, hi in WINDOWS)
+    out.append("P1 at 0.16 m against De Courcy et al. 2024 (H/dx = 400), window means of p*:\n")
+    out.append("| treatment | dx [m] | H/dx | ever inside | " + " | ".join(f"{lo}-{hi}" for lo, hi in WINDOWS)
           + " | RMS | order |")
-    print("|---" * (len(WINDOWS) + 6) + "|")
-    print("| De Courcy et al. 2024 | - | 400 | - | " + " | ".join(f(v) for v in ref_p1) + " | - | - |")
+    out.append("|---" * (len(WINDOWS) + 6) + "|")
+    out.append("| De Courcy et al. 2024 | - | 400 | - | " + " | ".join(f(v) for v in ref_p1) + " | - | - |")
     for treatment in sorted(runs):
         prev = None
         for dx in sorted(runs[treatment], reverse=True):
             r = runs[treatment][dx]
             inside = r["inside"] if r["finished"] else f"stopped at t* = {r['t_end']:.2f}"
             o = order(prev, r["rms_p1"]) if prev is not None else None
-            print(f"| {treatment} | {dx:g} | {0.6 / dx:.0f} | {inside} | " + " | ".join(f(v) for v in r["p1"])
+            out.append(f"| {treatment} | {dx:g} | {0.6 / dx:.0f} | {inside} | " + " | ".join(f(v) for v in r["p1"])
                   + f" | {f(r['rms_p1'])} | {'-' if o is None else f'{o:.2f}'} |")
             prev = r["rms_p1"]
-    print("\nBuchner 2002's P1 against our P1_buchner (0.12 m), P2 (0.584 m) against Buchner's P2, "
+    out.append("\nBuchner 2002's P1 against our P1_buchner (0.12 m), P2 (0.584 m) against Buchner's P2, "
           "and P1 over Buchner's 90 mm face (window means of p*):\n")
-    print("| treatment | dx [m] | " + " | ".join(f"P1_buchner {lo}-{hi}" for lo, hi in WINDOWS)
+    out.append("| treatment | dx [m] | " + " | ".join(f"P1_buchner {lo}-{hi}" for lo, hi in WINDOWS)
           + " | RMS | order | " + " | ".join(f"P2 {lo}-{hi}" for lo, hi in P2_WINDOWS)
           + " | RMS | order | P1_face90 3.5-5.5 |")
-    print("|---" * (len(WINDOWS) + len(P2_WINDOWS) + 7) + "|")
-    print("| Buchner 2002 | - | " + " | ".join(f(v) for v in ref_b1) + " | - | - | "
+    out.append("|---" * (len(WINDOWS) + len(P2_WINDOWS) + 7) + "|")
+    out.append("| Buchner 2002 | - | " + " | ".join(f(v) for v in ref_b1) + " | - | - | "
           + " | ".join(f(v) for v in ref_b2) + " | - | - | - |")
     for treatment in sorted(runs):
         prev1 = prev2 = None
@@ -113,11 +118,45 @@ def main():
             r = runs[treatment][dx]
             o1 = order(prev1, r["rms_b1"]) if prev1 is not None else None
             o2 = order(prev2, r["rms_b2"]) if prev2 is not None else None
-            print(f"| {treatment} | {dx:g} | " + " | ".join(f(v) for v in r["b1"]) + f" | {f(r['rms_b1'])} | "
+            out.append(f"| {treatment} | {dx:g} | " + " | ".join(f(v) for v in r["b1"]) + f" | {f(r['rms_b1'])} | "
                   + ("-" if o1 is None else f"{o1:.2f}") + " | " + " | ".join(f(v) for v in r["b2"])
                   + f" | {f(r['rms_b2'])} | " + ("-" if o2 is None else f"{o2:.2f}") + f" | {f(r['face90'])} |")
             prev1, prev2 = r["rms_b1"], r["rms_b2"]
 
+    full = "\n".join(out)
+    # The summary: one row per treatment, the RMS of each comparison at each dx.
+    dxs = sorted({dx for t in runs for dx in runs[t]}, reverse=True)
+    summary = ["| treatment | " + " | ".join(f"P1 vs De Courcy, dx = {dx:g}" for dx in dxs) + " | "
+               + " | ".join(f"P2 vs Buchner, dx = {dx:g}" for dx in dxs) + " | ever inside |",
+               "|---" * (2 * len(dxs) + 2) + "|"]
+    for treatment in sorted(runs):
+        r = runs[treatment]
+        cell = lambda dx, key: f(r[dx][key]) if dx in r else "not run"  # noqa: E731
+        inside = sorted({r[dx]["inside"] if r[dx]["finished"] else "stopped" for dx in r})
+        summary.append(f"| {treatment} | " + " | ".join(cell(dx, "rms_p1") for dx in dxs) + " | "
+                       + " | ".join(cell(dx, "rms_b2") for dx in dxs) + f" | {', '.join(inside)} |")
+    summary = "\n".join(summary)
+    if not a.write:
+        print(full + "\n\n" + summary)
+        return
+    root = os.path.join(here, "..", "..")
+    write_between(os.path.join(here, "results.md"), full)
+    for doc in ("docs/validation.md", "README.md"):
+        write_between(os.path.join(root, doc), summary)
+
+
+BEGIN = "<!-- resolution tables: studies/resolution/table.py --write -->"
+END = "<!-- end of resolution tables -->"
+
+
+def write_between(path, text):
+    doc = open(path).read()
+    if BEGIN not in doc or END not in doc:
+        sys.exit(f"{path}: no '{BEGIN}' ... '{END}' markers to write the tables between")
+    head, rest = doc.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    open(path, "w").write(head + BEGIN + "\n" + text + "\n" + END + tail)
+    print(f"wrote {path}")
 
 if __name__ == "__main__":
     main()

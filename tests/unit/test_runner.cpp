@@ -14,6 +14,7 @@
 #include <fstream>
 #include <map>
 #include <random>
+#include <set>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -207,8 +208,11 @@ TEST_CASE("runner: an output folder that cannot be created is exit code 2, befor
 TEST_CASE("runner: a full disk stops the run with exit 1 naming the file; the last checkpoint stays readable",
           "[runner]") {
   // A full disk, file by file: the temporary file the next write would create is a link to
-  // /dev/full, where every write fails with ENOSPC.
-  const std::string file = GENERATE(as<std::string>{}, "checkpoint.h5", "probes.csv");
+  // /dev/full, where every write fails with ENOSPC. For a snapshot that is the first one the
+  // resumed run writes, so a snapshot fails half-way (HDF5 has created its file, its data cannot
+  // be written): its name is learnt from the same resumed run in a copy of the folder (a restart
+  // continues bit for bit, so it takes the same steps).
+  const std::string file = GENERATE(as<std::string>{}, "checkpoint.h5", "probes.csv", "snapshot");
   CAPTURE(file);
   const auto dir = scratch("full_" + file);
   REQUIRE(run(coarse(dir, 0.1)) == 0);
@@ -216,16 +220,35 @@ TEST_CASE("runner: a full disk stops the run with exit 1 naming the file; the la
   io::CheckpointMeta meta_before;
   io::read_checkpoint<2>(dir / "checkpoint.h5", before, meta_before);
 
-  fs::create_symlink("/dev/full", dir / ("." + file + ".tmp"));
+  fs::path target = dir / file;
+  if (file == "snapshot") {
+    const auto probe = scratch("full_snapshot_names");
+    fs::copy(dir, probe, fs::copy_options::recursive);
+    std::set<std::string> old_names, new_names;
+    for (const auto& e : fs::directory_iterator(dir / "snapshots")) old_names.insert(e.path().filename().string());
+    REQUIRE(run({"--restart", probe.string(), "--set", "end_time=0.2"}) == 0);
+    for (const auto& e : fs::directory_iterator(probe / "snapshots"))
+      if (!old_names.count(e.path().filename().string())) new_names.insert(e.path().filename().string());
+    REQUIRE_FALSE(new_names.empty());
+    target = dir / "snapshots" / *new_names.begin();  // the first written (names are step_%09d.h5)
+  }
+  const std::string xdmf_before = test::file_bytes(dir / "particles.xdmf");
+  const fs::path temporary = target.parent_path() / ("." + target.filename().string() + ".tmp");
+  fs::create_symlink("/dev/full", temporary);
   std::ostringstream err;
   std::streambuf* saved = std::cerr.rdbuf(err.rdbuf());
   const int rc = run({"--restart", dir.string(), "--set", "end_time=0.2"});
   std::cerr.rdbuf(saved);
   INFO(err.str());
   CHECK(rc == 1);
-  CHECK(err.str().find(file) != std::string::npos);
-  // The failed write left no temporary behind and the checkpoint of t = 0.1 s as it was.
-  CHECK_FALSE(fs::exists(fs::symlink_status(dir / ("." + file + ".tmp"))));
+  CHECK(err.str().find(target.filename().string()) != std::string::npos);
+  // The failed write left no temporary behind and the checkpoint of t = 0.1 s as it was; a
+  // failed snapshot left no part of its file, and the snapshot index lists only whole ones.
+  CHECK_FALSE(fs::exists(fs::symlink_status(temporary)));
+  if (file == "snapshot") {
+    CHECK_FALSE(fs::exists(target));
+    CHECK(test::file_bytes(dir / "particles.xdmf") == xdmf_before);
+  }
   ParticleSet<2> after;
   io::CheckpointMeta meta_after;
   REQUIRE_NOTHROW(io::read_checkpoint<2>(dir / "checkpoint.h5", after, meta_after));
@@ -233,6 +256,7 @@ TEST_CASE("runner: a full disk stops the run with exit 1 naming the file; the la
   CHECK(after.x == before.x);
   // And the run continues once there is room again.
   CHECK(run({"--restart", dir.string(), "--set", "end_time=0.2"}) == 0);
+  if (file == "snapshot") CHECK(fs::exists(target));
 }
 
 TEST_CASE("runner: wall_loads.csv of water at rest: the right wall carries rho g H^2 / 2, and so do its probes",

@@ -22,7 +22,7 @@ void CoupledDynamicBoundary<D>::interpolate_kind(StageContext<D>& ctx, Kind kind
   const Real rho0 = ctx.settings.eos.rho0;
   const bool ghost = kind == Kind::ghost;
   const std::size_t n = members.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t i = members[k];
     if (P.kind[i] != kind) continue;

@@ -52,7 +52,7 @@ void DynamicBoundary<D>::density_rates(StageContext<D>& ctx) {
   const Real h = ctx.kernel.h(), eta2 = Real(0.01) * h * h;
   const Real delta_h_c0 = S.delta * h * S.eos.c0;
   const Vec<D> g_rho_c2 = S.gravity * (S.eos.rho0 / (S.eos.c0 * S.eos.c0));
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t b = members[k];
     Real dr = 0, diff = 0;

@@ -19,7 +19,7 @@ void GeneralizedWallBoundary<D>::update_virtual(StageContext<D>& ctx) {
   const auto& eos = ctx.settings.eos;
   const Vec<D> g = ctx.settings.gravity;
   const std::size_t n = members.size();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t w = members[k];
     Real sw = 0, sp = 0;
