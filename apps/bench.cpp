@@ -46,6 +46,7 @@ struct Run {
   long long steps = 0;
   std::size_t particles = 0, fluid = 0;
   double wall = 0, simulated = 0, neighbours = 0;
+  long long builds = 0;  // neighbour lists built during the run
   sph::PhaseTimes phases;
 };
 
@@ -56,6 +57,7 @@ Run time_run(sph::Simulation<2>& sim, const ParameterSet& params, int threads, l
   const double end = params.real("end_time");
   Run r;
   r.threads = threads;
+  const long long builds0 = sim.neighbour_builds();
   const auto t0 = std::chrono::steady_clock::now();
   while (to_end ? sim.time() < end - 1e-12 : r.steps < steps) {
     sim.step();
@@ -67,6 +69,7 @@ Run time_run(sph::Simulation<2>& sim, const ParameterSet& params, int threads, l
   r.fluid = sim.particles().count(sph::Kind::fluid);
   r.simulated = sim.time();
   r.neighbours = sim.neighbours().mean_neighbours();
+  r.builds = sim.neighbour_builds() - builds0;
   r.phases = sim.phase_times();
   return r;
 }
@@ -169,7 +172,8 @@ int main(int argc, char** argv) {
     std::printf("wall_seconds=%.3f\n", last.wall);
     std::printf("threads=%d\n", last.threads);
     if (runs.size() > 1) std::printf("speedup=%.2f\n", runs.front().wall / last.wall);
-    std::printf("mean_neighbours=%.2f\n", last.neighbours);
+    std::printf("mean_neighbours=%.2f\n", last.neighbours);  // in the list: the Verlet skin's pairs too
+    std::printf("neighbour_builds=%lld\n", last.builds);
     std::printf("peak_rss_mib=%.1f\n", rss_mib);
     std::printf("peak_bytes_per_particle=%.0f\n", rss_mib * 1024 * 1024 / double(last.particles));
     std::printf("particle_steps_per_second=%.0f\n", double(last.particles) * double(last.steps) / last.wall);
