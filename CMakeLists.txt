@@ -5,7 +5,10 @@ project(sph VERSION 0.1.0 LANGUAGES C CXX)
 option(SPH_USE_FLOAT "Store and compute particle data in single precision (float)" OFF)
 option(SPH_BUILD_APPS "Build the applications in apps/" ON)
 option(SPH_BUILD_TESTS "Build the Catch2 tests in tests/" ON)
-option(SPH_NATIVE "Compile for the host CPU (-march=native)" OFF)
+# For the host CPU by default: the programs are built where they run, and the pair loops gain
+# about a third from its instruction set (FMA, AVX; docs/benchmark.md). OFF for binaries that
+# must run on other machines (packages, a cluster's login node building for its compute nodes).
+option(SPH_NATIVE "Compile for the host CPU (-march=native)" ON)
 option(SPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (for tests, not for runs)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -26,7 +29,13 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 add_library(sph_warnings INTERFACE)
 target_compile_options(sph_warnings INTERFACE -Wall -Wextra -Wpedantic)
 if(SPH_NATIVE)
-  target_compile_options(sph_warnings INTERFACE -march=native)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native SPH_HAVE_MARCH_NATIVE)
+  if(SPH_HAVE_MARCH_NATIVE)
+    target_compile_options(sph_warnings INTERFACE -march=native)
+  else()
+    message(STATUS "SPH_NATIVE: the compiler does not take -march=native; building for its default target")
+  endif()
 endif()
 if(SPH_SANITIZE)
   # Every target links sph_warnings, so the flags reach libraries, apps and tests alike; any

@@ -10,6 +10,13 @@ target_link_libraries(sph PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX PRIVATE hdf5::
 if(SPH_USE_FLOAT)
   target_compile_definitions(sph PUBLIC SPH_USE_FLOAT)
 endif()
+if(SPH_NATIVE AND SPH_HAVE_MARCH_NATIVE)
+  # Code that includes the headers must be compiled for the same instruction set as the library:
+  # Eigen's fixed-size types (a 2x2 matrix, say) are aligned to 32 bytes with AVX and to 16
+  # without, so a program built without it would lay out ParticleSet and Settings differently
+  # (a consumer built so crashed). The installed package carries the flag to its users.
+  target_compile_options(sph PUBLIC -march=native)
+endif()
 set_target_properties(sph PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS sph EXPORT sphTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/sph DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
