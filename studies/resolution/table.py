@@ -40,6 +40,24 @@ def rms(ours, ref):
     return math.sqrt(sum((m - r) ** 2 for m, r in got) / len(got))
 
 
+def noise(ts, ps, lo=3.5, hi=5.5, half=0.125):
+    """RMS of p* less its running mean over t* +- 0.125, over t* in [lo, hi] (the P1 noise of
+    studies/treatments/compare_treatments.py): how smooth the wall pressure is."""
+    if not ts or ts[-1] < hi:
+        return None
+    sq, a, b, s = [], 0, 0, 0.0
+    for t, y in zip(ts, ps):
+        while b < len(ts) and ts[b] <= t + half:
+            s += ps[b]
+            b += 1
+        while ts[a] < t - half:
+            s -= ps[a]
+            a += 1
+        if lo <= t <= hi:
+            sq.append((y - s / (b - a)) ** 2)
+    return math.sqrt(sum(sq) / len(sq))
+
+
 def order(coarse, fine):
     if coarse is None or fine is None or fine <= 0 or coarse <= fine:
         return None
@@ -74,6 +92,7 @@ def main():
         star = lambda c: [x / scale for x in p[c]]  # noqa: E731
         r = {"t_end": ts[-1], "finished": os.path.exists(os.path.join(path, "summary.toml"))}
         r["p1"] = window_means(ts, star("P1"), WINDOWS)
+        r["noise"] = noise(ts, star("P1"))
         r["rms_p1"] = rms(r["p1"], ref_p1)
         r["b1"] = window_means(ts, star("P1_buchner"), WINDOWS)
         r["rms_b1"] = rms(r["b1"], ref_b1)
@@ -127,14 +146,16 @@ def main():
     # The summary: one row per treatment, the RMS of each comparison at each dx.
     dxs = sorted({dx for t in runs for dx in runs[t]}, reverse=True)
     summary = ["| treatment | " + " | ".join(f"P1 vs De Courcy, dx = {dx:g}" for dx in dxs) + " | "
-               + " | ".join(f"P2 vs Buchner, dx = {dx:g}" for dx in dxs) + " | ever inside |",
-               "|---" * (2 * len(dxs) + 2) + "|"]
+               + " | ".join(f"P2 vs Buchner, dx = {dx:g}" for dx in dxs) + " | "
+               + " | ".join(f"P1 noise, dx = {dx:g}" for dx in dxs) + " | ever inside |",
+               "|---" * (3 * len(dxs) + 2) + "|"]
     for treatment in sorted(runs):
         r = runs[treatment]
         cell = lambda dx, key: f(r[dx][key]) if dx in r else "not run"  # noqa: E731
         inside = sorted({r[dx]["inside"] if r[dx]["finished"] else "stopped" for dx in r})
         summary.append(f"| {treatment} | " + " | ".join(cell(dx, "rms_p1") for dx in dxs) + " | "
-                       + " | ".join(cell(dx, "rms_b2") for dx in dxs) + f" | {', '.join(inside)} |")
+                       + " | ".join(cell(dx, "rms_b2") for dx in dxs) + " | "
+                       + " | ".join(cell(dx, "noise") for dx in dxs) + f" | {', '.join(inside)} |")
     summary = "\n".join(summary)
     if not a.write:
         print(full + "\n\n" + summary)
