@@ -132,16 +132,21 @@ StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
 }
 
 template <int D>
+bool Simulation<D>::keeps_neighbour_list() const {
+  if (!(settings_.neighbour_skin > 0)) return false;
+  for (const auto& b : boundaries_)
+    if (b.treatment->searches_every_step()) return false;
+  return true;
+}
+
+template <int D>
 bool Simulation<D>::neighbour_list_holds() const {
   // A list built from x_ref with radius 2h + s holds every pair closer than 2h as long as no
   // particle is more than s/2 from where it was: |x_i - x_j|_ref <= |x_i - x_j| + d_i + d_j.
   // The step evaluates rates at t^n and at t^n + dt/2, so the test is made for the midpoint:
   // d_i now, plus |v_i| dt/2 with dt bounded by the sound CFL limit. Everything in the test is
   // a function of the state (no last dt), so a restart decides as the uninterrupted run does.
-  const Real skin = settings_.neighbour_skin * kernel_.support_radius();
-  if (!(skin > 0) || x_ref_.size() != particles_.size()) return false;
-  for (const auto& b : boundaries_)
-    if (b.treatment->searches_every_step()) return false;
+  if (!keeps_neighbour_list() || x_ref_.size() != particles_.size()) return false;
   const auto& P = particles_;
   const std::size_t n = P.size();
   Real d2max = 0, v2max = 0;
@@ -152,19 +157,17 @@ bool Simulation<D>::neighbour_list_holds() const {
     v2max = std::max(v2max, P.kind[i] == Kind::fluid ? P.v[i].squaredNorm() : P.v_wall[i].squaredNorm());
   }
   const Real vmax = std::sqrt(v2max);
-  const double dt = settings_.adaptive_dt ? settings_.cfl_sound * kernel_.h() / (settings_.eos.c0 + vmax)
-                                          : settings_.dt;
-  return std::sqrt(d2max) + Real(0.5 * dt) * vmax <= Real(0.5) * skin;
+  const double dt = settings_.adaptive_dt ? sound_dt(vmax) : settings_.dt;
+  return std::sqrt(d2max) + Real(0.5 * dt) * vmax <= Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
 }
 
 template <int D>
 void Simulation<D>::rebuild_neighbours() {
   if (neighbour_list_holds()) return;
-  // Without a skin, reorder every reorder_interval steps; with one, at each rebuild (the
-  // permutation would otherwise invalidate the list).
-  const bool skin = settings_.neighbour_skin > 0;
+  // A list rebuilt every step is reordered every reorder_interval steps; a kept one at each of
+  // its builds (a permutation would invalidate it).
   const int every = settings_.reorder_interval;
-  build_neighbour_list(every > 0 && (skin || step_ % every == 0));
+  build_neighbour_list(every > 0 && (keeps_neighbour_list() || step_ % every == 0));
 }
 
 template <int D>
@@ -195,7 +198,7 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     auto ctx = context(b, time_);
     b.treatment->before_neighbour_search(ctx);
   }
-  if (settings_.neighbour_skin > 0) x_ref_ = particles_.x;
+  if (keeps_neighbour_list()) x_ref_ = particles_.x;
   else x_ref_.clear();
   grid_.build(particles_.x, radius);
   ++builds_;
@@ -214,7 +217,7 @@ void Simulation<D>::initialize(bool restarted) {
     // The list the interrupted run was using, rebuilt from the positions it was built from (in
     // this order: the particles are reordered only at a build), so the run goes on bit for bit.
     // Without them (no skin, or a checkpoint without them) the first step builds a new one.
-    if (settings_.neighbour_skin > 0 && x_ref_.size() == n) {
+    if (keeps_neighbour_list() && x_ref_.size() == n) {
       const std::vector<Vec<D>> x = particles_.x;
       particles_.x = x_ref_;
       build_neighbour_list(false);

@@ -12,6 +12,11 @@
 namespace sph {
 
 template <int D>
+double Simulation<D>::sound_dt(double vmax) const {
+  return settings_.cfl_sound * double(kernel_.h()) / (settings_.eos.c0 + vmax);
+}
+
+template <int D>
 double Simulation<D>::stable_dt() const {
   if (!settings_.adaptive_dt) return settings_.dt;
   const auto& P = particles_;
@@ -25,7 +30,7 @@ double Simulation<D>::stable_dt() const {
     amax2 = std::max(amax2, accel_[i].squaredNorm());
   }
   const double h = kernel_.h();
-  double dt = settings_.cfl_sound * h / (settings_.eos.c0 + std::sqrt(double(vmax2)));
+  double dt = sound_dt(std::sqrt(double(vmax2)));
   if (amax2 > 0) dt = std::min(dt, settings_.cfl_force * std::sqrt(h / std::sqrt(double(amax2))));
   const double nu = settings_.viscosity / settings_.eos.rho0;
   if (nu > 0) dt = std::min(dt, settings_.cfl_viscous * h * h / nu);
@@ -172,6 +177,7 @@ void Simulation<D>::check_state() {
 }
 
 #define SPH_STEP(D)                                 \
+  template double Simulation<D>::sound_dt(double) const; \
   template double Simulation<D>::stable_dt() const; \
   template void Simulation<D>::step();              \
   template void Simulation<D>::shepard_filter();    \

@@ -114,9 +114,9 @@ class Simulation {
   /// Sets the clock after the particles were read from a checkpoint.
   void restore(double time, long long step);
 
-  /// With a Verlet skin (Settings::neighbour_skin > 0): the positions, in the current particle
-  /// order, from which the neighbour list in use was built; empty when the list is rebuilt every
-  /// step. A checkpoint keeps them so that a restart rebuilds the very same list
+  /// With a Verlet skin (Settings::neighbour_skin > 0) and no treatment that searches every
+  /// step: the positions, in the current particle order, from which the neighbour list in use was
+  /// built; empty when the list is rebuilt every step. A checkpoint keeps them so that a restart rebuilds the very same list
   /// (restore_neighbour_reference, before initialize(true)) and continues bit for bit.
   const std::vector<Vec<D>>& neighbour_reference() const { return x_ref_; }
   void restore_neighbour_reference(std::vector<Vec<D>> x_ref) { x_ref_ = std::move(x_ref); }
@@ -162,11 +162,13 @@ class Simulation {
 
  private:
   void rebuild_neighbours();
+  bool keeps_neighbour_list() const;  // a skin, and no treatment that searches every step
   bool neighbour_list_holds() const;
   void build_neighbour_list(bool permute);
   void evaluate_rates(double t);
   void fluid_rates();
   double stable_dt() const;
+  double sound_dt(double vmax) const;  // dt <= cfl_sound h / (c0 + vmax)
   void shepard_filter();
   void check_state();
   void track_crossings();
