@@ -144,20 +144,24 @@ bool Simulation<D>::neighbour_list_holds() const {
   // A list built from x_ref with radius 2h + s holds every pair closer than 2h as long as no
   // particle is more than s/2 from where it was: |x_i - x_j|_ref <= |x_i - x_j| + d_i + d_j.
   // The step evaluates rates at t^n and at t^n + dt/2, so the test is made for the midpoint:
-  // d_i now, plus |v_i| dt/2 with dt bounded by the sound CFL limit. Everything in the test is
-  // a function of the state (no last dt), so a restart decides as the uninterrupted run does.
+  // d_i now, plus |v_i| dt/2 with dt bounded by the sound CFL limit of the fluid's speed (the
+  // one stable_dt takes), |v_i| the fastest of all particles. Everything in the test is a
+  // function of the state (no last dt), so a restart decides as the uninterrupted run does.
   if (!keeps_neighbour_list() || x_ref_.size() != particles_.size()) return false;
   const auto& P = particles_;
   const std::size_t n = P.size();
-  Real d2max = 0, v2max = 0;
-#pragma omp parallel for schedule(static) reduction(max : d2max, v2max)
+  Real d2max = 0, v2max = 0, v2fluid = 0;
+#pragma omp parallel for schedule(static) reduction(max : d2max, v2max, v2fluid)
   for (std::size_t i = 0; i < n; ++i) {
     d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
     // A wall or body particle moves with its wall (v_wall); its v may be a treatment's own.
-    v2max = std::max(v2max, P.kind[i] == Kind::fluid ? P.v[i].squaredNorm() : P.v_wall[i].squaredNorm());
+    const bool fluid = P.kind[i] == Kind::fluid;
+    const Real v2 = fluid ? P.v[i].squaredNorm() : P.v_wall[i].squaredNorm();
+    v2max = std::max(v2max, v2);
+    if (fluid) v2fluid = std::max(v2fluid, v2);
   }
   const Real vmax = std::sqrt(v2max);
-  const double dt = settings_.adaptive_dt ? sound_dt(vmax) : settings_.dt;
+  const double dt = settings_.adaptive_dt ? sound_dt(std::sqrt(double(v2fluid))) : settings_.dt;
   return std::sqrt(d2max) + Real(0.5 * dt) * vmax <= Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
 }
 
