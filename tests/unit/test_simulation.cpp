@@ -403,9 +403,11 @@ TEST_CASE("simulation: a neighbour list with a skin holds every pair in the supp
 }
 
 TEST_CASE("simulation: a skin changes the result only at round-off", "[simulation][neighbours]") {
-  // The sums skip the skin's pairs (the kernel is zero there), so only the order of the terms
-  // differs: the list is permuted at other steps. Over 300 steps of a collapsing column this
-  // stays at round-off, far below dx.
+  // The sums skip the skin's pairs (the kernel is zero there). What differs: the order of the
+  // terms (the list is permuted at other steps), and at the midpoint stage the pairs that came
+  // within 2h during the half step, which a list rebuilt every step from x^n misses (at the
+  // support's edge, where W is nearly zero). Over 300 steps of a collapsing column this stays far
+  // below dx.
   auto s = base_settings<2>();
   s.neighbour_skin = 0;
   const auto plain = run<2>(s, collapsing_2d(), 1, 300);
