@@ -175,6 +175,78 @@ TEST_CASE("sharp edge: coupled_dynamic's ghosts fill the obstacle's wedge to the
   }
 }
 
+/// The first row of a treatment that fills the solid (dynamic, generalized_wall): every particle
+/// of the obstacle in the band of depth (0, dx] is dx/2 deep (the apex's spur point, on the
+/// bisector dx/2 from the apex, is shallower), and along each face they stand at most dx apart.
+/// The lattice alone put a row on the 45-degree face itself, 1.41 dx apart with the next row
+/// 0.71 dx deep: a fluid particle slid between two of it at the P1 probe (dx = 0.01 m,
+/// docs/dam_break_obstacle.md).
+void check_first_row(const std::string& treatment) {
+  const Layout L(treatment);
+  const auto& P = L.P;
+  const double dx = L.s.dx;
+  const std::size_t n = L.poly.size();
+  const Vec<2> apex = L.poly[0];
+  std::vector<std::vector<double>> along_face(n);  // each face's row particles, by distance along it
+  std::size_t row = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.body[i] != 1) continue;
+    const double depth = -double(sph::polygon_distance(P.x[i], L.poly));
+    REQUIRE(depth > 0);
+    if (depth > dx) continue;
+    ++row;
+    const bool spur = (P.x[i] - apex).norm() < 0.5 * dx + 1e-9;
+    INFO(treatment << ": obstacle particle at (" << P.x[i].x() << ", " << P.x[i].y() << "), " << depth / dx
+                   << " dx deep");
+    if (!spur) CHECK(std::abs(depth - dx / 2) < 1e-6 * dx);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Vec<2> a = L.poly[k], b = L.poly[(k + 1) % n];
+      const Vec<2> t = (b - a).normalized();
+      const double s = double((P.x[i] - a).dot(t));
+      const double off = double(std::abs((P.x[i] - a).x() * t.y() - (P.x[i] - a).y() * t.x()));
+      if (std::abs(off - dx / 2) < 1e-6 * dx && s > -dx && s < double((b - a).norm()) + dx) along_face[k].push_back(s);
+    }
+  }
+  REQUIRE(row > 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    auto& v = along_face[k];
+    REQUIRE(v.size() > 2);
+    std::sort(v.begin(), v.end());
+    double widest = 0;
+    for (std::size_t j = 1; j < v.size(); ++j) widest = std::max(widest, v[j] - v[j - 1]);
+    INFO(treatment << ", face " << k << ": widest gap of its row " << widest / dx << " dx");
+    CHECK(widest <= dx * (1 + 1e-9));
+  }
+}
+
+TEST_CASE("sharp edge: a treatment that fills the solid lays its first row dx/2 deep and at most dx apart on every face",
+          "[boundary][layout][sharp_edge]") {
+  SECTION("dynamic") { check_first_row("dynamic"); }
+  SECTION("generalized_wall") { check_first_row("generalized_wall"); }
+}
+
+TEST_CASE("layout: a box tank's wall particles are the lattice's points, in the lattice's order",
+          "[boundary][layout]") {
+  // The first row is laid along the outline; on a face that runs along the lattice it must be the
+  // lattice's own row, so box tanks (every dam break, still water) keep their particles and sums.
+  sph::Settings<2> s;
+  s.dx = Real(0.02);
+  const Real thickness = Real(sph::support_layers(s)) * s.dx;
+  const auto tank = sph::box_tank<2>(Vec<2>(0, 0), Vec<2>(Real(3.22), Real(1.8)), thickness);
+  sph::ParticleSet<2> P;
+  sph::make_boundary_treatment<2>("dynamic")->lay_particles(tank, s, 0, P);
+  const Vec<2> pad = Vec<2>::Constant(thickness + s.dx);
+  const auto expected = sph::lattice_points<2>(tank.lo - pad, tank.hi + pad, s.dx, [&](const Vec<2>& p) {
+    const Real d = tank.signed_distance(p);
+    return d > 0 && d <= thickness;
+  });
+  REQUIRE(P.size() == expected.size());
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    INFO("particle " << i);
+    REQUIRE(P.x[i] == expected[i]);
+  }
+}
+
 // ------------------------------------------------------------------------------------------------
 // A fluid particle shot at the apex
 // ------------------------------------------------------------------------------------------------
@@ -258,6 +330,7 @@ TEST_CASE("sharp edge: a fluid particle shot at 3 m/s at the apex or into the to
   const OneThread one_thread;
   SECTION("coupled_dynamic, mls") { check_apex_shots("coupled_dynamic"); }
   SECTION("repulsive_lj") { check_apex_shots("repulsive_lj"); }
+  SECTION("dynamic") { check_apex_shots("dynamic"); }
 }
 
 }  // namespace

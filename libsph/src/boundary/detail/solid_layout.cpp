@@ -1,5 +1,6 @@
 #include <sph/boundary/detail/solid_layout.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -10,19 +11,62 @@ int support_layers(const Settings<D>& settings) {
   return static_cast<int>(std::ceil(2 * settings.h() / settings.dx - Real(1e-6)));
 }
 
+namespace {
+std::vector<Vec<2>> offset_line_points(const Polygon& poly, const SolidGeometry<2>& solid, Real depth, Real spacing);
+
+/// The nearest lattice point (k + 1/2) dx when x lies on it to round-off, else x: where a
+/// solid's face runs along the lattice (every box tank), its first row laid along the face is
+/// made of the very lattice points the rest of the layer has always used.
+template <int D>
+Vec<D> snap_to_lattice(const Vec<D>& x, Real dx) {
+  Vec<D> q;
+  for (int d = 0; d < D; ++d) {
+    q[d] = Real((std::round(double(x[d]) / double(dx) - 0.5) + 0.5) * double(dx));
+    if (std::abs(q[d] - x[d]) > Real(1e-6) * dx) return x;
+  }
+  return q;
+}
+}  // namespace
+
 template <int D>
 std::size_t lay_lattice_layer(const SolidGeometry<D>& solid, const Settings<D>& settings, Real min_depth,
                               Real max_depth, Kind kind, std::int32_t body, ParticleSet<D>& particles) {
   const Real rho0 = settings.eos.rho0;
   const Real mass = rho0 * settings.particle_volume();
-  const Real pad = max_depth + settings.dx;
-  const auto pts = lattice_points<D>(solid.lo - Vec<D>::Constant(pad), solid.hi + Vec<D>::Constant(pad), settings.dx,
-                                     [&](const Vec<D>& p) {
-                                       const Real d = solid.signed_distance(p);
-                                       return d > min_depth && d <= max_depth;
-                                     });
+  const Real dx = settings.dx;
+  const Real pad = max_depth + dx;
+  std::vector<Vec<D>> pts;
+  Real lattice_from = min_depth;
+  if constexpr (D == 2) {
+    // The first row, the band of depth (0, dx], along the surface. On a face that runs along the
+    // lattice the lattice's own row at dx/2 is that row; on any other face the lattice rows cut
+    // the face at angles: on a 45-degree face one row lies on the face itself with its points
+    // 1.41 dx apart, the next 0.71 dx deep, and a fluid particle driven down the face slipped
+    // between two of the first (the obstacle's P1 face at dx = 0.01 m, docs/dam_break_obstacle.md).
+    // Laid at depth dx/2, every dx along the outline (the same count per length as the lattice
+    // band holds on average), the first row looks to the fluid as a lattice-aligned wall does,
+    // whatever the face's angle; the lattice fills the layer from depth dx on.
+    if (!solid.outlines.empty() && min_depth < dx / 2 && max_depth >= dx / 2) {
+      for (const auto& outline : solid.outlines)
+        for (const auto& x : offset_line_points(outline, solid, dx / 2, dx)) pts.push_back(snap_to_lattice<2>(x, dx));
+      lattice_from = std::max(min_depth, dx);
+    }
+  }
+  const auto lattice = lattice_points<D>(solid.lo - Vec<D>::Constant(pad), solid.hi + Vec<D>::Constant(pad), dx,
+                                         [&](const Vec<D>& p) {
+                                           const Real d = solid.signed_distance(p);
+                                           return d > lattice_from && d <= max_depth;
+                                         });
+  pts.insert(pts.end(), lattice.begin(), lattice.end());
+  // In the lattice's order (x fastest, then y, then z), so that a box tank gets its particles in
+  // the same order as before the first row was laid along the surface, and the same sums.
+  std::sort(pts.begin(), pts.end(), [](const Vec<D>& a, const Vec<D>& b) {
+    for (int d = D - 1; d >= 0; --d)
+      if (a[d] != b[d]) return a[d] < b[d];
+    return false;
+  });
   for (const auto& p : pts)
-    particles.add(p, Vec<D>::Zero(), rho0, mass, kind, body, surface_normal(solid, p, Real(0.01) * settings.dx));
+    particles.add(p, Vec<D>::Zero(), rho0, mass, kind, body, surface_normal(solid, p, Real(0.01) * dx));
   return pts.size();
 }
 

@@ -10,9 +10,12 @@ namespace sph {
 template <int D>
 int support_layers(const Settings<D>& settings);
 
-/// Adds lattice points of the solid whose depth (signed distance) lies in (min_depth, max_depth],
-/// as particles of the given kind (density rho0, mass rho0 dx^D, at rest, normal from the signed
-/// distance). Returns the number added.
+/// Adds particles of the solid whose depth (signed distance) lies in (min_depth, max_depth], as
+/// particles of the given kind (density rho0, mass rho0 dx^D, at rest, normal from the signed
+/// distance), in the lattice's order. They are lattice points, except that in 2D, when the layer
+/// includes depth dx/2 and the solid has outlines, the band (0, dx] is one row laid along the
+/// outline at depth dx/2, spaced at most dx (lay_surface_line's row), so that a face at an angle
+/// to the lattice gets the row a lattice-aligned face has. Returns the number added.
 template <int D>
 std::size_t lay_lattice_layer(const SolidGeometry<D>& solid, const Settings<D>& settings, Real min_depth,
                               Real max_depth, Kind kind, std::int32_t body, ParticleSet<D>& particles);
