@@ -52,8 +52,22 @@ struct Rates {
 };
 template <int D>
 Rates rates_under(const btRigidBody& b, const sph::RigidLoad<D>& load) {
+  btVector3 torque = angular_to_bt<D>(load.torque);
+  if constexpr (D == 3) {
+    // Euler's equations in the lab frame, I alpha = tau - omega x (I omega), with I = R I_body R^T:
+    // the gyroscopic term that Bullet's step integrates too (BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY,
+    // on by default since Bullet 2.83), so that the midpoint prediction and the step agree. It
+    // vanishes when omega is along a principal axis: always in 2D (omega along z), and for a cube
+    // or a sphere, whose inertia is isotropic.
+    if (b.getFlags() & (BT_ENABLE_GYROSCOPIC_FORCE_EXPLICIT | BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_WORLD |
+                        BT_ENABLE_GYROSCOPIC_FORCE_IMPLICIT_BODY)) {
+      const btMatrix3x3& R = b.getCenterOfMassTransform().getBasis();
+      const btVector3 w = b.getAngularVelocity();
+      torque -= w.cross(R * (b.getLocalInertia() * (R.transpose() * w)));
+    }
+  }
   return {(to_bt<D>(load.force) * b.getInvMass() + b.getGravity()) * b.getLinearFactor(),
-          (b.getInvInertiaTensorWorld() * angular_to_bt<D>(load.torque)) * b.getAngularFactor()};
+          (b.getInvInertiaTensorWorld() * torque) * b.getAngularFactor()};
 }
 
 template <int D>

@@ -58,4 +58,30 @@ std::unique_ptr<btCollisionShape> polygon_shape(const sph::Polygon& poly, double
   return shape;
 }
 
+sph::SolidGeometry<3> box_solid(const sph::RigidPose<3>& pose, const sph::Vec<3>& half) {
+  if (!(half.minCoeff() > 0)) throw std::invalid_argument("box_solid: every half extent must be positive");
+  sph::SolidGeometry<3> s;
+  const sph::Vec<3> centre = pose.centre;
+  const sph::Mat<3> R = pose.rotation;
+  // Distance in body coordinates r = R^T (x - c), where the box is [-half, half]; the rotation
+  // keeps distances.
+  s.signed_distance = [centre, R, half](const sph::Vec<3>& x) {
+    return -sph::box_distance<3>(sph::Vec<3>(R.transpose() * (x - centre)), sph::Vec<3>(-half), half);
+  };
+  // The lab bounding box of the rotated box: its half extent along lab axis i is sum_j |R_ij| half_j.
+  const sph::Vec<3> reach = R.cwiseAbs() * half;
+  s.lo = centre - reach;
+  s.hi = centre + reach;
+  return s;
+}
+
+sph::SolidGeometry<3> sphere_solid(const sph::Vec<3>& centre, sph::Real radius) {
+  if (!(radius > 0)) throw std::invalid_argument("sphere_solid: radius must be positive");
+  sph::SolidGeometry<3> s;
+  s.signed_distance = [centre, radius](const sph::Vec<3>& x) { return radius - (x - centre).norm(); };
+  s.lo = centre - sph::Vec<3>::Constant(radius);
+  s.hi = centre + sph::Vec<3>::Constant(radius);
+  return s;
+}
+
 }  // namespace coupling

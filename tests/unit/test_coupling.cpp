@@ -491,3 +491,114 @@ TEST_CASE("a restart in Bullet's contact continues bit for bit: the contact poin
   CHECK(std::abs(coupling::pose_of<2>(*whole.box).centre.y() - 0.04) < 0.005);
   CHECK(whole.world->in_contact(*whole.box));
 }
+
+// 3D: the same CoupledBodies with Bullet free in six degrees of freedom.
+namespace {
+
+sph::Settings<3> settings_3d(bool gravity) {
+  sph::Settings<3> s;
+  s.dx = Real(0.02);
+  s.eos.c0 = 20;
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  if (!gravity) s.gravity = Vec<3>::Zero();
+  return s;
+}
+
+btTransform at_3d(const btVector3& centre, const btQuaternion& rotation = btQuaternion::getIdentity()) {
+  btTransform T;
+  T.setIdentity();
+  T.setOrigin(centre);
+  T.setRotation(rotation);
+  return T;
+}
+
+}  // namespace
+
+TEST_CASE("in 3D a body at rest in still water without gravity stays put", "[coupling]") {
+  // A cube 0.1 m across, its faces on the lattice's cell faces, in the middle of a block of water
+  // at rest at rho0, with no gravity: the fluid's pressure is zero everywhere and stays so (the
+  // continuity equation changes the density only where the fluid moves), the hydrostatic
+  // virtual pressure is zero with g - a_body = 0 and the contact repulsion is zero on fluid one
+  // spacing away. So the load is zero to round-off and nothing may move: a sign or an axis mixed
+  // up between libsph and Bullet in 3D (gravity, the pose, the angular velocity) would.
+  // Not approaching_contact (body_treatment_options' default): it switches between the contact
+  // form and the full eq (15) on the sign of (v_i - v_wall) . x_ij, so a round-off velocity
+  // (1e-21 m/s after the first stage) turns on 33 m/s^2 on the fluid one spacing from a face
+  // (0.01 c0^2 chi f / dx) and kicks the cube (measured: 1.7e-5 m and 2 mm/s after 50 steps).
+  const auto s = settings_3d(false);
+  Simulation<3> sim(s);
+  auto world = std::make_shared<coupling::RigidWorld>(s.gravity);
+  REQUIRE(world->dimension() == 3);
+  const btVector3 c(0.15, 0.15, 0.15), half(0.05, 0.05, 0.05);
+  btRigidBody& cube = world->create_body(std::make_unique<btBoxShape>(half), 500 * 0.1 * 0.1 * 0.1, at_3d(c));
+  auto bodies = std::make_shared<coupling::CoupledBodies<3>>(world);
+  const auto solid = coupling::box_solid(coupling::pose_of<3>(cube), Vec<3>::Constant(Real(0.05)));
+  sph::TreatmentOptions options = coupling::body_treatment_options();
+  options.words["repulsion"] = "contact";
+  const auto index =
+      bodies->attach(sim, cube, "cube", sph::make_boundary_treatment<3>("coupled_dynamic", options), solid);
+  sph::fill_box<3>(sim.particles(), s, Vec<3>::Zero(), Vec<3>::Constant(Real(0.3)), {&solid});
+  REQUIRE(sim.particles().count(sph::Kind::fluid) == 15 * 15 * 15 - 5 * 5 * 5);
+  sim.initialize();
+  for (int n = 0; n < 50; ++n) sim.step();
+  const auto pose = coupling::pose_of<3>(cube);
+  INFO("centre moved " << (pose.centre - Vec<3>(0.15, 0.15, 0.15)).norm() << " m; load "
+                       << sim.load(index).force.transpose() << " N, torque " << sim.load(index).torque.transpose());
+  CHECK((pose.centre - Vec<3>(0.15, 0.15, 0.15)).norm() < 1e-12);
+  CHECK((pose.rotation - sph::Mat<3>::Identity()).norm() < 1e-12);
+  CHECK(pose.velocity.norm() < 1e-12);
+  CHECK(pose.omega.norm() < 1e-12);
+}
+
+TEST_CASE("in 3D a coupled body falls along -z and turns about a horizontal axis", "[coupling]") {
+  // No fluid: a box spinning about its x axis (a principal axis, so omega stays along it) falls
+  // under gravity along -z. In 2D RigidWorld would hold it in the x-y plane and stop any turn
+  // about x (the 2D test above); in 3D it must fall as z0 - g t^2 / 2 (the trapezoidal
+  // rule, exact for a constant acceleration) and turn by omega t about x, carrying its particles.
+  const auto s = settings_3d(true);
+  Simulation<3> sim(s);
+  auto world = std::make_shared<coupling::RigidWorld>(s.gravity);
+  const btVector3 c(0.2, 0.3, 1.0), half(0.05, 0.03, 0.02);
+  const double mass = 800 * 0.1 * 0.06 * 0.04, omega = 2.0;
+  btRigidBody& box = world->create_body(std::make_unique<btBoxShape>(half), mass, at_3d(c));
+  box.setAngularVelocity(btVector3(omega, 0, 0));
+  auto bodies = std::make_shared<coupling::CoupledBodies<3>>(world);
+  const auto index = bodies->attach(sim, box, "box", sph::make_boundary_treatment<3>("coupled_dynamic"),
+                                    coupling::box_solid(coupling::pose_of<3>(box), Vec<3>(0.05, 0.03, 0.02)));
+  sim.initialize();
+  const auto& P = sim.particles();
+  REQUIRE(P.size() > 0);
+  // A particle off the x axis, by id, and its offset from the centre before.
+  std::size_t k0 = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (std::abs(P.x[i].z() - c.z()) > std::abs(P.x[k0].z() - c.z())) k0 = i;
+  const std::uint32_t probe_id = P.id[k0];
+  const Vec<3> offset0 = P.x[k0] - Vec<3>(0.2, 0.3, 1.0);
+  const int steps = 1000;
+  for (int k = 0; k < steps; ++k) sim.step();
+  const double t = sim.time();
+  REQUIRE(t == Approx(steps * s.dt));
+  const auto pose = coupling::pose_of<3>(box);
+  const double exact = 1.0 - 9.81 * t * t / 2;
+  INFO("z - (z0 - g t^2 / 2) = " << pose.centre.z() - exact << " m; omega " << pose.omega.transpose());
+  CHECK(std::abs(pose.centre.z() - exact) < 2e-12);
+  CHECK(pose.centre.x() == Approx(0.2).margin(1e-12));
+  CHECK(pose.centre.y() == Approx(0.3).margin(1e-12));
+  // Turned by omega t = 0.2 rad about x: R = Rx(omega t), to round-off of Bullet's exponential map.
+  const sph::Mat<3> Rx = Eigen::AngleAxis<Real>(Real(omega * t), Vec<3>::UnitX()).toRotationMatrix();
+  INFO("|R - Rx(omega t)| = " << (pose.rotation - Rx).norm());
+  CHECK((pose.rotation - Rx).norm() < 1e-9);
+  CHECK((pose.omega - Vec<3>(omega, 0, 0)).norm() < 1e-9);
+  CHECK(sim.boundaries()[index].pose.rotation == pose.rotation);
+  // The particle turned with the body: x - c = Rx r, and its wall velocity is v_c + omega x r.
+  bool found = false;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.id[i] != probe_id) continue;
+    found = true;
+    CHECK((P.x[i] - pose.centre - Rx * offset0).norm() < 1e-9);
+    CHECK((P.v_wall[i] - pose.velocity - pose.omega.cross(P.x[i] - pose.centre)).norm() < 1e-9);
+    CHECK(std::abs(P.x[i].y() - 0.3 - offset0.y()) > 1e-3);  // it did move across y: a turn about x
+  }
+  CHECK(found);
+}

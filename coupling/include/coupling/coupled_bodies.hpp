@@ -16,11 +16,21 @@
 /// and moves the body's particles: x_k = x_c + R r_k, v_k = v_c + omega x (x_k - x_c).
 /// Kinematic bodies follow a prescribed motion and push the others through Bullet's contacts.
 ///
+/// The same code serves 2D and 3D. In 2D a body moves in the x-y plane (RigidWorld restricts it)
+/// and its mass, inertia and load are per metre of depth; in 3D it has all six degrees of freedom,
+/// its mass is in kg, its inertia a tensor in kg m^2 and the torque a vector.
+///
 /// Usage (2D):
 ///   auto world = std::make_shared<coupling::RigidWorld>(settings.gravity);  // the fluid's gravity
 ///   btRigidBody& box = world->create_body(coupling::polygon_shape(outline), mass, start);
 ///   auto bodies = std::make_shared<coupling::CoupledBodies<2>>(world);
 ///   bodies->attach(sim, box, "box", sph::make_boundary_treatment<2>("coupled_dynamic"), solid);
+/// Usage (3D, apps/examples/floating_box_3d.cpp):
+///   auto world = std::make_shared<coupling::RigidWorld>(settings.gravity);  // a Vec<3>: 3D
+///   btRigidBody& cube = world->create_body(std::make_unique<btBoxShape>(half), mass, start);
+///   auto bodies = std::make_shared<coupling::CoupledBodies<3>>(world);
+///   bodies->attach(sim, cube, "cube", sph::make_boundary_treatment<3>("coupled_dynamic"),
+///                  coupling::box_solid(coupling::pose_of<3>(cube), half));  // shapes.hpp
 /// attach() registers the driver with the simulation the first time, so create it with
 /// std::make_shared.
 #include <coupling/rigid_world.hpp>
@@ -56,7 +66,8 @@ inline sph::TreatmentOptions body_treatment_options() {
   return o;
 }
 
-/// Pose and velocities of a Bullet body's centre of mass, in libsph's terms (x-y plane in 2D).
+/// Pose and velocities of a Bullet body's centre of mass, in libsph's terms (x-y plane in 2D; in
+/// 3D the full rotation and the angular velocity vector).
 template <int D>
 sph::RigidPose<D> pose_of(const btRigidBody& body);
 

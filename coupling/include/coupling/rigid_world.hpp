@@ -7,6 +7,8 @@
 ///
 /// In 2D a body is its outline extruded over a unit depth along z (|z| <= 0.5 m), so its mass and
 /// inertia are per metre of depth, like the fluid's 2D particle masses.
+/// In 3D a body is free in all six degrees of freedom; its mass is in kg and its inertia in
+/// kg m^2 (principal moments about its centre of mass), like the fluid's particle masses rho0 dx^3.
 #include <sph/real.hpp>
 
 #include <array>
@@ -23,7 +25,8 @@ namespace coupling {
 
 class RigidWorld {
  public:
-  /// gravity in m/s^2; dimension 2 restricts every added body to the x-y plane.
+  /// gravity in m/s^2; dimension 2 restricts every added body to the x-y plane, dimension 3
+  /// leaves it free.
   RigidWorld(double gx, double gy, double gz, int dimension);
   /// The world of an SPH case: its gravity is the fluid's (Settings::gravity, z = 0 in 2D) and its
   /// dimension that of the vector, e.g. std::make_shared<RigidWorld>(settings.gravity).
@@ -34,7 +37,8 @@ class RigidWorld {
   RigidWorld& operator=(const RigidWorld&) = delete;
 
   /// Adds a body the caller owns (it must outlive the world). In 2D its motion is restricted to
-  /// the plane: linear factor (1,1,0), angular factor (0,0,1). Bodies never sleep.
+  /// the plane: linear factor (1,1,0), angular factor (0,0,1); in 3D its factors are left as they
+  /// are (Bullet's default (1,1,1): free). Bodies never sleep.
   void add(btRigidBody& body);
 
   /// Creates, adds and owns a body of the given shape: mass > 0 a dynamic body (inertia from the
@@ -44,7 +48,7 @@ class RigidWorld {
                            std::optional<std::array<double, 3>> inertia = std::nullopt);
 
   /// A static box [lo, hi] (a tank wall) that bodies touch through Bullet's contact. In 2D z
-  /// spans the unit depth.
+  /// spans the unit depth (lo[2] and hi[2] are ignored); in 3D all three are used.
   void add_static_box(const std::array<double, 3>& lo, const std::array<double, 3>& hi);
 
   /// Advances exactly one step of dt seconds (stepSimulation(dt, 0): no substeps, no
