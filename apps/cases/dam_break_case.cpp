@@ -54,6 +54,9 @@ CaseDefinition<2> dam_break_case() {
                    "wall integrated over its height (a conservation check; costs the walls' reaction sums)");
   };
   def.derive = [](ParameterSet& p) {
+    // The contact spring is generalized_wall's default here; dynamic walls (which may take it too)
+    // keep their plain form unless asked, as the studies of this case ran them.
+    if (p.string("boundary") != "generalized_wall") p.derive_default("wall_contact", std::string("off"));
     // The default probes follow the right wall, x = tank.length, at Buchner's heights.
     std::vector<Probe> probes = p.probes("probes");
     for (Probe& q : probes) q.at[0] = p.real("tank.length");

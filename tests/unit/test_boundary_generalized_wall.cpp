@@ -72,13 +72,17 @@ TEST_CASE("generalized_wall: the second stage's wall pressure is eq 27 of the mi
 }
 
 
-TEST_CASE("generalized_wall with contact: a fluid particle closer than dx to a dummy particle is pushed out, one at rest is not",
-          "[boundary][generalized_wall]") {
+TEST_CASE("wall contact spring (generalized_wall, dynamic): a fluid particle closer than dx to a wall particle is pushed out, one at rest is not",
+          "[boundary][generalized_wall][dynamic]") {
+  // The same spring (boundary/detail/contact_spring.hpp) for both treatments that fill the solid.
+  const std::string treatment = GENERATE(as<std::string>{}, "generalized_wall", "dynamic");
+  INFO("treatment " << treatment);
   // A lone particle at rho0 (p = 0) and no gravity feels no pressure from Adami's walls wherever
   // it is: that is how fluid crept into the floor at dx = 0.005 m. With contact = on the dummy
   // particle below it pushes it back (liu2012::contact_factor) once it is closer than dx; at the
   // rest position (one spacing above the dummy particle, i.e. dx/2 above the floor) nothing changes.
-  auto vertical_acceleration = [](bool contact, Real height_dx) {
+  // (dynamic: its wall particles start at rho0, p = 0, and a particle at rest does not compress them.)
+  auto vertical_acceleration = [&treatment](bool contact, Real height_dx) {
     sph::Settings<2> s;
     s.dx = Real(0.01);
     s.gravity = Vec<2>::Zero();
@@ -88,7 +92,7 @@ TEST_CASE("generalized_wall with contact: a fluid particle closer than dx to a d
     const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.3), Real(0.2)), layers * s.dx);
     sph::TreatmentOptions o;
     o.words["wall_contact"] = contact ? "on" : "off";
-    sim.add_boundary("tank", sph::make_boundary_treatment<2>("generalized_wall", o), tank);
+    sim.add_boundary("tank", sph::make_boundary_treatment<2>(treatment, o), tank);
     // Directly above the dummy particle nearest to (0.15, -dx/2), the first layer under the floor.
     auto& P = sim.particles();
     Vec<2> below(Real(0.15), -s.dx / 2);

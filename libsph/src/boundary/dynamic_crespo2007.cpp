@@ -1,4 +1,5 @@
 #include <sph/boundary/dynamic_crespo2007.hpp>
+#include <sph/boundary/detail/contact_spring.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
 #include <algorithm>
@@ -80,6 +81,11 @@ void DynamicBoundary<D>::after_density_update(StageContext<D>& ctx) {
   const Real rho0 = ctx.settings.eos.rho0;
   for (std::uint32_t b : ctx.members)
     if (P.rho[b] < rho0) P.rho[b] = rho0;
+}
+
+template <int D>
+void DynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
+  if (contact_) add_contact_spring(ctx);
 }
 
 template class DynamicBoundary<2>;

@@ -1,5 +1,5 @@
 #include <sph/boundary/generalized_wall_adami2012.hpp>
-#include <sph/boundary/detail/repulsive_force_liu2012.hpp>
+#include <sph/boundary/detail/contact_spring.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
 #include <algorithm>
@@ -49,23 +49,7 @@ void GeneralizedWallBoundary<D>::update_virtual(StageContext<D>& ctx) {
 
 template <int D>
 void GeneralizedWallBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
-  if (!contact_) return;
-  // Scattered from the dummy particles to the fluid closer than dx, in member order on one
-  // thread (the same sum whatever the thread count); the reaction goes on the wall or body.
-  auto& P = ctx.particles;
-  const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
-  const Real dd2 = dd * dd;
-  for (std::uint32_t w : ctx.members) {
-    for (std::uint32_t i : ctx.neighbours.neighbours(w)) {
-      if (P.kind[i] != Kind::fluid) continue;
-      const Vec<D> xiw = P.x[i] - P.x[w];
-      const Real r2 = xiw.squaredNorm();
-      if (!(r2 < dd2)) continue;
-      const Vec<D> a = liu2012::contact_factor(std::sqrt(r2), c0, dd, h) * xiw;
-      ctx.acceleration[i] += a;
-      ctx.wall_force[w] -= P.m[i] * a;
-    }
-  }
+  if (contact_) add_contact_spring(ctx);
 }
 
 template class GeneralizedWallBoundary<2>;

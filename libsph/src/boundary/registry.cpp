@@ -124,9 +124,12 @@ const std::vector<Registration<D>>& registry() {
       {"dynamic",
        {word_option("wall_diffusion", {"off", "on"}, "off",
                     "the fluid's density diffusion (density_diffusion, delta) also acts on the wall particles' density, "
-                    "which then relaxes toward the water above them instead of keeping an impact's compression")},
+                    "which then relaxes toward the water above them instead of keeping an impact's compression"),
+        word_option("wall_contact", {"off", "on"}, "off",
+                    "each wall particle also pushes fluid closer to it than dx with the contact form of the soft "
+                    "repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)")},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
-         return std::make_unique<DynamicBoundary<D>>(v.word("wall_diffusion") == "on");
+         return std::make_unique<DynamicBoundary<D>>(v.word("wall_diffusion") == "on", v.word("wall_contact") == "on");
        }},
       {"repulsive_lj",
        {number_option("lj_strength", 30, 0, 1e9, "m^2/s^2", "D of eq (10), of the order of the largest velocity squared")},

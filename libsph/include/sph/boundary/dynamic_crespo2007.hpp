@@ -14,6 +14,11 @@
 /// back once a fast flow has compressed it and moved on, so the floor under a passed surge keeps
 /// the impact's pressure and pushes the water off itself (docs/boundary_treatments.md,
 /// "Near the floor after the surge").
+///
+/// With `contact` (the treatment option wall_contact) each wall particle also pushes fluid closer
+/// to it than dx with the contact spring (boundary/detail/contact_spring.hpp), as generalized_wall
+/// may: the pressure's push fades at contact, and a lone splash particle thrown at the obstacle
+/// case's left wall reached its surface (docs/dam_break_obstacle.md).
 #include <sph/boundary/boundary_treatment.hpp>
 
 namespace sph {
@@ -21,7 +26,7 @@ namespace sph {
 template <int D>
 class DynamicBoundary final : public BoundaryTreatment<D> {
  public:
-  explicit DynamicBoundary(bool diffused = false) : diffused_(diffused) {}
+  explicit DynamicBoundary(bool diffused = false, bool contact = false) : diffused_(diffused), contact_(contact) {}
   std::string_view name() const override { return "dynamic"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
@@ -31,9 +36,10 @@ class DynamicBoundary final : public BoundaryTreatment<D> {
   void update_virtual(StageContext<D>& ctx) override;
   void density_rates(StageContext<D>& ctx) override;
   void after_density_update(StageContext<D>& ctx) override;
+  void add_fluid_forces(StageContext<D>& ctx) override;
 
  private:
-  bool diffused_;
+  bool diffused_, contact_;
 };
 
 extern template class DynamicBoundary<2>;
