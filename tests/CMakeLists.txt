@@ -5,9 +5,10 @@ add_executable(unit_tests main.cpp ${UNIT_SOURCES})
 target_link_libraries(unit_tests PRIVATE sph sph_case coupling hdf5::hdf5 Catch2::Catch2 sph_warnings)
 target_compile_definitions(unit_tests PRIVATE SPH_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/data"
                            SPH_BAD_INPUTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/bad_inputs"
-                           SPH_DAM_BREAK_APP="$<TARGET_FILE:dam_break>" SPH_WATER_ENTRY_APP="$<TARGET_FILE:water_entry>")
+                           SPH_DAM_BREAK_APP="$<TARGET_FILE:dam_break>" SPH_WATER_ENTRY_APP="$<TARGET_FILE:water_entry>"
+                           SPH_DAM_BREAK_3D_APP="$<TARGET_FILE:dam_break_3d>")
 # The kill-and-resume and bad-input tests run the apps as separate processes.
-add_dependencies(unit_tests dam_break water_entry)
+add_dependencies(unit_tests dam_break water_entry dam_break_3d)
 # One OpenMP thread per test: ctest -j2 runs two at once on two cores (tests that compare thread
 # counts set them themselves).
 catch_discover_tests(unit_tests TEST_PREFIX "unit: " PROPERTIES LABELS unit ENVIRONMENT OMP_NUM_THREADS=1)

@@ -38,7 +38,7 @@ struct BadFile {
 }  // namespace
 
 TEST_CASE("bad case files: exit 2, one message naming the file, key and value, nothing written", "[bad_inputs]") {
-  const std::string dam_break = SPH_DAM_BREAK_APP, water_entry = SPH_WATER_ENTRY_APP;
+  const std::string dam_break = SPH_DAM_BREAK_APP, water_entry = SPH_WATER_ENTRY_APP, dam_break_3d = SPH_DAM_BREAK_3D_APP;
   const std::vector<BadFile> cases = {
       {dam_break, "syntax.toml", {"TOML syntax error", "line 1"}},
       {dam_break, "wrong_type.toml", {"'dx'", "'fine'", "line 2"}},
@@ -51,6 +51,7 @@ TEST_CASE("bad case files: exit 2, one message naming the file, key and value, n
       {dam_break, "probe_outside.toml", {"outside", "(4, 0.1)"}},
       {water_entry, "body_through_floor.toml", {"body.gap = -0.7", "through the floor", "line 2"}},
       {water_entry, "body_through_wall.toml", {"body.x = 1.96", "outside the tank", "line 2"}},
+      {dam_break_3d, "box_outside_tank_3d.toml", {"box.lo = [3.1, 0.3, 0]", "leaves the tank", "line 2"}},
   };
   for (const auto& c : cases) {
     const fs::path file = corpus / c.file;
@@ -68,7 +69,7 @@ TEST_CASE("bad case files: exit 2, one message naming the file, key and value, n
 
 TEST_CASE("bad checkpoints given to --restart: exit 2 naming the file; the run's folder is left as it was",
           "[bad_inputs]") {
-  const std::string dam_break = SPH_DAM_BREAK_APP, water_entry = SPH_WATER_ENTRY_APP;
+  const std::string dam_break = SPH_DAM_BREAK_APP, water_entry = SPH_WATER_ENTRY_APP, dam_break_3d = SPH_DAM_BREAK_3D_APP;
   const std::vector<std::string> coarse = {"--set", "dx=0.05", "--set", "end_time=0.02", "--set",
                                            "output.figures=false", "--set", "output.checkpoint_interval=0.01"};
   // A good run to break, and checkpoints of another case and of another dimension.
