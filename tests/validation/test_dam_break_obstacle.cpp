@@ -14,6 +14,8 @@
 
 #include "cases/dam_break_obstacle_case.hpp"
 
+#include "running_mean_peak.hpp"
+
 #include <sph/io/time_series.hpp>
 
 #include <algorithm>
@@ -35,23 +37,7 @@ struct ObstacleRun {
   double wall_seconds = 0;
 };
 
-/// Peak of the centred running mean over `window` seconds of column `col`.
-std::pair<double, double> mean_peak(const io::TimeSeries& s, std::size_t col, double window) {
-  const auto& r = s.rows();
-  double best = -1e300, at = 0, sum = 0;
-  std::size_t lo = 0, hi = 0;
-  for (const auto& row : r) {
-    const double t = row[0];
-    while (hi < r.size() && r[hi][0] <= t + window / 2) sum += r[hi++][col];
-    while (r[lo][0] < t - window / 2) sum -= r[lo++][col];
-    const double m = sum / double(hi - lo);
-    if (m > best) {
-      best = m;
-      at = t;
-    }
-  }
-  return {best, at};
-}
+using test::mean_peak;
 
 ObstacleRun run_obstacle(double dx) {
   static const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
