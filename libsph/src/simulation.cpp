@@ -49,7 +49,49 @@ std::int32_t Simulation<D>::add_body(const std::string& name, std::unique_ptr<Bo
     P.v_wall[i] = pose.velocity_at(P.x[i]);
     P.v[i] = P.v_wall[i];
   }
+  check_body_overlap(body);
   return body;
+}
+
+template <int D>
+void Simulation<D>::check_body_overlap(std::int32_t body) const {
+  // Two solids overlap when a particle laid in one lies inside the other: every treatment lays
+  // its particles inside its own solid, so this finds any overlap deeper than the particles'
+  // depth, and the tolerance dx/4 keeps a body that only touches a wall (surface on surface,
+  // particles on the surface at round-off) from being refused. Both ways, for the case where one
+  // solid is thinner than the other's particle layers.
+  const auto& P = particles_;
+  const Real tolerance = settings_.dx / 4;
+  const auto& nb = boundaries_[static_cast<std::size_t>(body)];
+  auto depth_in = [](const Boundary<D>& b, const Vec<D>& x) {
+    return b.solid.signed_distance(b.rigid ? b.initial_pose.to_lab(b.pose.to_body(x)) : x);
+  };
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (P.kind[i] == Kind::fluid) continue;
+    const std::int32_t owner = P.body[i];
+    if (owner == body) {
+      for (std::int32_t o = 0; o < body; ++o) {
+        const auto& ob = boundaries_[static_cast<std::size_t>(o)];
+        if (!ob.solid.signed_distance) continue;
+        const Real d = depth_in(ob, P.x[i]);
+        if (d > tolerance) {
+          std::ostringstream msg;
+          msg << "add_body '" << nb.name << "': it overlaps '" << ob.name << "' (its particle at (" << P.x[i].transpose()
+              << ") m is " << d << " m inside '" << ob.name << "'; dx = " << settings_.dx << " m)";
+          throw std::invalid_argument(msg.str());
+        }
+      }
+    } else if (owner < body && nb.solid.signed_distance) {
+      const Real d = depth_in(nb, P.x[i]);
+      if (d > tolerance) {
+        const auto& ob = boundaries_[static_cast<std::size_t>(owner)];
+        std::ostringstream msg;
+        msg << "add_body '" << nb.name << "': it overlaps '" << ob.name << "' (a particle of '" << ob.name << "' at ("
+            << P.x[i].transpose() << ") m is " << d << " m inside '" << nb.name << "'; dx = " << settings_.dx << " m)";
+        throw std::invalid_argument(msg.str());
+      }
+    }
+  }
 }
 
 template <int D>
@@ -73,6 +115,7 @@ std::int32_t Simulation<D>::add_body(const std::string& name, std::unique_ptr<Bo
   b.initial_pose = pose;
   b.pose = pose;
   boundaries_.push_back(std::move(b));
+  check_body_overlap(body);
   return body;
 }
 

@@ -83,14 +83,17 @@ class Simulation {
                             const SolidGeometry<D>& solid);
   /// Adds a rigid body whose particles the treatment lays now from `solid` (lab frame, the body at
   /// `pose`); its particles keep their body coordinates, and the fluid's load on it is evaluated
-  /// at every stage. Returns its body index.
+  /// at every stage. Returns its body index. Throws std::invalid_argument, naming both, if the
+  /// body overlaps a wall or body added before it (a particle of one more than dx/4 inside the
+  /// other's solid).
   std::int32_t add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
                         const SolidGeometry<D>& solid, const RigidPose<D>& pose);
   /// The same from your own virtual particles (e.g. sampled from a CAD surface) instead of a
   /// solid: each with its kind (as the treatment expects: `dynamic` for dynamic, `repulsive` and
   /// `ghost` for coupled_dynamic, ...) and its surface normal pointing into the fluid, in the lab
   /// frame with the body at `pose`; mass rho0 dx^D each. Without a solid, fluid_inside_walls()
-  /// cannot check this body.
+  /// cannot check this body, and only its particles are checked against the solids added before
+  /// it (std::invalid_argument if one is more than dx/4 inside one).
   std::int32_t add_body(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
                         const std::vector<VirtualParticle<D>>& own, const RigidPose<D>& pose);
   /// Moves a body's virtual particles rigidly to `pose` (position R x_body, normal R normal_body,
@@ -162,6 +165,7 @@ class Simulation {
 
  private:
   void rebuild_neighbours();
+  void check_body_overlap(std::int32_t body) const;  // add_body's check against the earlier boundaries
   bool keeps_neighbour_list() const;  // a skin, and no treatment that searches every step
   bool neighbour_list_holds() const;
   void build_neighbour_list(bool permute);
