@@ -25,7 +25,11 @@ CaseDefinition<2> dam_break_obstacle_case() {
       "Dam break against a sharp-edged obstacle (Liu, Shao & Chang 2012, sec. 5.2): pressure at P1, P2 on the "
       "obstacle's 45-degree face; lengths in units of obstacle.height (Ho).";
   def.defaults.dx = 0.01;
-  def.defaults.c0 = 50;  // the paper, section 5.2
+  // Twice the paper's 50 m/s (section 5.2): the jet off the apex reaches 10-15 m/s, a Mach number of
+  // 0.2-0.3 at c0 = 50, and a particle striking a wall at U runs about U h / c0 into it before the
+  // wall's pressure stops it; at 50 m/s both treatments let a particle in at dx = 0.01 m, at 100 m/s
+  // neither does at dx = 0.04-0.01 m (docs/dam_break_obstacle.md, *Crossings*).
+  def.defaults.c0 = 100;
   def.defaults.end_time = 1.7;
   def.defaults.snapshot_interval = 0.05;
   def.defaults.snapshot_times = {0.37, 0.8, 1.31, 1.67};  // the paper's Figure 12

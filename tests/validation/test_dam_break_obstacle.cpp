@@ -1,15 +1,16 @@
 // Dam break against a sharp-edged obstacle (Liu, Shao & Chang 2012, section 5.2) at coarse
-// resolution with the paper's coupled dynamic treatment, to t = 0.6 s (the first impact on the
-// obstacle's face peaks at P1 near t = 0.44 s): no fluid particle may enter the obstacle or leave
-// the tank, and the P1 peak at dx = 0.04 and 0.02 m must agree within the bound justified below
-// from the finer runs of docs/dam_break_obstacle.md.
+// resolution with the paper's coupled dynamic treatment and the case's default c0 = 100 m/s, to
+// t = 0.6 s (the first impact on the obstacle's face peaks at P1 near t = 0.45 s): no fluid particle
+// may enter the obstacle or leave the tank, and the P1 peak at dx = 0.04 and 0.02 m must agree
+// within the bound justified below from the finer runs of docs/dam_break_obstacle.md.
 //
-// The peak is that of P1's running mean over 10 ms = Ho / c0, the time sound takes to cross the
-// obstacle's height: the raw samples carry a water-hammer spike of order rho c0 U (1000 x 50 x 6 =
-// 300 kPa; 294 kPa at dx = 0.01 m) whose height is set by the artificial sound speed and which
-// changes with dx without settling (raw peaks 110, 159, 294, 206 kPa at dx = 0.04, 0.02, 0.01,
-// 0.005 m). The 10 ms mean settles under the dynamic treatment but not under the paper-strict
-// coupled one tested here (docs/dam_break_obstacle.md, "Results"): see the bound.
+// The peak is that of P1's running mean over 10 ms (Ho / 50 m/s, the time sound crossed the
+// obstacle's height at the paper's c0, kept so that runs at either c0 compare): the raw samples
+// carry a water-hammer spike of order rho c0 U (1000 x 100 x 6 = 600 kPa; 397 kPa at dx = 0.01 m)
+// whose height is set by the artificial sound speed and which changes with dx without settling
+// (raw peaks 265, 216, 397 kPa at dx = 0.04, 0.02, 0.01 m). The 10 ms mean settles: 139.1, 133.0,
+// 138.0 kPa at dx = 0.04, 0.02, 0.01 m (at c0 = 50 m/s it did not: 84.1, 119.5, 127.7, 77.1 kPa
+// down to dx = 0.005 m).
 #include <catch2/catch.hpp>
 
 #include "cases/dam_break_obstacle_case.hpp"
@@ -93,21 +94,21 @@ TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obst
   const double rel = std::abs(coarse.p1_peak - fine.p1_peak) / fine.p1_peak;
   INFO("P1 peak (10 ms mean): " << coarse.p1_peak / 1000 << " kPa at dx = 0.04 m, " << fine.p1_peak / 1000
                                 << " kPa at dx = 0.02 m, relative difference " << rel);
-  // The bound, from the finer data (docs/dam_break_obstacle.md, coupled_dynamic, 10 ms-mean P1
-  // peak 84.1, 119.5, 127.7, 77.1 kPa at dx = 0.04, 0.02, 0.01, 0.005 m):
-  // - resolution: each halving of dx moved the peak by 35.4, 8.2 and -50.6 kPa, up to 40% of the
-  //   larger of the pair (0.01 -> 0.005 m; the impact on the face is a free surface meeting an
-  //   inclined wall, whose pressure is sensitive to the local angle and arrival of the front);
+  // The bound, from the runs at c0 = 100 m/s (docs/dam_break_obstacle.md, *Results*, and *How much
+  // a peak moves for reasons other than dx*; 10 ms-mean P1 peak 139.1, 133.0, 138.0 kPa at
+  // dx = 0.04, 0.02, 0.01 m):
+  // - resolution: each halving of dx moved the peak by -4.4% and +3.8%;
   // - spread at fixed dx: changes that leave the physics alone or nearly (time step cfl_sound
-  //   0.2 -> 0.15, c0 50 -> 51 m/s, h 1.33 -> 1.3 dx) moved the dx = 0.04 m peak over 71.5-101.1
-  //   kPa and the dx = 0.02 m one over 116.6-130.3 kPa. The widest gap these allow,
-  //   (130.3 - 71.5) / 130.3 = 45.1%, is the bound (nominal runs: 29.7%; the matched variants:
-  //   13-43%), which also covers the 40% one resolution step moved the finest pair.
-  CHECK(rel < 0.46);
-  // And the dx = 0.02 m peak stays within what the finer runs read, 77.1-127.7 kPa, widened by the
-  // 9% the variations above moved it (116.6-130.3 kPa about 119.5): 70.2-139.2 kPa. (The earlier
-  // check that the coarser run reads lower was dropped: dx = 0.005 m reads 40% below 0.01 m.)
-  INFO("dx = 0.02 m P1 peak against the finer runs' 77.1-127.7 kPa widened by 9%: " << fine.p1_peak / 1000);
-  CHECK(fine.p1_peak > 0.91 * 77.1e3);
-  CHECK(fine.p1_peak < 1.09 * 127.7e3);
+  //   0.2 -> 0.15, c0 100 -> 101 m/s, h 1.33 -> 1.3 dx, probe sampling 0.2 -> 0.1 ms) moved the
+  //   dx = 0.04 m peak over 129.4-139.1 kPa and the dx = 0.02 m one over 125.2-133.0 kPa. The
+  //   widest gap these allow between the two, (139.1 - 125.2) / 125.2 = 11.1%, is the bound; it
+  //   also covers both resolution steps. (The native build, -march=native, reads 139.1 and 133.0
+  //   as the portable one.)
+  CHECK(rel < 0.12);
+  // And the dx = 0.02 m peak lies within what the dx = 0.01 m run reads, 138.0 kPa, give or take
+  // the resolution step from 0.02 to 0.01 m (3.8%) plus the widest move of a variant at fixed dx
+  // (139.1 -> 129.4 kPa, 7.0%): 11%, 122.8-153.2 kPa.
+  INFO("dx = 0.02 m P1 peak against the dx = 0.01 m run's 138.0 kPa +- 11%: " << fine.p1_peak / 1000);
+  CHECK(fine.p1_peak > 0.89 * 138.0e3);
+  CHECK(fine.p1_peak < 1.11 * 138.0e3);
 }
