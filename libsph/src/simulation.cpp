@@ -236,9 +236,11 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     }
     auto& b = boundaries_.at(static_cast<std::size_t>(particles_.body[i]));
     b.members.push_back(static_cast<std::uint32_t>(i));
-    // Bit 0: a neighbour in the fluid's sums; bit 1: the fluid's tension stays out of the pair.
+    // Bit 0: a neighbour in the fluid's sums; bit 1: the fluid's tension stays out of the pair;
+    // bit 2: the continuity sum takes it at the wall's velocity.
     const bool tension = settings_.wall_tension && b.treatment->fluid_tension_enters();
-    in_sums_[i] = b.treatment->in_fluid_sums(k) ? (tension ? 1 : 3) : 0;
+    const int wall_velocity = b.treatment->continuity_takes_wall_velocity() ? 4 : 0;
+    in_sums_[i] = b.treatment->in_fluid_sums(k) ? std::uint8_t((tension ? 1 : 3) | wall_velocity) : 0;
     evolves_rho_[i] = b.treatment->evolves_density() ? 1 : 0;
   }
   for (auto& b : boundaries_) {

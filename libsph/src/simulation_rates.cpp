@@ -114,7 +114,8 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
         const Vec<D> vij = vi - P.v[j];
         const Real mj = P.m[j];
         const Real inv_r2_eta2 = Real(1) / (r2 + k.eta2);
-        dr += mj * vij.dot(grad);  // eq (5)
+        // eq (5); a treatment may have its particles enter it at the wall's velocity (in_sums bit 2)
+        dr += mj * ((in_sums[j] & 4) ? Vec<D>(vi - P.v_wall[j]) : vij).dot(grad);
         a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, inv_r2_eta2, vij, grad, F, rhoi, P.rho[j],
                                   (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
         if constexpr (DIFFUSION) {

@@ -120,3 +120,69 @@ TEST_CASE("wall contact spring (generalized_wall, dynamic): a fluid particle clo
   CHECK(vertical_acceleration(true, Real(0.52)) == vertical_acceleration(false, Real(0.52)));
 }
 
+
+namespace {
+
+/// Keeps the fluid's densities at the midpoint of the first step, rho^n + dt/2 drho^n: they
+/// carry the continuity sum of the first stage alone.
+struct MidpointDensities final : sph::BodyDriver<2> {
+  std::vector<Real> rho;
+  void advance(sph::Simulation<2>& sim, double, double, bool final) override {
+    if (!final && rho.empty()) rho = sim.particles().rho;
+  }
+};
+
+/// The fluid's midpoint densities of one step of a sheared layer (v_x = 1 + 2 y m/s) on a
+/// generalized_wall floor with the given slip and continuity_velocity.
+std::vector<Real> sheared_layer_midpoint(const std::string& slip, const std::string& continuity) {
+  sph::Settings<2> s;
+  s.dx = Real(0.02);
+  s.eos.c0 = 20;
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  sph::Simulation<2> sim(s);
+  const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.3)), 3 * s.h());
+  sph::TreatmentOptions o;
+  o.words["slip"] = slip;
+  o.words["continuity_velocity"] = continuity;
+  sim.add_boundary("tank", sph::make_boundary_treatment<2>("generalized_wall", o), tank);
+  sph::fill_box<2>(sim.particles(), s, Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.2)));
+  sph::set_hydrostatic<2>(sim.particles(), s, Real(0.2));
+  auto& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::fluid) P.v[i] = Vec<2>(1 + 2 * P.x[i].y(), 0);
+  auto driver = std::make_shared<MidpointDensities>();
+  sim.add_driver(driver);
+  sim.initialize();
+  sim.step();
+  std::vector<Real> fluid;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == Kind::fluid) fluid.push_back(driver->rho[i]);
+  return fluid;
+}
+
+}  // namespace
+
+TEST_CASE("generalized_wall, continuity_velocity = wall: the no-slip velocity stays out of the continuity sum",
+          "[boundary][generalized_wall]") {
+  // With no slip the dummy particles carry 2 v_wall - v_fluid (Adami et al. 2012, eq 22) for the
+  // viscous terms. With continuity_velocity = wall the continuity sum (eq 5) takes them at the
+  // wall's own velocity, as under free slip, so the first stage's density rates are those of the
+  // free-slip wall, bit for bit; with the default (no_slip) the sheared layer's bottom rows see the
+  // mirrored velocity and their rates differ.
+  boundary_tests::OneThread one;
+  const auto free_slip = sheared_layer_midpoint("free_slip", "no_slip");
+  const auto wall = sheared_layer_midpoint("no_slip", "wall");
+  const auto mirrored = sheared_layer_midpoint("no_slip", "no_slip");
+  REQUIRE(free_slip.size() == wall.size());
+  REQUIRE(free_slip.size() == mirrored.size());
+  std::size_t same = 0, differ = 0;
+  for (std::size_t k = 0; k < free_slip.size(); ++k) {
+    same += wall[k] == free_slip[k];
+    differ += mirrored[k] != free_slip[k];
+  }
+  INFO(free_slip.size() << " fluid particles: " << same << " bit-identical with continuity_velocity = wall, "
+                        << differ << " different with the default");
+  CHECK(same == free_slip.size());
+  CHECK(differ > 20);  // at least the bottom row (20 particles across 0.4 m at dx = 0.02 m)
+}

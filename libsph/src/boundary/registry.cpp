@@ -140,9 +140,14 @@ const std::vector<Registration<D>>& registry() {
        {slip_option,
         word_option("wall_contact", {"off", "on"}, "off",
                     "each dummy particle also pushes fluid closer to it than dx with the contact form of the soft "
-                    "repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)")},
+                    "repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)"),
+        word_option("continuity_velocity", {"no_slip", "wall"}, "no_slip",
+                    "velocity of the dummy particles in the fluid's continuity sum with no slip: their no-slip "
+                    "extrapolation (as in the viscous terms) or the wall's own (the extrapolation then in the "
+                    "viscous terms only)")},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
-         return std::make_unique<GeneralizedWallBoundary<D>>(v.word("slip") == "no_slip", v.word("wall_contact") == "on");
+         return std::make_unique<GeneralizedWallBoundary<D>>(v.word("slip") == "no_slip", v.word("wall_contact") == "on",
+                                                              v.word("continuity_velocity") == "wall");
        }},
       {"ghost_mirror",
        {slip_option},

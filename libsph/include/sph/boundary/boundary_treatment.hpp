@@ -72,6 +72,10 @@ class BoundaryTreatment {
   /// particles (when Settings::wall_tension allows it at all). A treatment whose particles are
   /// images of the fluid says no: an image of a particle in tension would draw it across the wall.
   virtual bool fluid_tension_enters() const { return true; }
+  /// Whether the fluid's continuity sum (eq 5) takes this treatment's particles at the wall's own
+  /// velocity (ParticleSet::v_wall) instead of the velocity update_virtual() gave them; that one
+  /// (a no-slip extrapolation) then enters the viscous terms only.
+  virtual bool continuity_takes_wall_velocity() const { return false; }
 
   /// Once per step (and once in Simulation::initialize), after any reordering of the particles
   /// and before the neighbour search: the place to move virtual particles that follow the fluid.

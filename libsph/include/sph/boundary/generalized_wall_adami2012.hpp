@@ -27,7 +27,12 @@ namespace sph {
 template <int D>
 class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
  public:
-  GeneralizedWallBoundary(bool no_slip, bool contact) : no_slip_(no_slip), contact_(contact) {}
+  /// `continuity_wall`: with no slip, the fluid's continuity sum takes the dummy particles at the
+  /// wall's velocity and their no-slip velocity enters the viscous terms only (as TrixiParticles
+  /// keeps it, in a separate wall-velocity field of its viscosity model); otherwise the no-slip
+  /// velocity enters every term.
+  GeneralizedWallBoundary(bool no_slip, bool contact, bool continuity_wall = false)
+      : no_slip_(no_slip), contact_(contact), continuity_wall_(continuity_wall) {}
   std::string_view name() const override { return "generalized_wall"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
@@ -35,9 +40,10 @@ class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
   void add_fluid_forces(StageContext<D>& ctx) override;
+  bool continuity_takes_wall_velocity() const override { return no_slip_ && continuity_wall_; }
 
  private:
-  bool no_slip_, contact_;
+  bool no_slip_, contact_, continuity_wall_;
 };
 
 extern template class GeneralizedWallBoundary<2>;
