@@ -8,9 +8,10 @@
 // obstacle's height at the paper's c0, kept so that runs at either c0 compare): the raw samples
 // carry a water-hammer spike of order rho c0 U (1000 x 100 x 6 = 600 kPa; 397 kPa at dx = 0.01 m)
 // whose height is set by the artificial sound speed and which changes with dx without settling
-// (raw peaks 265, 216, 397 kPa at dx = 0.04, 0.02, 0.01 m). The 10 ms mean settles: 139.1, 133.0,
-// 138.0 kPa at dx = 0.04, 0.02, 0.01 m (at c0 = 50 m/s it did not: 84.1, 119.5, 127.7, 77.1 kPa
-// down to dx = 0.005 m).
+// (raw peaks 265, 216, 397, 455 kPa at dx = 0.04, 0.02, 0.01, 0.005 m). The 10 ms mean reads
+// 139.1, 133.0, 138.0 kPa at dx = 0.04, 0.02, 0.01 m and then 93.6 kPa at 0.005 m: it is not
+// settled (at c0 = 50 m/s: 84.1, 119.5, 127.7, 77.1 kPa), so the test is a guard of the method at
+// the CI resolutions, not a convergence check.
 #include <catch2/catch.hpp>
 
 #include "cases/dam_break_obstacle_case.hpp"
@@ -95,20 +96,21 @@ TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obst
   INFO("P1 peak (10 ms mean): " << coarse.p1_peak / 1000 << " kPa at dx = 0.04 m, " << fine.p1_peak / 1000
                                 << " kPa at dx = 0.02 m, relative difference " << rel);
   // The bound, from the runs at c0 = 100 m/s (docs/dam_break_obstacle.md, *Results*, and *How much
-  // a peak moves for reasons other than dx*; 10 ms-mean P1 peak 139.1, 133.0, 138.0 kPa at
-  // dx = 0.04, 0.02, 0.01 m):
-  // - resolution: each halving of dx moved the peak by -4.4% and +3.8%;
+  // a peak moves for reasons other than dx*; 10 ms-mean P1 peak 139.1, 133.0, 138.0, 93.6 kPa at
+  // dx = 0.04, 0.02, 0.01, 0.005 m):
+  // - resolution: each halving of dx moved the peak by -4.4%, +3.8% and then -32% (0.01 -> 0.005
+  //   m, where the dynamic walls' peak falls too, 113.2 -> 88.5 kPa: the two treatments meet there);
   // - spread at fixed dx: changes that leave the physics alone or nearly (time step cfl_sound
   //   0.2 -> 0.15, c0 100 -> 101 m/s, h 1.33 -> 1.3 dx, probe sampling 0.2 -> 0.1 ms) moved the
   //   dx = 0.04 m peak over 129.4-139.1 kPa and the dx = 0.02 m one over 125.2-133.0 kPa. The
   //   widest gap these allow between the two, (139.1 - 125.2) / 125.2 = 11.1%, is the bound; it
-  //   also covers both resolution steps. (The native build, -march=native, reads 139.1 and 133.0
-  //   as the portable one.)
+  //   covers the two resolution steps at these dx, not the one below them. (The native build,
+  //   -march=native, reads 139.1 and 133.0 as the portable one.)
   CHECK(rel < 0.12);
-  // And the dx = 0.02 m peak lies within what the dx = 0.01 m run reads, 138.0 kPa, give or take
-  // the resolution step from 0.02 to 0.01 m (3.8%) plus the widest move of a variant at fixed dx
-  // (139.1 -> 129.4 kPa, 7.0%): 11%, 122.8-153.2 kPa.
-  INFO("dx = 0.02 m P1 peak against the dx = 0.01 m run's 138.0 kPa +- 11%: " << fine.p1_peak / 1000);
-  CHECK(fine.p1_peak > 0.89 * 138.0e3);
-  CHECK(fine.p1_peak < 1.11 * 138.0e3);
+  // And the dx = 0.02 m peak lies within what the finer runs read, 93.6-138.0 kPa (dx = 0.005 and
+  // 0.01 m), widened by the widest move of a variant at fixed dx (139.1 -> 129.4 kPa, 7.0%):
+  // 87.0-147.7 kPa.
+  INFO("dx = 0.02 m P1 peak against the finer runs' 93.6-138.0 kPa widened by 7%: " << fine.p1_peak / 1000);
+  CHECK(fine.p1_peak > 0.93 * 93.6e3);
+  CHECK(fine.p1_peak < 1.07 * 138.0e3);
 }
