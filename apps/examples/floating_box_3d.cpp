@@ -4,7 +4,7 @@
 //                   [--repulsion approaching_contact] [--threads N]
 //
 // A cube 0.15 m across of the given density (kg/m^3), tilted by --tilt rad about the x axis, is
-// released just above still water 0.3 m deep in a tank 0.6 m x 0.6 m (0.45 m high). The cube is
+// released just above still water 0.3 m deep in a tank 0.6 m x 0.6 m (0.55 m high). The cube is
 // an ordinary btRigidBody (a btBoxShape; in 3D its mass is in kg and its inertia a tensor, like
 // the fluid's particle masses rho0 dx^3) free in all six degrees of freedom;
 // coupling::CoupledBodies<3> lays its virtual particles with the coupled dynamic treatment and
@@ -76,7 +76,9 @@ int main(int argc, char** argv) {
   if (threads > 0) omp_set_num_threads(threads);
   using sph::Real;
   using sph::Vec;
-  const double length = 0.6, width = 0.6, height = 0.45, depth = 0.3, edge = 0.15;
+  // 0.55 m high: tilted by 0.2 rad and released dx above the water the cube's top edge is at
+  // 0.50 m (at 0.45 m, the height until 2026-12-17, it reached into the lid, which add_body now refuses).
+  const double length = 0.6, width = 0.6, height = 0.55, depth = 0.3, edge = 0.15;
 
   // 1. The SPH side: settings (gravity along -z in 3D), the tank as a fixed boundary.
   sph::Settings<3> s;
