@@ -63,33 +63,26 @@ void Simulation<D>::check_body_overlap(std::int32_t body) const {
   const auto& P = particles_;
   const Real tolerance = settings_.dx / 4;
   const auto& nb = boundaries_[static_cast<std::size_t>(body)];
-  auto depth_in = [](const Boundary<D>& b, const Vec<D>& x) {
-    return b.solid.signed_distance(b.rigid ? b.initial_pose.to_lab(b.pose.to_body(x)) : x);
+  // The particle i, laid by `owner`, lies in the solid of `holder`.
+  auto refuse = [&](std::size_t i, const Boundary<D>& owner, const Boundary<D>& holder, Real depth) {
+    const auto& other = &owner == &nb ? holder : owner;
+    std::ostringstream msg;
+    msg << "add_body '" << nb.name << "': it overlaps '" << other.name << "' (a particle of '" << owner.name
+        << "' at (" << P.x[i].transpose() << ") m is " << depth << " m inside '" << holder.name << "'; dx = "
+        << settings_.dx << " m)";
+    throw std::invalid_argument(msg.str());
   };
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] == Kind::fluid) continue;
-    const std::int32_t owner = P.body[i];
-    if (owner == body) {
+    if (P.kind[i] == Kind::fluid || P.body[i] > body) continue;
+    const auto& owner = boundaries_[static_cast<std::size_t>(P.body[i])];
+    if (P.body[i] == body) {
       for (std::int32_t o = 0; o < body; ++o) {
         const auto& ob = boundaries_[static_cast<std::size_t>(o)];
         if (!ob.solid.signed_distance) continue;
-        const Real d = depth_in(ob, P.x[i]);
-        if (d > tolerance) {
-          std::ostringstream msg;
-          msg << "add_body '" << nb.name << "': it overlaps '" << ob.name << "' (its particle at (" << P.x[i].transpose()
-              << ") m is " << d << " m inside '" << ob.name << "'; dx = " << settings_.dx << " m)";
-          throw std::invalid_argument(msg.str());
-        }
+        if (const Real d = ob.depth_of(P.x[i]); d > tolerance) refuse(i, owner, ob, d);
       }
-    } else if (owner < body && nb.solid.signed_distance) {
-      const Real d = depth_in(nb, P.x[i]);
-      if (d > tolerance) {
-        const auto& ob = boundaries_[static_cast<std::size_t>(owner)];
-        std::ostringstream msg;
-        msg << "add_body '" << nb.name << "': it overlaps '" << ob.name << "' (a particle of '" << ob.name << "' at ("
-            << P.x[i].transpose() << ") m is " << d << " m inside '" << nb.name << "'; dx = " << settings_.dx << " m)";
-        throw std::invalid_argument(msg.str());
-      }
+    } else if (nb.solid.signed_distance) {
+      if (const Real d = nb.depth_of(P.x[i]); d > tolerance) refuse(i, owner, nb, d);
     }
   }
 }

@@ -17,9 +17,7 @@ template <int D>
 std::int32_t solid_holding(const std::vector<Boundary<D>>& boundaries, const Vec<D>& x) {
   for (std::size_t b = 0; b < boundaries.size(); ++b) {
     const auto& B = boundaries[b];
-    if (!B.solid.signed_distance) continue;
-    const Vec<D> xb = B.rigid ? B.initial_pose.to_lab(B.pose.to_body(x)) : x;
-    if (B.solid.signed_distance(xb) > 0) return static_cast<std::int32_t>(b);
+    if (B.solid.signed_distance && B.depth_of(x) > 0) return static_cast<std::int32_t>(b);
   }
   return -1;
 }

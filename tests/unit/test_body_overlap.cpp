@@ -23,7 +23,7 @@ sph::Settings<2> settings() {
 
 std::string overlap_message(const std::string& treatment, Vec<2> second_centre) {
   sph::Simulation<2> sim(settings());
-  const Real dx = Real(0.01);
+  const Real dx = sim.settings().dx;
   sim.add_boundary("tank", sph::make_boundary_treatment<2>(treatment),
                    sph::box_tank<2>(Vec<2>(0, 0), Vec<2>(1, 1), 3 * dx));
   sph::RigidPose<2> pose;

@@ -5,8 +5,19 @@
 
 namespace {
 
+/// dx = 0.02 m, c0 = 20 m/s and a fixed time step: the small pools of these tests.
+sph::Settings<2> pool_settings(double dt) {
+  sph::Settings<2> s;
+  s.dx = Real(0.02);
+  s.eos.c0 = 20;
+  s.adaptive_dt = false;
+  s.dt = dt;
+  return s;
+}
+
 /// Between the two stages of a step: scales the fluid's densities (as a fast compression would)
-/// without touching their pressures, and keeps the midpoint state the second stage will read.
+/// without touching their pressures, and keeps the midpoint state the second stage will read
+/// (with factor 1, only keeps it).
 struct CompressAtMidpoint final : sph::BodyDriver<2> {
   Real factor = Real(1.02);
   std::vector<Vec<2>> x;
@@ -30,11 +41,7 @@ TEST_CASE("generalized_wall: the second stage's wall pressure is eq 27 of the mi
   // the midpoint densities, not the pressures left from t^n (the wall would then be first order
   // in time and lag an impact by half a step). The driver compresses the fluid by 2% between the
   // stages, which makes the two readings differ by about 0.02 rho0 c0^2 / gamma.
-  sph::Settings<2> s;
-  s.dx = Real(0.02);
-  s.eos.c0 = 20;
-  s.adaptive_dt = false;
-  s.dt = 1e-5;
+  const sph::Settings<2> s = pool_settings(1e-5);
   sph::Simulation<2> sim(s);
   const Real H = Real(0.2);
   const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.3), Real(0.3)), 3 * s.h());
@@ -123,23 +130,10 @@ TEST_CASE("wall contact spring (generalized_wall, dynamic): a fluid particle clo
 
 namespace {
 
-/// Keeps the fluid's densities at the midpoint of the first step, rho^n + dt/2 drho^n: they
-/// carry the continuity sum of the first stage alone.
-struct MidpointDensities final : sph::BodyDriver<2> {
-  std::vector<Real> rho;
-  void advance(sph::Simulation<2>& sim, double, double, bool final) override {
-    if (!final && rho.empty()) rho = sim.particles().rho;
-  }
-};
-
 /// The fluid's midpoint densities of one step of a sheared layer (v_x = 1 + 2 y m/s) on a
 /// generalized_wall floor with the given slip and continuity_velocity.
 std::vector<Real> sheared_layer_midpoint(const std::string& slip, const std::string& continuity) {
-  sph::Settings<2> s;
-  s.dx = Real(0.02);
-  s.eos.c0 = 20;
-  s.adaptive_dt = false;
-  s.dt = 1e-4;
+  const sph::Settings<2> s = pool_settings(1e-4);
   sph::Simulation<2> sim(s);
   const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.3)), 3 * s.h());
   sph::TreatmentOptions o;
@@ -151,7 +145,9 @@ std::vector<Real> sheared_layer_midpoint(const std::string& slip, const std::str
   auto& P = sim.particles();
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.kind[i] == Kind::fluid) P.v[i] = Vec<2>(1 + 2 * P.x[i].y(), 0);
-  auto driver = std::make_shared<MidpointDensities>();
+  // Midpoint densities rho^n + dt/2 drho^n: the first stage's continuity sum alone.
+  auto driver = std::make_shared<CompressAtMidpoint>();
+  driver->factor = 1;
   sim.add_driver(driver);
   sim.initialize();
   sim.step();

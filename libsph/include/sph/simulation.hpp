@@ -62,6 +62,13 @@ struct Boundary {
   bool rigid = false;
   RigidPose<D> initial_pose, pose;
   RigidLoad<D> load;  ///< the fluid's force and torque about pose.centre at the last stage
+
+  /// How deep x lies inside the solid where it is now (> 0 inside): a body's solid is the one
+  /// laid at its initial pose, so x is carried there from the current pose. Needs
+  /// solid.signed_distance.
+  Real depth_of(const Vec<D>& x) const {
+    return solid.signed_distance(rigid ? initial_pose.to_lab(pose.to_body(x)) : x);
+  }
 };
 
 template <int D>
