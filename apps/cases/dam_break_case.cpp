@@ -33,6 +33,12 @@ CaseDefinition<2> dam_break_case() {
   // at 0.16 m is closer to De Courcy et al.'s window means (studies/near_wall/results.md, "Keeping
   // the fluid out of the pressure-only walls").
   def.defaults.treatment.words["wall_contact"] = "on";
+  // No slip through the laminar viscous term alone: the dummy particles' no-slip velocity stays out
+  // of the continuity sum (as TrixiParticles keeps it) and the wall takes no artificial viscosity.
+  // Either in the pairs opened a gap of about 0.8 h between the fluid and the wall after the surge,
+  // where the probes read the fluid's pressure and the wall carried half of it
+  // (studies/resolution/results.md, "Why they disagree").
+  def.defaults.treatment.words["continuity_velocity"] = "wall";
   // Buchner's sensors on the right wall (declared at the default tank.length; `derive` moves them
   // onto the wall of the tank actually built).
   // P1_buchner at 0.2 H = 0.12 m is where PySPH and SPHinXsys read Buchner's P1 curve; W6, W30, W60
@@ -57,6 +63,8 @@ CaseDefinition<2> dam_break_case() {
     // The contact spring is generalized_wall's default here; dynamic walls (which may take it too)
     // keep their plain form unless asked, as the studies of this case ran them.
     if (p.string("boundary") != "generalized_wall") p.derive_default("wall_contact", std::string("off"));
+    // The wall's artificial viscosity stays on for the other treatments, as their studies ran them.
+    p.derive_default("wall_artificial_viscosity", p.string("boundary") != "generalized_wall");
     // The default probes follow the right wall, x = tank.length, at Buchner's heights.
     std::vector<Probe> probes = p.probes("probes");
     for (Probe& q : probes) q.at[0] = p.real("tank.length");

@@ -17,6 +17,7 @@ Reads out/res_<treatment>_<dx>/probes.csv (studies/resolution/run.sh). For each 
 - P1_face90: P1 read over Buchner's own 90 mm face centred at 0.16 m, mean over t* 3.5-5.5;
 - the observed order of convergence of each RMS between successive halvings of dx,
   log2(RMS(2 dx) / RMS(dx)) (undefined where the RMS does not fall).
+Variants (run.sh with PREFIX=res_<variant>) appear under their label in LABELS.
 A run that stopped early is marked with the t* it reached; its windows past that are blank.
 """
 import argparse
@@ -29,6 +30,12 @@ here = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(here, "..", "..", "apps", "scripts"))
 from sph_data import DATA, G, RHO, read_csv, window_means  # noqa: E402
 
+# Runs named out/res_<name>_<dx>; a name that is not a treatment's is a variant (run.sh's PREFIX).
+LABELS = {
+    "generalized_wall": "generalized_wall (the default)",
+    "noslipcont_generalized_wall": "generalized_wall, the settings before 2026-12-17 (no-slip velocity in "
+                                   "continuity, wall artificial viscosity)",
+}
 WINDOWS = [(2.6, 2.8), (2.8, 3.0), (3.0, 3.5), (3.5, 4.5), (4.5, 5.5)]
 P2_WINDOWS = [(3.5, 4.5), (4.5, 5.5)]
 
@@ -105,7 +112,7 @@ def main():
                 if line.startswith("fluid_ever_inside"):
                     inside = line.split("=")[1].strip()
         r["inside"] = inside
-        runs.setdefault(treatment, {})[float(dx)] = r
+        runs.setdefault(LABELS.get(treatment, treatment), {})[float(dx)] = r
 
     out = []
     f = lambda v: "-" if v is None else f"{v:.3f}"  # noqa: E731

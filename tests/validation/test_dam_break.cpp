@@ -127,12 +127,14 @@ TEST_CASE("dam break at dx = 0.02 m, default walls: P1 follows De Courcy et al.'
   }
   const double rms = std::sqrt(sum / double(windows.size()));
   INFO("RMS of the window means against De Courcy et al.: " << rms);
-  // Measured 0.095 at dx = 0.02 m and 0.089 at 0.01 m with the wall contact spring (0.100 and 0.116
-  // without it; studies/near_wall): the pressure arrives late in t* 2.8-3.5 at these resolutions
-  // (0.06 against 0.13-0.20); 0.13
-  // leaves 0.03 for run-to-run scatter (five nudged runs scatter P1's window means by about 0.01,
-  // studies/ensemble/ensemble_study.sh, and the early windows are short). Nothing was set from this curve.
-  CHECK(rms < 0.13);
+  // Measured 0.054 at dx = 0.02 m (0.030 at 0.01 m, 0.012 at 0.005 m: studies/resolution) with
+  // the default walls; 0.095 with the default before (the no-slip velocity in continuity and the
+  // wall's artificial viscosity, which open a gap of about 0.8 h at the wall after the surge). The
+  // bound 0.085 leaves 0.03 for run-to-run scatter (five nudged runs scatter P1's window means by
+  // about 0.01, studies/ensemble/ensemble_study.sh, and the early windows are short) and fails the
+  // old default. The default's settings were chosen for closing the gap at the wall
+  // (studies/resolution/results.md, "Why they disagree"), not fitted to this curve.
+  CHECK(rms < 0.085);
   // No tolerance: a crossing is a failure of the treatment.
   CHECK(r.crossings == 0);
 }

@@ -102,8 +102,10 @@ TEST_CASE("dam break at dx = 0.02 m, default walls: near-wall pressure follows t
                     << r.floor_ratio[b]);
     // A factor of 2 either way: the flow over the floor at t* 4-5 is still 1-2 m/s and not
     // hydrostatic, the plunging jet leaves air under part of the column, and the top layer sits
-    // dx/2 below the floor. Measured with the default walls: 1.57, 1.51, 1.18 (1.46, 1.54, 1.17
-    // without the wall contact spring); with dynamic walls and KGC (the default before): 7-14.
+    // dx/2 below the floor. Measured with the default walls (continuity at the wall's velocity, no
+    // wall artificial viscosity): 1.00, 1.01, 1.26; 1.57, 1.51, 1.18 with the no-slip velocity in
+    // continuity and the wall's artificial viscosity (the default before); with dynamic walls and
+    // KGC (the default before that): 7-14.
     CHECK(r.floor_ratio[b] > 0.5);
     CHECK(r.floor_ratio[b] < 2.0);
   }
@@ -111,9 +113,9 @@ TEST_CASE("dam break at dx = 0.02 m, default walls: near-wall pressure follows t
     INFO("right wall, p* over " << 2 * b << "-" << 2 * b + 2 << " dx: " << r.wall_p[b] << ", over " << 2 * b + 2
                                 << "-" << 2 * b + 4 << " dx: " << r.wall_p[b + 1]);
     // Does not fall toward the floor, with 0.05 of slack in p* (3 cm of water): measured with the
-    // default walls 0.585, 0.619, 0.566, 0.511 from the floor up (0.634, 0.652, 0.532, 0.489
-    // without the wall contact spring), so neighbouring bands of 2 x 2
-    // particles scatter by about 0.02; the defect this catches fell by 0.3 (dynamic walls with KGC
+    // default walls 0.576, 0.463, 0.368, 0.300 from the floor up (0.585, 0.619, 0.566, 0.511 with
+    // the no-slip velocity in continuity and the wall's artificial viscosity, the default before:
+    // neighbouring bands of 2 x 2 particles scatter by about 0.02 where the profile is flat); the defect this catches fell by 0.3 (dynamic walls with KGC
     // at dx = 0.02 m: 0.26 at 6 mm against 0.54 at 120 mm, studies/near_wall).
     CHECK(r.wall_p[b] > r.wall_p[b + 1] - 0.05);
   }
