@@ -28,6 +28,9 @@ pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 # Shared compile settings for every target of this project (not exported).
 add_library(sph_warnings INTERFACE)
 target_compile_options(sph_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# std::sqrt without the errno branch (nothing here reads errno): an inline square root, and the
+# pair loops' kernel factors vectorise. The same results: only errno is given up.
+target_compile_options(sph_warnings INTERFACE -fno-math-errno)
 if(SPH_NATIVE)
   include(CheckCXXCompilerFlag)
   check_cxx_compiler_flag(-march=native SPH_HAVE_MARCH_NATIVE)

@@ -8,7 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <span>
 
 namespace sph {
 
@@ -31,14 +30,22 @@ PairConstants wall_pair_constants(const Settings<D>& settings, const Kernel<D>& 
 }
 
 
-/// What the pair loop keeps of one neighbour j of i between the correction's pass and the sums'
-/// pass, so that the distance and the kernel factor are evaluated once per pair.
+/// What the pair loop keeps of i's neighbours between the kernel's pass, the correction's pass
+/// and the sums' pass, so that the distance and the kernel factor are evaluated once per pair.
+/// Arrays, not a record per pair: the kernel factors of all pairs then vectorise.
 template <int D>
 struct PairGeometry {
-  Vec<D> xij;  ///< x_i - x_j
-  Real r2;     ///< |x_ij|^2
-  Real F;      ///< (dW/dr)/r of the plain kernel
-  std::uint32_t j;
+  std::vector<Vec<D>> xij;         ///< x_i - x_j
+  std::vector<Real> r2;            ///< |x_ij|^2
+  std::vector<Real> F;             ///< (dW/dr)/r of the plain kernel
+  std::vector<std::uint32_t> j;
+  void reserve(std::size_t n) {
+    if (j.size() >= n) return;
+    xij.resize(2 * n);
+    r2.resize(2 * n);
+    F.resize(2 * n);
+    j.resize(2 * n);
+  }
 };
 
 /// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
@@ -65,7 +72,9 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
 
 #pragma omp parallel
   {
-    std::vector<PairGeometry<D>> pairs(64);  // this thread's neighbours of its current i
+    PairGeometry<D> pairs;  // this thread's neighbours of its current i
+    pairs.reserve(64);
+    const Kernel<D> local_kernel = kernel;
     // Chunks handed out as threads free up: the particles are ordered by cell, so a static split
     // gives one thread the floor's rows, full of fluid, and the other the tall walls' rows, with
     // little. Each i's sums are made by one thread in its list's order, so any split gives the
@@ -77,22 +86,29 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       // The neighbours in the sums and inside the support (the list may hold a Verlet skin
       // beyond it), kept without a branch per candidate as in the list's build.
       const auto candidates = grid.neighbours(i);
-      if (pairs.size() < candidates.size()) pairs.resize(2 * candidates.size());
+      pairs.reserve(candidates.size());
+      Vec<D>* const xs = pairs.xij.data();
+      Real* const r2s = pairs.r2.data();
+      Real* const Fs = pairs.F.data();
+      std::uint32_t* const js = pairs.j.data();
       std::size_t np = 0;
       for (std::uint32_t j : candidates) {
         const Vec<D> xij = xi - P.x[j];
         const Real r2 = xij.squaredNorm();
-        pairs[np] = {xij, r2, 0, j};
+        xs[np] = xij;
+        r2s[np] = r2;
+        js[np] = j;
         np += static_cast<std::size_t>((in_sums[j] != 0) & (r2 < support2));
       }
-      const std::span<PairGeometry<D>> kept(pairs.data(), np);
-      for (auto& q : kept) q.F = kernel.template F_of<K>(std::sqrt(q.r2));
+      // All kept pairs are inside the support: F_inside has no branch, and the loop vectorises
+      // (on a local copy of the kernel, which the stores to Fs cannot alias).
+      for (std::size_t q = 0; q < np; ++q) Fs[q] = local_kernel.template F_inside<K>(std::sqrt(r2s[q]));
       Mat<D> L;
       if constexpr (KGC) {
         // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so
         // the corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
         Mat<D> M = Mat<D>::Zero();
-        for (const auto& q : kept) M.noalias() -= (volume[q.j] * q.F) * q.xij * q.xij.transpose();
+        for (std::size_t q = 0; q < np; ++q) M.noalias() -= (volume[js[q]] * Fs[q]) * xs[q] * xs[q].transpose();
         L = std::abs(M.determinant()) > min_det ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
         kgc[i] = L;
       }
@@ -102,10 +118,10 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       const Real pri_pushing = std::max(pri, Real(0));
       Vec<D> a = Vec<D>::Zero();
       Real dr = 0, diff = 0;
-      for (const auto& q : kept) {
-        const std::uint32_t j = q.j;
-        const Vec<D>& xij = q.xij;
-        const Real r2 = q.r2, F = q.F;
+      for (std::size_t q = 0; q < np; ++q) {
+        const std::uint32_t j = js[q];
+        const Vec<D>& xij = xs[q];
+        const Real r2 = r2s[q], F = Fs[q];
         Vec<D> grad = F * xij;
         const bool fluid_j = P.kind[j] == Kind::fluid;
         if constexpr (KGC) {

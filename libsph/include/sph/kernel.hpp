@@ -7,6 +7,7 @@
 /// grad_i W_ij = F(r_ij) x_ij with x_ij = x_i - x_j, which needs no square root or division.
 #include <sph/real.hpp>
 
+#include <algorithm>
 #include <numbers>
 #include <string_view>
 
@@ -71,6 +72,23 @@ class Kernel {
       if (q < 1) return c * (Real(-3) + Real(2.25) * q);
       const Real s = 2 - q;
       return q > 0 ? Real(-0.75) * c * s * s / q : 0;
+    }
+  }
+
+  /// F for r inside the support, without branches, so a loop over a pair list vectorises: the
+  /// same value as F_of for r < 2h (and -0 instead of 0 at or beyond 2h, which adds nothing).
+  template <KernelType T>
+  Real F_inside(Real r) const {
+    const Real q = r * inv_h_;
+    const Real c = sigma_ * inv_h_ * inv_h_;
+    if constexpr (T == KernelType::wendland_c2) {
+      const Real s = std::max(1 - Real(0.5) * q, Real(0));
+      return Real(-5) * c * s * s * s;
+    } else {
+      const Real s = std::max(2 - q, Real(0));
+      const Real inner = c * (Real(-3) + Real(2.25) * q);
+      const Real outer = Real(-0.75) * c * s * s / q;  // q >= 1 where it is taken
+      return q < 1 ? inner : outer;
     }
   }
 
