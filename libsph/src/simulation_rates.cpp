@@ -135,13 +135,14 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
         a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, inv_r2_eta2, vij, grad, F, rhoi, P.rho[j],
                                   (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
         if constexpr (DIFFUSION) {
-          if (fluid_j) {
-            // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
-            // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j.
-            Real d = P.rho[j] - rhoi;
-            if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
-            diff -= 2 * d * F * r2 * inv_r2_eta2 * volume[j];
-          }
+          // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
+          // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j,
+          // between fluid particles only; selected, not branched on (fluid and wall neighbours
+          // alternate in no pattern a predictor learns).
+          Real d = P.rho[j] - rhoi;
+          if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
+          const Real term = 2 * d * F * r2 * inv_r2_eta2 * volume[j];
+          diff -= fluid_j ? term : Real(0);
         }
       }
       accel[i] = a + gravity;
