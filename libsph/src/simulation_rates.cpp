@@ -125,7 +125,8 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
         Vec<D> grad = F * xij;
         const bool fluid_j = P.kind[j] == Kind::fluid;
         if constexpr (KGC) {
-          if (fluid_j || kgc_walls) grad = L * grad;
+          const Vec<D> corrected = L * grad;
+          grad = (fluid_j || kgc_walls) ? corrected : grad;  // a select: fluid and wall neighbours alternate
         }
         const Vec<D> vij = vi - P.v[j];
         const Real mj = P.m[j];
