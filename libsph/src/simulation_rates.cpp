@@ -39,7 +39,8 @@ struct PairGeometry {
   std::vector<Real> r2;            ///< |x_ij|^2
   std::vector<Real> F;             ///< (dW/dr)/r of the plain kernel
   std::vector<std::uint32_t> j;
-  void reserve(std::size_t n) {
+  /// Grows the arrays (to twice n) if they cannot hold n pairs.
+  void hold(std::size_t n) {
     if (j.size() >= n) return;
     xij.resize(2 * n);
     r2.resize(2 * n);
@@ -73,7 +74,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
 #pragma omp parallel
   {
     PairGeometry<D> pairs;  // this thread's neighbours of its current i
-    pairs.reserve(64);
+    pairs.hold(64);
     const Kernel<D> local_kernel = kernel;
     // Chunks handed out as threads free up: the particles are ordered by cell, so a static split
     // gives one thread the floor's rows, full of fluid, and the other the tall walls' rows, with
@@ -86,7 +87,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       // The neighbours in the sums and inside the support (the list may hold a Verlet skin
       // beyond it), kept without a branch per candidate as in the list's build.
       const auto candidates = grid.neighbours(i);
-      pairs.reserve(candidates.size());
+      pairs.hold(candidates.size());
       Vec<D>* const xs = pairs.xij.data();
       Real* const r2s = pairs.r2.data();
       Real* const Fs = pairs.F.data();

@@ -115,8 +115,9 @@ TEST_CASE("dam break at dx = 0.02 m, default walls: near-wall pressure follows t
     // Does not fall toward the floor, with 0.05 of slack in p* (3 cm of water): measured with the
     // default walls 0.576, 0.463, 0.368, 0.300 from the floor up (0.585, 0.619, 0.566, 0.511 with
     // the no-slip velocity in continuity and the wall's artificial viscosity, the default before:
-    // neighbouring bands of 2 x 2 particles scatter by about 0.02 where the profile is flat); the defect this catches fell by 0.3 (dynamic walls with KGC
-    // at dx = 0.02 m: 0.26 at 6 mm against 0.54 at 120 mm, studies/near_wall).
+    // neighbouring bands of 2 x 2 particles scatter by about 0.02 where the profile is flat); the
+    // defect this catches fell by 0.3 (dynamic walls with KGC at dx = 0.02 m: 0.26 at 6 mm against
+    // 0.54 at 120 mm, studies/near_wall).
     CHECK(r.wall_p[b] > r.wall_p[b + 1] - 0.05);
   }
   // No tolerance: a crossing is a failure of the treatment.
