@@ -63,8 +63,14 @@ CaseDefinition<2> dam_break_case() {
     // The contact spring is generalized_wall's default here; dynamic walls (which may take it too)
     // keep their plain form unless asked, as the studies of this case ran them.
     if (p.string("boundary") != "generalized_wall") p.derive_default("wall_contact", std::string("off"));
-    // The wall's artificial viscosity stays on for the other treatments, as their studies ran them.
-    p.derive_default("wall_artificial_viscosity", p.string("boundary") != "generalized_wall");
+    // No slip through the laminar viscous term alone (the wall's own velocity in the continuity sum,
+    // no wall artificial viscosity) for both treatments whose virtual particles take the fluid's
+    // pressure: for coupled_dynamic too it closes the gap after the surge and the low fall of
+    // the pressure toward the floor (studies/resolution/results.md, "The coupled treatment near
+    // the floor"). The wall's artificial viscosity stays on for the others, as their studies ran them.
+    const bool pressure_walls = p.string("boundary") == "generalized_wall" || p.string("boundary") == "coupled_dynamic";
+    if (!pressure_walls) p.derive_default("continuity_velocity", std::string("no_slip"));
+    p.derive_default("wall_artificial_viscosity", !pressure_walls);
     // The default probes follow the right wall, x = tank.length, at Buchner's heights.
     std::vector<Probe> probes = p.probes("probes");
     for (Probe& q : probes) q.at[0] = p.real("tank.length");

@@ -35,6 +35,8 @@ LABELS = {
     "generalized_wall": "generalized_wall (the default)",
     "noslipcont_generalized_wall": "generalized_wall, the settings before 2026-12-17 (no-slip velocity in "
                                    "continuity, wall artificial viscosity)",
+    "noslipcont_coupled_dynamic": "coupled_dynamic, the settings before 2026-12-17 (no-slip velocity in "
+                                  "continuity, wall artificial viscosity)",
 }
 WINDOWS = [(2.6, 2.8), (2.8, 3.0), (3.0, 3.5), (3.5, 4.5), (4.5, 5.5)]
 P2_WINDOWS = [(3.5, 4.5), (4.5, 5.5)]

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <random>
 #include <string>
 #include <type_traits>
@@ -35,6 +36,61 @@ struct OneThread {
   OneThread() { omp_set_num_threads(1); }
   ~OneThread() { omp_set_num_threads(saved); }
 };
+
+/// dx = 0.02 m, c0 = 20 m/s and a fixed time step: the small pools of these tests.
+inline sph::Settings<2> pool_settings(double dt) {
+  sph::Settings<2> s;
+  s.dx = Real(0.02);
+  s.eos.c0 = 20;
+  s.adaptive_dt = false;
+  s.dt = dt;
+  return s;
+}
+
+/// Between the two stages of a step: scales the fluid's densities (as a fast compression would)
+/// without touching their pressures, and keeps the midpoint state the second stage will read
+/// (with factor 1, only keeps it).
+struct CompressAtMidpoint final : sph::BodyDriver<2> {
+  Real factor = Real(1.02);
+  std::vector<Vec<2>> x;
+  std::vector<Real> rho;
+  void advance(sph::Simulation<2>& sim, double, double, bool final) override {
+    if (final) return;
+    auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == sph::Kind::fluid) P.rho[i] *= factor;
+    x = P.x;
+    rho = P.rho;
+  }
+};
+
+/// The fluid's midpoint densities rho^n + dt/2 drho^n (the first stage's continuity sum alone) of
+/// one step of a sheared layer (v_x = 1 + 2 y m/s, 0.2 m deep) filling a 0.4 m wide tank whose
+/// walls take the given treatment, slip and continuity_velocity.
+inline std::vector<Real> sheared_layer_midpoint(const std::string& treatment, const std::string& slip,
+                                                const std::string& continuity) {
+  const sph::Settings<2> s = pool_settings(1e-4);
+  sph::Simulation<2> sim(s);
+  const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.3)), 3 * s.h());
+  sph::TreatmentOptions o;
+  o.words["slip"] = slip;
+  o.words["continuity_velocity"] = continuity;
+  sim.add_boundary("tank", sph::make_boundary_treatment<2>(treatment, o), tank);
+  sph::fill_box<2>(sim.particles(), s, Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.2)));
+  sph::set_hydrostatic<2>(sim.particles(), s, Real(0.2));
+  auto& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == sph::Kind::fluid) P.v[i] = Vec<2>(1 + 2 * P.x[i].y(), 0);
+  auto driver = std::make_shared<CompressAtMidpoint>();
+  driver->factor = 1;
+  sim.add_driver(driver);
+  sim.initialize();
+  sim.step();
+  std::vector<Real> fluid;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.kind[i] == sph::Kind::fluid) fluid.push_back(driver->rho[i]);
+  return fluid;
+}
 
 }  // namespace boundary_tests
 

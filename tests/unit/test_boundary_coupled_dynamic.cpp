@@ -1,4 +1,5 @@
-// coupled_dynamic (Liu, Shao & Chang 2012): the virtual pressure carried hydrostatically.
+// coupled_dynamic (Liu, Shao & Chang 2012): the virtual pressure carried hydrostatically, the wall's
+// velocity in the continuity sum.
 #include <catch2/catch.hpp>
 
 #include "boundary_test_support.hpp"
@@ -42,3 +43,28 @@ TEST_CASE("coupled_dynamic with hydrostatic virtual pressure carries still water
   CHECK(checked > 20);
 }
 
+
+TEST_CASE("coupled_dynamic, continuity_velocity = wall: the virtual particles' velocity stays out of the continuity sum",
+          "[boundary]") {
+  // The virtual particles carry the interpolated fluid velocity mirrored about the wall's (eq 20;
+  // free slip mirrors its normal part only) for the viscous terms. With continuity_velocity = wall
+  // the continuity sum (eq 5) takes them at the wall's own velocity, so the first stage's density
+  // rates of a sheared layer are the same, bit for bit, whatever slip condition they carry; with
+  // the default (their own velocity in eq 5) the mirrored velocity changes the rates of the layer's
+  // bottom rows.
+  OneThread one;
+  const auto no_slip = boundary_tests::sheared_layer_midpoint("coupled_dynamic", "no_slip", "wall");
+  const auto free_slip = boundary_tests::sheared_layer_midpoint("coupled_dynamic", "free_slip", "wall");
+  const auto mirrored = boundary_tests::sheared_layer_midpoint("coupled_dynamic", "no_slip", "no_slip");
+  REQUIRE(no_slip.size() == free_slip.size());
+  REQUIRE(no_slip.size() == mirrored.size());
+  std::size_t same = 0, differ = 0;
+  for (std::size_t k = 0; k < no_slip.size(); ++k) {
+    same += no_slip[k] == free_slip[k];
+    differ += mirrored[k] != no_slip[k];
+  }
+  INFO(no_slip.size() << " fluid particles: " << same << " bit-identical between the two slips with "
+                      << "continuity_velocity = wall, " << differ << " different with the default");
+  CHECK(same == no_slip.size());
+  CHECK(differ > 20);  // at least the bottom row (20 particles across 0.4 m at dx = 0.02 m)
+}

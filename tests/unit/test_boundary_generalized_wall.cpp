@@ -3,36 +3,8 @@
 
 #include "boundary_test_support.hpp"
 
-namespace {
-
-/// dx = 0.02 m, c0 = 20 m/s and a fixed time step: the small pools of these tests.
-sph::Settings<2> pool_settings(double dt) {
-  sph::Settings<2> s;
-  s.dx = Real(0.02);
-  s.eos.c0 = 20;
-  s.adaptive_dt = false;
-  s.dt = dt;
-  return s;
-}
-
-/// Between the two stages of a step: scales the fluid's densities (as a fast compression would)
-/// without touching their pressures, and keeps the midpoint state the second stage will read
-/// (with factor 1, only keeps it).
-struct CompressAtMidpoint final : sph::BodyDriver<2> {
-  Real factor = Real(1.02);
-  std::vector<Vec<2>> x;
-  std::vector<Real> rho;
-  void advance(sph::Simulation<2>& sim, double, double, bool final) override {
-    if (final) return;
-    auto& P = sim.particles();
-    for (std::size_t i = 0; i < P.size(); ++i)
-      if (P.kind[i] == Kind::fluid) P.rho[i] *= factor;
-    x = P.x;
-    rho = P.rho;
-  }
-};
-
-}  // namespace
+using boundary_tests::CompressAtMidpoint;
+using boundary_tests::pool_settings;
 
 TEST_CASE("generalized_wall: the second stage's wall pressure is eq 27 of the midpoint fluid state",
           "[boundary][generalized_wall]") {
@@ -128,36 +100,10 @@ TEST_CASE("wall contact spring (generalized_wall, dynamic): a fluid particle clo
 }
 
 
-namespace {
-
-/// The fluid's midpoint densities of one step of a sheared layer (v_x = 1 + 2 y m/s) on a
-/// generalized_wall floor with the given slip and continuity_velocity.
+/// The fluid's midpoint densities of one step of a sheared layer on a generalized_wall floor.
 std::vector<Real> sheared_layer_midpoint(const std::string& slip, const std::string& continuity) {
-  const sph::Settings<2> s = pool_settings(1e-4);
-  sph::Simulation<2> sim(s);
-  const auto tank = sph::box_tank<2>(Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.3)), 3 * s.h());
-  sph::TreatmentOptions o;
-  o.words["slip"] = slip;
-  o.words["continuity_velocity"] = continuity;
-  sim.add_boundary("tank", sph::make_boundary_treatment<2>("generalized_wall", o), tank);
-  sph::fill_box<2>(sim.particles(), s, Vec<2>::Zero(), Vec<2>(Real(0.4), Real(0.2)));
-  sph::set_hydrostatic<2>(sim.particles(), s, Real(0.2));
-  auto& P = sim.particles();
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::fluid) P.v[i] = Vec<2>(1 + 2 * P.x[i].y(), 0);
-  // Midpoint densities rho^n + dt/2 drho^n: the first stage's continuity sum alone.
-  auto driver = std::make_shared<CompressAtMidpoint>();
-  driver->factor = 1;
-  sim.add_driver(driver);
-  sim.initialize();
-  sim.step();
-  std::vector<Real> fluid;
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::fluid) fluid.push_back(driver->rho[i]);
-  return fluid;
+  return boundary_tests::sheared_layer_midpoint("generalized_wall", slip, continuity);
 }
-
-}  // namespace
 
 TEST_CASE("generalized_wall, continuity_velocity = wall: the no-slip velocity stays out of the continuity sum",
           "[boundary][generalized_wall]") {

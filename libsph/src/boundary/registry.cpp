@@ -36,6 +36,11 @@ TreatmentOption number_option(std::string key, double def, double min, double ma
 
 // Options more than one treatment reads.
 const TreatmentOption slip_option = word_option("slip", {"no_slip", "free_slip"}, "no_slip", "wall condition on the velocity");
+const TreatmentOption continuity_velocity_option =
+    word_option("continuity_velocity", {"no_slip", "wall"}, "no_slip",
+                "velocity of the virtual (dummy) particles in the fluid's continuity sum: the one they carry for the "
+                "viscous terms (no_slip: with no slip, the no-slip extrapolation) or the wall's own (the extrapolation "
+                "then in the viscous terms only; generalized_wall's free slip carries the wall's own anyway)");
 
 /// The values a factory reads: the given ones, checked against the declarations, or the defaults.
 class Values {
@@ -106,7 +111,8 @@ const std::vector<Registration<D>>& registry() {
                     "virtual particles' pressure from their interpolated density (eq 19), or the fluid's pressure "
                     "carried to them with g minus the wall's acceleration (Adami 2012, eq 27)"),
         number_option("repulsion_scale", 1, 0, 100, "", "factor on the soft repulsive force (1 = the paper, 0 = off)"),
-        number_option("repulsive_depth", 0.5, 0, 10, "dx", "depth of the line of repulsive particles below the surface")},
+        number_option("repulsive_depth", 0.5, 0, 10, "dx", "depth of the line of repulsive particles below the surface"),
+        continuity_velocity_option},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
          typename CoupledDynamicBoundary<D>::Options c;
          c.interpolation = parse_interpolation(v.word("interpolation"));
@@ -119,6 +125,7 @@ const std::vector<Registration<D>>& registry() {
                        : r == "contact" ? Repulsion::contact
                                         : Repulsion::approaching_contact;
          c.hydrostatic_pressure = v.word("virtual_pressure") == "hydrostatic";
+         c.continuity_wall = v.word("continuity_velocity") == "wall";
          return std::make_unique<CoupledDynamicBoundary<D>>(c);
        }},
       {"dynamic",
@@ -141,10 +148,7 @@ const std::vector<Registration<D>>& registry() {
         word_option("wall_contact", {"off", "on"}, "off",
                     "each dummy particle also pushes fluid closer to it than dx with the contact form of the soft "
                     "repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)"),
-        word_option("continuity_velocity", {"no_slip", "wall"}, "no_slip",
-                    "velocity of the dummy particles in the fluid's continuity sum with no slip: their no-slip "
-                    "extrapolation (as in the viscous terms) or the wall's own (the extrapolation then in the "
-                    "viscous terms only)")},
+        continuity_velocity_option},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
          return std::make_unique<GeneralizedWallBoundary<D>>(v.word("slip") == "no_slip", v.word("wall_contact") == "on",
                                                               v.word("continuity_velocity") == "wall");

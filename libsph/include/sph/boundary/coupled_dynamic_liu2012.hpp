@@ -58,6 +58,13 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
     /// the load rings far less than with eq (19)'s pressure (docs/water_entry.md, "The hydrostatic
     /// virtual pressure alone").
     bool hydrostatic_pressure = false;
+    /// The fluid's continuity sum (eq 5) takes the virtual particles at the wall's own velocity and
+    /// their mirrored velocity (eq 20, or its free-slip form) enters the viscous terms only (option
+    /// `continuity_velocity = "wall"`, as for generalized_wall). With the no-slip velocity in eq (5)
+    /// fluid running along a wall into a corner sees the other wall's virtual particles move against
+    /// it and its density falls there (studies/resolution/results.md, "The coupled treatment near
+    /// the floor").
+    bool continuity_wall = false;
   };
   explicit CoupledDynamicBoundary(const Options& options) : options_(options) {}
 
@@ -68,6 +75,7 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
   void add_fluid_forces(StageContext<D>& ctx) override;
+  bool continuity_takes_wall_velocity() const override { return options_.continuity_wall; }
 
  private:
   void interpolate_kind(StageContext<D>& ctx, Kind kind);
