@@ -1,0 +1,24 @@
+#!/bin/bash
+# The 3D dam break's validation runs (issue 18): SPHERIC Test 2 to the benchmark's 6 s at
+# dx = 0.05, 0.04, 0.03 m with the case's default walls (dynamic) and with coupled_dynamic, one
+# thread each, into out/d3b_dx<dx>_<boundary>. Runs already finished are kept (study_lib.sh).
+#   studies/dam_break_3d/run.sh [BUILD_DIR]      then   studies/dam_break_3d/table.py
+# Environment: RUNS chooses a subset ("0.05:dynamic 0.04:coupled_dynamic ..."); JOBS (default 1)
+# runs at once. Wall times on one idle core of the project's machine (2026-12-17 build): dx = 0.05 m
+# 5 minutes (dynamic) and 13 (coupled_dynamic), 0.04 m 13 and about 35, 0.03 m about 40 and 110.
+set -u
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=$(cd "${1:-$root/build}" && pwd)
+RUNS=${RUNS:-"0.05:dynamic 0.05:coupled_dynamic 0.04:dynamic 0.04:coupled_dynamic 0.03:dynamic"}
+JOBS=${JOBS:-1}
+cd "$root"
+mkdir -p out
+export build root
+echo $RUNS | tr ' ' '\n' | tr ':' ' ' | xargs -P "$JOBS" -L 1 bash -c '
+  source "$root/studies/study_lib.sh"
+  out=out/d3b_dx$0_$1
+  if [ -f "$out/summary.toml" ] || [ -f "$out/rc" ]; then echo "$out: kept"; exit 0; fi
+  run_once "$out" "$build/apps/dam_break_3d" --out "$out" --overwrite --threads 1 --set dx=$0 --set boundary=$1 \
+    --set end_time=6.0 > "$out.log" 2>&1
+  echo "$out: $(tail -n 1 "$out.log")"'
