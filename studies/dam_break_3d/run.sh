@@ -4,8 +4,9 @@
 # thread each, into out/d3b_dx<dx>_<boundary>. Runs already finished are kept (study_lib.sh).
 #   studies/dam_break_3d/run.sh [BUILD_DIR]      then   studies/dam_break_3d/table.py
 # Environment: RUNS chooses a subset ("0.05:dynamic 0.04:coupled_dynamic ..."); JOBS (default 1)
-# runs at once. Wall times on one idle core of the project's machine (2026-12-17 build): dx = 0.05 m
-# 5 minutes (dynamic) and 13 (coupled_dynamic), 0.04 m 13 and about 35, 0.03 m about 40 and 110.
+# runs at once. Wall times on one core of the project's machine with another run on the other core
+# (2026-12-17 build; summary.toml): dx = 0.05 m 5 minutes (dynamic) and 10 (coupled_dynamic),
+# 0.04 m 13 and 23, 0.03 m 34 (dynamic; coupled_dynamic not run at 0.03 m).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)

@@ -92,6 +92,13 @@ inline std::vector<Real> sheared_layer_midpoint(const std::string& treatment, co
   return fluid;
 }
 
+/// How many entries of two series of the same length are bit-identical.
+inline std::size_t bit_identical(const std::vector<Real>& a, const std::vector<Real>& b) {
+  std::size_t same = 0;
+  for (std::size_t k = 0; k < a.size() && k < b.size(); ++k) same += a[k] == b[k];
+  return same;
+}
+
 }  // namespace boundary_tests
 
 using boundary_tests::OneThread;

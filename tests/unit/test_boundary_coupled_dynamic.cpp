@@ -58,11 +58,8 @@ TEST_CASE("coupled_dynamic, continuity_velocity = wall: the virtual particles' v
   const auto mirrored = boundary_tests::sheared_layer_midpoint("coupled_dynamic", "no_slip", "no_slip");
   REQUIRE(no_slip.size() == free_slip.size());
   REQUIRE(no_slip.size() == mirrored.size());
-  std::size_t same = 0, differ = 0;
-  for (std::size_t k = 0; k < no_slip.size(); ++k) {
-    same += no_slip[k] == free_slip[k];
-    differ += mirrored[k] != no_slip[k];
-  }
+  const std::size_t same = boundary_tests::bit_identical(no_slip, free_slip);
+  const std::size_t differ = no_slip.size() - boundary_tests::bit_identical(mirrored, no_slip);
   INFO(no_slip.size() << " fluid particles: " << same << " bit-identical between the two slips with "
                       << "continuity_velocity = wall, " << differ << " different with the default");
   CHECK(same == no_slip.size());

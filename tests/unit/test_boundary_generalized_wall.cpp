@@ -118,11 +118,8 @@ TEST_CASE("generalized_wall, continuity_velocity = wall: the no-slip velocity st
   const auto mirrored = sheared_layer_midpoint("no_slip", "no_slip");
   REQUIRE(free_slip.size() == wall.size());
   REQUIRE(free_slip.size() == mirrored.size());
-  std::size_t same = 0, differ = 0;
-  for (std::size_t k = 0; k < free_slip.size(); ++k) {
-    same += wall[k] == free_slip[k];
-    differ += mirrored[k] != free_slip[k];
-  }
+  const std::size_t same = boundary_tests::bit_identical(wall, free_slip);
+  const std::size_t differ = free_slip.size() - boundary_tests::bit_identical(mirrored, free_slip);
   INFO(free_slip.size() << " fluid particles: " << same << " bit-identical with continuity_velocity = wall, "
                         << differ << " different with the default");
   CHECK(same == free_slip.size());
