@@ -32,6 +32,9 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "density diffusion in the continuity equation (delta-SPH; fourtakas removes the hydrostatic part)");
   p.declare_real("delta", 0.1, "", "density diffusion coefficient", 0, 1);
   p.declare_integer("shepard_interval", 0, "steps", "Shepard density filter every n steps (0 = off)", 0, 1000000);
+  p.declare_choice("time_scheme", d.time_scheme, {"predictor_corrector", "velocity_verlet"},
+                   "time integration: predictor_corrector (two evaluations of the rates per step, the paper's) or "
+                   "velocity_verlet (one per step, positions by velocity Verlet, velocity and density by the trapezoidal rule)");
   p.declare_bool("adaptive_dt", true, "adaptive time step (CFL, force and viscous limits) instead of dt");
   p.declare_real("dt", 1e-5, "s", "fixed time step when adaptive_dt = false (the paper: 1e-5 s)", 1e-9, 1);
   p.declare_real("cfl_sound", 0.2, "", "dt <= cfl_sound h / (c0 + |v|max)", 1e-3, 1);
@@ -94,6 +97,7 @@ Settings<D> settings_from(const ParameterSet& p) {
   s.diffusion = parse_diffusion(p.string("density_diffusion"));
   s.delta = Real(p.real("delta"));
   s.shepard_interval = static_cast<int>(p.integer("shepard_interval"));
+  s.time_scheme = parse_time_scheme(p.string("time_scheme"));
   s.adaptive_dt = p.boolean("adaptive_dt");
   s.dt = p.real("dt");
   s.cfl_sound = Real(p.real("cfl_sound"));

@@ -19,6 +19,7 @@ struct SolverDefaults {
   std::string boundary = "dynamic";
   bool kgc = true;        ///< kernel gradient correction
   bool kgc_walls = true;  ///< KGC also in fluid-wall pairs
+  std::string time_scheme = "predictor_corrector";  ///< sph::TimeScheme by name
   /// The case's defaults of the treatments' options (sph::boundary_treatment_options()), where
   /// they differ from the treatments' own: e.g. the water entry's body preset.
   TreatmentOptions treatment;
@@ -26,7 +27,7 @@ struct SolverDefaults {
 };
 
 /// Declares: dx, h_over_dx, kernel, eos, rho0, c0, tait_gamma, gravity, viscosity, alpha, kgc,
-/// kgc_min_determinant, density_diffusion, delta, shepard_interval, adaptive_dt, dt, cfl_*,
+/// kgc_min_determinant, density_diffusion, delta, shepard_interval, time_scheme, adaptive_dt, dt, cfl_*,
 /// end_time, boundary, probes, probe_offset and output.*.
 void declare_solver_keys(ParameterSet& params, int dimension, const SolverDefaults& defaults);
 

@@ -183,6 +183,7 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
     return;
   }
   std::vector<Rates> rates(bodies_.size());
+  step_loads_.assign(bodies_.size(), sph::RigidLoad<D>{});
   struct Start {
     btTransform T;
     btVector3 v, w;
@@ -198,6 +199,7 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
       continue;
     }
     const auto& load = sim.load(c.boundary);
+    step_loads_[k] = load;
     rates[k] = rates_under<D>(b, load);
     b.applyCentralForce(to_bt<D>(load.force));
     b.applyTorque(angular_to_bt<D>(load.torque));
@@ -228,6 +230,31 @@ void CoupledBodies<D>::advance(sph::Simulation<D>& sim, double t0, double dt, bo
     set_rates<D>(pose, rates[k]);
     sim.place_body(c.boundary, pose);
   }
+}
+
+template <int D>
+void CoupledBodies<D>::corrected(sph::Simulation<D>& sim, double /*t0*/, double dt) {
+  if (step_loads_.size() != bodies_.size()) return;  // advance() did not run this step
+  for (std::size_t k = 0; k < bodies_.size(); ++k) {
+    const auto& c = bodies_[k];
+    if (c.motion) continue;
+    btRigidBody& b = *c.body;
+    const auto& load = sim.load(c.boundary);
+    // advance() gave the body v^n + dt (a_load^n + a_rest); the trapezoidal rule wants
+    // v^n + dt ((a_load^n + a_load^{n+1}) / 2 + a_rest): the difference is dt/2 of the change.
+    sph::RigidLoad<D> change;
+    change.force = load.force - step_loads_[k].force;
+    change.torque = load.torque - step_loads_[k].torque;
+    const btScalar half = btScalar(dt / 2);
+    b.setLinearVelocity(b.getLinearVelocity() +
+                        (to_bt<D>(change.force) * b.getInvMass()) * b.getLinearFactor() * half);
+    b.setAngularVelocity(b.getAngularVelocity() +
+                         (b.getInvInertiaTensorWorld() * angular_to_bt<D>(change.torque)) * b.getAngularFactor() * half);
+    auto pose = pose_of<D>(b);
+    set_rates<D>(pose, rates_under<D>(b, load));
+    sim.place_body(c.boundary, pose);
+  }
+  step_loads_.clear();
 }
 
 template <int D>

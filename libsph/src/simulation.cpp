@@ -179,10 +179,11 @@ template <int D>
 bool Simulation<D>::neighbour_list_holds() const {
   // A list built from x_ref with radius 2h + s holds every pair closer than 2h as long as no
   // particle is more than s/2 from where it was: |x_i - x_j|_ref <= |x_i - x_j| + d_i + d_j.
-  // The step evaluates rates at t^n and at t^n + dt/2, so the test is made for the midpoint:
-  // d_i now, plus |v_i| dt/2 with dt bounded by the sound CFL limit of the fluid's speed (the
-  // one stable_dt takes), |v_i| the fastest of all particles. Everything in the test is a
-  // function of the state (no last dt), so a restart decides as the uninterrupted run does.
+  // The predictor-corrector evaluates rates at t^n and at t^n + dt/2, so the test is made for
+  // the midpoint: d_i now, plus |v_i| dt/2 with dt bounded by the sound CFL limit of the fluid's
+  // speed (the one stable_dt takes), |v_i| the fastest of all particles. Velocity Verlet tests
+  // just before its one evaluation, where the particles are: d_i now. Everything in the test is
+  // a function of the state (no last dt), so a restart decides as the uninterrupted run does.
   if (!keeps_neighbour_list() || x_ref_.size() != particles_.size()) return false;
   const auto& P = particles_;
   const std::size_t n = P.size();
@@ -196,6 +197,8 @@ bool Simulation<D>::neighbour_list_holds() const {
     v2max = std::max(v2max, v2);
     if (fluid) v2fluid = std::max(v2fluid, v2);
   }
+  if (settings_.time_scheme == TimeScheme::velocity_verlet)
+    return std::sqrt(d2max) <= Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
   const Real vmax = std::sqrt(v2max);
   const double dt = settings_.adaptive_dt ? sound_dt(std::sqrt(double(v2fluid))) : settings_.dt;
   return std::sqrt(d2max) + Real(0.5 * dt) * vmax <= Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
@@ -214,7 +217,20 @@ template <int D>
 void Simulation<D>::build_neighbour_list(bool permute) {
   const Real support = kernel_.support_radius();
   const Real radius = support * (1 + std::max(settings_.neighbour_skin, Real(0)));
-  if (permute) particles_.permute(grid_.cell_order(particles_.x, radius));
+  if (permute) {
+    const auto order = grid_.cell_order(particles_.x, radius);
+    particles_.permute(order);
+    // Velocity Verlet builds between its half kick and its evaluation: the half-kicked state
+    // follows the particles.
+    auto follow = [&order](auto& a) {
+      if (a.size() != order.size()) return;
+      auto moved = a;
+      for (std::size_t i = 0; i < order.size(); ++i) moved[i] = a[order[i]];
+      a.swap(moved);
+    };
+    follow(v_half_);
+    follow(rho_half_);
+  }
 
   const std::size_t n = particles_.size();
   in_sums_.resize(n);
@@ -249,8 +265,10 @@ void Simulation<D>::build_neighbour_list(bool permute) {
 template <int D>
 void Simulation<D>::initialize(bool restarted) {
   const std::size_t n = particles_.size();
-  accel_.assign(n, Vec<D>::Zero());
-  drho_.assign(n, 0);
+  if (!rates_ready_) {
+    accel_.assign(n, Vec<D>::Zero());
+    drho_.assign(n, 0);
+  }
   p_rho2_.assign(n, 0);
   volume_.assign(n, 0);
   wall_force_.assign(n, Vec<D>::Zero());
@@ -268,6 +286,13 @@ void Simulation<D>::initialize(bool restarted) {
       x_ref_.clear();
     }
     for (auto& d : drivers_) d->restored(*this);
+    // Velocity Verlet starts a step from the last one's rates: the checkpoint's
+    // (restore_rates), or, from a checkpoint without them, the rates of the state as read.
+    if (carries_rates() && !rates_ready_) {
+      if (grid_.size() != n) build_neighbour_list(false);
+      evaluate_rates(time_);
+      rates_ready_ = true;
+    }
     return;
   }
   rebuild_neighbours();
@@ -277,6 +302,22 @@ void Simulation<D>::initialize(bool restarted) {
     auto ctx = context(b, time_);
     b.treatment->initialize(ctx);
   }
+  if (carries_rates()) {
+    evaluate_rates(time_);
+    rates_ready_ = true;
+  }
+}
+
+template <int D>
+void Simulation<D>::restore_rates(std::vector<Vec<D>> accel, std::vector<Real> drho,
+                                  const std::vector<RigidLoad<D>>& loads) {
+  if (initialized_) throw std::logic_error("restore_rates after initialize");
+  if (accel.size() != particles_.size() || drho.size() != particles_.size() || loads.size() != boundaries_.size())
+    throw std::invalid_argument("restore_rates: sizes differ from the particles' or the boundaries'");
+  accel_ = std::move(accel);
+  drho_ = std::move(drho);
+  for (std::size_t b = 0; b < loads.size(); ++b) boundaries_[b].load = loads[b];
+  rates_ready_ = true;
 }
 
 template <int D>

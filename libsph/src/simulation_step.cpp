@@ -1,5 +1,6 @@
-// Simulation: the time step. The stable dt, the two-stage predictor-corrector with the bodies'
-// drivers, the Shepard density filter and the check that every particle is finite and inside.
+// Simulation: the time step. The stable dt, the two-stage predictor-corrector and the
+// one-evaluation velocity Verlet with the bodies' drivers, the Shepard density filter and the
+// check that every particle is finite and inside.
 #include <sph/simulation.hpp>
 
 #include <algorithm>
@@ -40,6 +41,14 @@ double Simulation<D>::stable_dt() const {
 template <int D>
 void Simulation<D>::step() {
   if (!initialized_) throw std::logic_error("Simulation::step before initialize");
+  if (settings_.time_scheme == TimeScheme::velocity_verlet) step_velocity_verlet();
+  else step_predictor_corrector();
+  PhaseTimer crossings(phase_times_, Phase::crossings);
+  track_crossings();
+}
+
+template <int D>
+void Simulation<D>::step_predictor_corrector() {
   auto& P = particles_;
   {
     PhaseTimer timer(phase_times_, Phase::neighbours);
@@ -97,9 +106,75 @@ void Simulation<D>::step() {
   timer.emplace(phase_times_, Phase::bodies);
   advance_drivers(time_, dt, true);
   timer.reset();
-  timer.emplace(phase_times_, Phase::integration);
   time_ += dt;
   ++step_;
+  finish_step();
+}
+
+template <int D>
+void Simulation<D>::step_velocity_verlet() {
+  // The rates at t^n are those of the last step's evaluation (or initialize's): a^n, drho^n and
+  // the bodies' loads, taken at x^n with the velocity and density Euler predicted them to be.
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  std::optional<PhaseTimer> timer(std::in_place, phase_times_, Phase::integration);
+  const double dt = stable_dt();
+  dt_ = dt;
+  const Real half = Real(0.5 * dt), full = Real(dt);
+  v_half_.resize(n);
+  rho_half_.resize(n);
+  // Half kick, drift, and the Euler prediction of v and rho at t^n+1 for the evaluation there:
+  // x^{n+1} = x^n + dt v^{n+1/2} = x^n + dt v^n + dt^2/2 a^n, v* = v^{n+1/2} + dt/2 a^n.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (evolves_rho_[i]) {
+      rho_half_[i] = P.rho[i] + half * drho_[i];
+      P.rho[i] = rho_half_[i] + half * drho_[i];
+    }
+    if (P.kind[i] != Kind::fluid) continue;
+    v_half_[i] = P.v[i] + half * accel_[i];
+    P.x[i] += full * v_half_[i];
+    P.v[i] = v_half_[i] + half * accel_[i];
+  }
+  timer.reset();
+  // The bodies to t^n+1 under the loads at t^n (the same kick and drift for a second-order driver).
+  timer.emplace(phase_times_, Phase::bodies);
+  advance_drivers(time_, dt, true);
+  timer.reset();
+  // The list must hold where the rates are evaluated: at x^{n+1}, tested there.
+  timer.emplace(phase_times_, Phase::neighbours);
+  rebuild_neighbours();
+  timer.reset();
+  timer.emplace(phase_times_, Phase::integration);
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, time_ + dt);
+    b.treatment->after_density_update(ctx);
+  }
+  timer.reset();
+
+  evaluate_rates(time_ + dt);
+
+  // Second half kick with the new rates: the trapezoidal rule over the step.
+  timer.emplace(phase_times_, Phase::integration);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    if (evolves_rho_[i]) P.rho[i] = rho_half_[i] + half * drho_[i];
+    if (P.kind[i] == Kind::fluid) P.v[i] = v_half_[i] + half * accel_[i];
+  }
+  timer.reset();
+  timer.emplace(phase_times_, Phase::bodies);
+  for (auto& d : drivers_) d->corrected(*this, time_, dt);
+  timer.reset();
+  time_ += dt;
+  ++step_;
+  finish_step();
+}
+
+template <int D>
+void Simulation<D>::finish_step() {
+  PhaseTimer timer(phase_times_, Phase::integration);
+  auto& P = particles_;
+  const std::size_t n = P.size();
   for (auto& b : boundaries_) {
     auto ctx = context(b, time_);
     b.treatment->after_density_update(ctx);
@@ -110,9 +185,6 @@ void Simulation<D>::step() {
   for (std::size_t i = 0; i < n; ++i)
     if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
   check_state();
-  timer.reset();
-  PhaseTimer crossings(phase_times_, Phase::crossings);
-  track_crossings();
 }
 
 template <int D>
@@ -180,6 +252,9 @@ void Simulation<D>::check_state() {
   template double Simulation<D>::sound_dt(double) const; \
   template double Simulation<D>::stable_dt() const; \
   template void Simulation<D>::step();              \
+  template void Simulation<D>::step_predictor_corrector(); \
+  template void Simulation<D>::step_velocity_verlet(); \
+  template void Simulation<D>::finish_step();       \
   template void Simulation<D>::shepard_filter();    \
   template void Simulation<D>::check_state();
 SPH_STEP(2)

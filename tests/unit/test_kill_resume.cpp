@@ -121,3 +121,15 @@ TEST_CASE("a body resting on the floor, killed mid-contact, resumes to the same 
                    "output.checkpoint_interval=0.1", "--set", "output.snapshot_interval=0.1"},
                   {"bodies.csv", "penetration.csv", "walls.csv"});
 }
+
+TEST_CASE("velocity Verlet: a body falling onto the floor, killed, resumes to the same end, bit for bit",
+          "[restart][kill]") {
+  // The one-evaluation scheme starts each step from the last one's rates and loads, which the
+  // checkpoint carries (Simulation::carries_rates); the case as above, through the contact.
+  kill_and_resume(SPH_WATER_ENTRY_APP,
+                  {"--set", "dx=0.02", "--set", "body.diameter=0.11", "--set", "water.depth=0.12", "--set",
+                   "body.density=3000", "--set", "end_time=0.3", "--set", "output.figures=false", "--set",
+                   "output.checkpoint_interval=0.1", "--set", "output.snapshot_interval=0.1", "--set",
+                   "time_scheme=velocity_verlet"},
+                  {"bodies.csv", "penetration.csv", "walls.csv"});
+}

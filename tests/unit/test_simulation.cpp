@@ -196,6 +196,53 @@ TEST_CASE("simulation: 1 and 2 threads give bit-identical results in 3D", "[simu
   check_thread_independence<3>(base_settings<3>(), tiny_3d(), 50);
 }
 
+TEST_CASE("simulation: velocity Verlet, 1 and 2 threads give bit-identical results in 2D and 3D", "[simulation]") {
+  ThreadCountGuard guard;
+  auto s = base_settings<2>();
+  s.time_scheme = sph::TimeScheme::velocity_verlet;
+  s.kernel = sph::KernelType::wendland_c2;
+  s.diffusion = sph::DensityDiffusion::fourtakas;
+  s.shepard_interval = 10;
+  check_thread_independence<2>(s, small_2d(), 50);
+  auto s3 = base_settings<3>();
+  s3.time_scheme = sph::TimeScheme::velocity_verlet;
+  check_thread_independence<3>(s3, tiny_3d(), 50);
+}
+
+TEST_CASE("simulation: velocity Verlet evaluates the rates once per step, the predictor-corrector twice",
+          "[simulation]") {
+  // What the scheme is for: the fluid's sums run once per step (the phase counter of
+  // fluid_sums counts its calls), from the rates the previous step left.
+  for (const auto scheme : {sph::TimeScheme::predictor_corrector, sph::TimeScheme::velocity_verlet}) {
+    auto s = base_settings<2>();
+    s.time_scheme = scheme;
+    auto sim = make_tank<2>(s, small_2d());
+    sim->reset_phase_times();
+    for (int k = 0; k < 10; ++k) sim->step();
+    const long long evaluations = sim->phase_times().calls(sph::Phase::fluid_sums);
+    CHECK(evaluations == (scheme == sph::TimeScheme::velocity_verlet ? 10 : 20));
+  }
+}
+
+TEST_CASE("simulation: velocity Verlet moves a particle in free fall on the exact parabola", "[simulation]") {
+  // One fluid particle alone under gravity: x^{n+1} = x^n + dt v^n + dt^2/2 g and v^{n+1} =
+  // v^n + dt g are exact for a constant acceleration, so after 200 steps it is at y0 - g t^2 / 2
+  // to round-off (a first-order scheme would be g t dt / 2 = 9.8e-6 m off here).
+  auto s = base_settings<2>();
+  s.time_scheme = sph::TimeScheme::velocity_verlet;
+  s.adaptive_dt = false;
+  s.dt = 1e-4;
+  Simulation<2> sim(s);
+  sim.particles().add(Vec<2>(0.5, 1.0), Vec<2>(0.1, 0), 1000, Real(0.1), sph::Kind::fluid, -1, Vec<2>::Zero());
+  sim.initialize();
+  for (int k = 0; k < 200; ++k) sim.step();
+  const double t = sim.time();
+  const auto& P = sim.particles();
+  CHECK(std::abs(double(P.x[0].y()) - (1.0 - 9.81 * t * t / 2)) < 1e-12);
+  CHECK(std::abs(double(P.x[0].x()) - (0.5 + 0.1 * t)) < 1e-12);
+  CHECK(std::abs(double(P.v[0].y()) + 9.81 * t) < 1e-12);
+}
+
 TEST_CASE("simulation: a fluid particle outside the domain is reported by failure()", "[simulation]") {
   auto s = base_settings<2>();
   const Real limit = Real(0.05);  // below the water surface at 0.1
@@ -302,8 +349,11 @@ TEST_CASE("simulation: a particle shot through a thin plate between two samples 
 
 TEST_CASE("simulation: a library user restarts from write_simulation_checkpoint bit for bit", "[simulation][io]") {
   // No case runner: a Simulation written after 20 steps and read into a fresh one built the same
-  // way continues exactly as the uninterrupted run (io/simulation_checkpoint.hpp).
-  const auto s = base_settings<2>();
+  // way continues exactly as the uninterrupted run (io/simulation_checkpoint.hpp). With velocity
+  // Verlet the checkpoint also carries the last rates (Simulation::carries_rates).
+  auto s = base_settings<2>();
+  s.time_scheme = GENERATE(sph::TimeScheme::predictor_corrector, sph::TimeScheme::velocity_verlet);
+  INFO("time scheme " << sph::time_scheme_name(s.time_scheme));
   const auto file = std::filesystem::temp_directory_path() / "sph_test_simulation_checkpoint.h5";
   auto straight = make_tank<2>(s, small_2d());
   for (int k = 0; k < 20; ++k) straight->step();

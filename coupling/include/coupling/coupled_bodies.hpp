@@ -98,6 +98,10 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
                       const std::vector<sph::VirtualParticle<D>>& particles, Motion motion = {});
 
   void advance(sph::Simulation<D>& sim, double t0, double dt, bool final) override;
+  /// Velocity Verlet: each dynamic body's velocities corrected by dt/2 times the change of the
+  /// fluid load's accelerations since advance(), so that over the step the load enters by the
+  /// trapezoidal rule (gravity and Bullet's contacts as Bullet integrated them).
+  void corrected(sph::Simulation<D>& sim, double t0, double dt) override;
   /// After a restart: sets every Bullet body from the pose the simulation restored, and Bullet's
   /// contact points from restore_state().
   void restored(sph::Simulation<D>& sim) override;
@@ -120,6 +124,7 @@ class CoupledBodies final : public sph::BodyDriver<D>, public std::enable_shared
   std::vector<Coupled> bodies_;
   bool registered_ = false;
   std::vector<double> restored_contacts_;
+  std::vector<sph::RigidLoad<D>> step_loads_;  ///< the loads advance() stepped Bullet with
   std::int32_t add(sph::Simulation<D>& sim, btRigidBody& body, const std::string& name, Motion motion,
                    const std::function<std::int32_t(const sph::RigidPose<D>&)>& lay);
 };

@@ -14,7 +14,7 @@ enum class Phase : std::size_t {
   virtual_update,   ///< the fluid's pressure and the treatments' virtual particles (update_virtual)
   fluid_sums,       ///< KGC matrices and the fluid's continuity and momentum sums
   boundary_forces,  ///< the treatments' own forces and wall densities, the bodies' reactions and loads
-  integration,      ///< dt, the two stages' updates, the Shepard filter, the state check
+  integration,      ///< dt, the stages' updates, the Shepard filter, the state check
   bodies,           ///< the body drivers (rigid-body solver, Bullet) between the stages
   crossings,        ///< the per-step check of fluid inside the solids
   count
@@ -25,8 +25,10 @@ inline constexpr std::array<std::string_view, static_cast<std::size_t>(Phase::co
 
 struct PhaseTimes {
   std::array<double, static_cast<std::size_t>(Phase::count)> seconds{};
+  std::array<long long, static_cast<std::size_t>(Phase::count)> timed{};  ///< times each phase was entered
   double& operator[](Phase p) { return seconds[static_cast<std::size_t>(p)]; }
   double operator[](Phase p) const { return seconds[static_cast<std::size_t>(p)]; }
+  long long calls(Phase p) const { return timed[static_cast<std::size_t>(p)]; }
   double total() const {
     double s = 0;
     for (double v : seconds) s += v;
@@ -40,7 +42,10 @@ class PhaseTimer {
   PhaseTimer(PhaseTimes& times, Phase phase) : times_(times), phase_(phase), start_(std::chrono::steady_clock::now()) {}
   PhaseTimer(const PhaseTimer&) = delete;
   PhaseTimer& operator=(const PhaseTimer&) = delete;
-  ~PhaseTimer() { times_[phase_] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+  ~PhaseTimer() {
+    times_[phase_] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    ++times_.timed[static_cast<std::size_t>(phase_)];
+  }
 
  private:
   PhaseTimes& times_;

@@ -22,15 +22,23 @@ template <int D>
 class Simulation;
 
 /// Moves rigid bodies between the stages of a step: a rigid-body solver (coupling::CoupledBodies)
-/// or a prescribed motion. Simulation::step calls advance() after each stage's positions were
-/// updated: with final = false once the particles are at t0 + dt/2 (the loads are those of the
-/// stage at t0), with final = true once they are at t0 + dt (the loads are those of the midpoint
-/// stage). The driver places its bodies (Simulation::place_body) at that time.
+/// or a prescribed motion. With the predictor-corrector (Settings::time_scheme), Simulation::step
+/// calls advance() after each stage's positions were updated: with final = false once the
+/// particles are at t0 + dt/2 (the loads are those of the stage at t0), with final = true once
+/// they are at t0 + dt (the loads are those of the midpoint stage). With velocity Verlet it calls
+/// advance() once, final = true, with the loads of the last evaluation (at t0), once the fluid is
+/// at t0 + dt, and corrected() after the rates at t0 + dt were evaluated. The driver places its
+/// bodies (Simulation::place_body) at that time.
 template <int D>
 class BodyDriver {
  public:
   virtual ~BodyDriver() = default;
   virtual void advance(Simulation<D>& sim, double t0, double dt, bool final) = 0;
+  /// Velocity Verlet only: the loads are now those at t0 + dt (Simulation::load); a second-order
+  /// driver corrects its bodies' velocities by dt/2 times the change of the load's acceleration
+  /// since advance() (the trapezoidal rule) and places them again. The default does nothing,
+  /// which leaves the bodies' velocities first order in dt.
+  virtual void corrected(Simulation<D>& /*sim*/, double /*t0*/, double /*dt*/) {}
   /// Called by initialize(true) after a restart restored the bodies' poses (restore_body).
   virtual void restored(Simulation<D>& /*sim*/) {}
   /// What a restart needs beyond the bodies' poses to continue bit for bit (a rigid-body solver's
@@ -133,8 +141,16 @@ class Simulation {
   /// Neighbour lists built since the start (the skin's effect: fewer than steps).
   long long neighbour_builds() const { return builds_; }
 
-  /// Advances one time step.
+  /// Advances one time step (Settings::time_scheme).
   void step();
+
+  /// The density rates of the last evaluation, indexed like the particles.
+  const std::vector<Real>& density_rate() const { return drho_; }
+  /// Whether a step starts from the rates of the previous one (velocity Verlet): a checkpoint
+  /// then keeps them (acceleration(), density_rate(), every boundary's load) and a restart gives
+  /// them back with restore_rates() before initialize(true), to continue bit for bit.
+  bool carries_rates() const { return settings_.time_scheme == TimeScheme::velocity_verlet; }
+  void restore_rates(std::vector<Vec<D>> accel, std::vector<Real> drho, const std::vector<RigidLoad<D>>& loads);
 
   double time() const { return time_; }
   long long step_count() const { return step_; }
@@ -175,6 +191,9 @@ class Simulation {
   void check_body_overlap(std::int32_t body) const;  // add_body's check against the earlier boundaries
   bool keeps_neighbour_list() const;  // a skin, and no treatment that searches every step
   bool neighbour_list_holds() const;
+  void step_predictor_corrector();
+  void step_velocity_verlet();
+  void finish_step();  // after time_ += dt: treatments, Shepard, pressures, checks
   void build_neighbour_list(bool permute);
   void evaluate_rates(double t);
   void fluid_rates();
@@ -205,6 +224,10 @@ class Simulation {
   std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
   std::vector<Vec<D>> x0_, v0_;
   std::vector<Real> rho0_;
+  // Velocity Verlet: v^n + dt/2 a^n and rho^n + dt/2 drho^n, while the rates at t^n+1 are made.
+  std::vector<Vec<D>> v_half_;
+  std::vector<Real> rho_half_;
+  bool rates_ready_ = false;  // accel_, drho_ and the loads hold the last evaluation's rates
   std::vector<Vec<D>> x_ref_;               // positions the list was built from (with a skin)
   long long builds_ = 0;
   // By particle id: the boundary a fluid particle was last found inside (+1; 0 = never), and

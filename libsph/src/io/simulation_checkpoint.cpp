@@ -66,6 +66,22 @@ void write_simulation_checkpoint(const std::filesystem::path& file, const Simula
       for (int d = 0; d < D; ++d) a.push_back(double(x[d]));
     meta.arrays["neighbour_reference"] = std::move(a);
   }
+  // Velocity Verlet starts each step from the rates of the last one's evaluation, made at the
+  // predicted state: they cannot be recomputed from the particles, so they are kept.
+  if (sim.carries_rates()) {
+    std::vector<double> a, r, loads;
+    a.reserve(sim.acceleration().size() * D);
+    for (const auto& v : sim.acceleration())
+      for (int d = 0; d < D; ++d) a.push_back(double(v[d]));
+    r.assign(sim.density_rate().begin(), sim.density_rate().end());
+    for (const auto& B : sim.boundaries()) {
+      for (int d = 0; d < D; ++d) loads.push_back(double(B.load.force[d]));
+      for (int d = 0; d < B.load.torque.size(); ++d) loads.push_back(double(B.load.torque[d]));
+    }
+    meta.arrays["rates_acceleration"] = std::move(a);
+    meta.arrays["rates_density"] = std::move(r);
+    meta.arrays["rates_loads"] = std::move(loads);
+  }
   const auto flags = sim.crossing_flags();
   meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
   // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
@@ -126,6 +142,26 @@ CheckpointMeta read_simulation_checkpoint(const std::filesystem::path& file, Sim
       for (int d = 0; d < D; ++d) x_ref[i][d] = Real(it->second[i * D + static_cast<std::size_t>(d)]);
   }
   sim.restore_neighbour_reference(std::move(x_ref));
+  // Without them (a checkpoint of the predictor-corrector, or an older one) initialize(true)
+  // evaluates the rates of the state as read.
+  const auto ra = meta.arrays.find("rates_acceleration"), rr = meta.arrays.find("rates_density"),
+             rl = meta.arrays.find("rates_loads");
+  constexpr std::size_t load_size = D + (D == 2 ? 1 : 3);
+  const std::size_t n = sim.particles().size();
+  if (sim.carries_rates() && ra != meta.arrays.end() && rr != meta.arrays.end() && rl != meta.arrays.end() &&
+      ra->second.size() == n * D && rr->second.size() == n && rl->second.size() == sim.boundaries().size() * load_size) {
+    std::vector<Vec<D>> accel(n);
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d) accel[i][d] = Real(ra->second[i * D + static_cast<std::size_t>(d)]);
+    std::vector<Real> drho(rr->second.begin(), rr->second.end());
+    std::vector<RigidLoad<D>> loads(sim.boundaries().size());
+    std::size_t at = 0;
+    for (auto& l : loads) {
+      for (int d = 0; d < D; ++d) l.force[d] = Real(rl->second[at++]);
+      for (int d = 0; d < l.torque.size(); ++d) l.torque[d] = Real(rl->second[at++]);
+    }
+    sim.restore_rates(std::move(accel), std::move(drho), loads);
+  }
   if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
     sim.set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
   // A checkpoint written before drivers kept a state has none: they start from the poses alone.
