@@ -232,6 +232,19 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     follow(rho_half_);
   }
 
+  assign_roles();
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, time_);
+    b.treatment->before_neighbour_search(ctx);
+  }
+  if (keeps_neighbour_list()) x_ref_ = particles_.x;
+  else x_ref_.clear();
+  grid_.build(particles_.x, radius);
+  ++builds_;
+}
+
+template <int D>
+void Simulation<D>::assign_roles() {
   const std::size_t n = particles_.size();
   in_sums_.resize(n);
   evolves_rho_.resize(n);
@@ -252,14 +265,6 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     in_sums_[i] = b.treatment->in_fluid_sums(k) ? std::uint8_t((tension ? 1 : 3) | wall_velocity) : 0;
     evolves_rho_[i] = b.treatment->evolves_density() ? 1 : 0;
   }
-  for (auto& b : boundaries_) {
-    auto ctx = context(b, time_);
-    b.treatment->before_neighbour_search(ctx);
-  }
-  if (keeps_neighbour_list()) x_ref_ = particles_.x;
-  else x_ref_.clear();
-  grid_.build(particles_.x, radius);
-  ++builds_;
 }
 
 template <int D>
@@ -284,12 +289,15 @@ void Simulation<D>::initialize(bool restarted) {
       particles_.x = x;
     } else {
       x_ref_.clear();
+      // The particles' roles in this order (the order of the interrupted run's last build):
+      // velocity Verlet's first half kick reads them before its step builds a list.
+      assign_roles();
     }
     for (auto& d : drivers_) d->restored(*this);
     // Velocity Verlet starts a step from the last one's rates: the checkpoint's
     // (restore_rates), or, from a checkpoint without them, the rates of the state as read.
     if (carries_rates() && !rates_ready_) {
-      if (grid_.size() != n) build_neighbour_list(false);
+      if (grid_.size() != n) build_neighbour_list(false);  // a list to evaluate them on
       evaluate_rates(time_);
       rates_ready_ = true;
     }

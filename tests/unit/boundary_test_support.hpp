@@ -37,19 +37,21 @@ struct OneThread {
   ~OneThread() { omp_set_num_threads(saved); }
 };
 
-/// dx = 0.02 m, c0 = 20 m/s and a fixed time step: the small pools of these tests.
+/// dx = 0.02 m, c0 = 20 m/s and a fixed time step: the small pools of these tests. The
+/// predictor-corrector, whose midpoint stage CompressAtMidpoint reaches into.
 inline sph::Settings<2> pool_settings(double dt) {
   sph::Settings<2> s;
   s.dx = Real(0.02);
   s.eos.c0 = 20;
   s.adaptive_dt = false;
   s.dt = dt;
+  s.time_scheme = sph::TimeScheme::predictor_corrector;
   return s;
 }
 
-/// Between the two stages of a step: scales the fluid's densities (as a fast compression would)
-/// without touching their pressures, and keeps the midpoint state the second stage will read
-/// (with factor 1, only keeps it).
+/// Between the two stages of a step of the predictor-corrector: scales the fluid's densities (as
+/// a fast compression would) without touching their pressures, and keeps the midpoint state the
+/// second stage will read (with factor 1, only keeps it).
 struct CompressAtMidpoint final : sph::BodyDriver<2> {
   Real factor = Real(1.02);
   std::vector<Vec<2>> x;

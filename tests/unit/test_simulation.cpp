@@ -452,6 +452,38 @@ TEST_CASE("simulation: a neighbour list with a skin holds every pair in the supp
   CHECK(missing == 0);
 }
 
+TEST_CASE("simulation: velocity Verlet's neighbour list holds every pair where its rates are evaluated",
+          "[simulation][neighbours]") {
+  // The one evaluation of a step is at x^{n+1}, and positions are not corrected after it: the
+  // list a step leaves is the one its evaluation used, and must hold every pair of the positions
+  // it leaves.
+  auto s = base_settings<2>();
+  s.neighbour_skin = Real(0.1);
+  s.time_scheme = sph::TimeScheme::velocity_verlet;
+  auto sim = make_tank<2>(s, collapsing_2d());
+  const Real support = sim->kernel().support_radius();
+  std::size_t missing = 0, kept = 0;
+  for (int k = 0; k < 300; ++k) {
+    const long long builds = sim->neighbour_builds();
+    sim->step();
+    REQUIRE_FALSE(sim->failure().has_value());
+    kept += sim->neighbour_builds() == builds;
+    const auto& P = sim->particles();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const auto nb = sim->neighbours().neighbours(i);
+      std::vector<std::uint32_t> list(nb.begin(), nb.end());
+      std::sort(list.begin(), list.end());
+      for (std::size_t j = 0; j < P.size(); ++j)
+        if (i != j && (P.x[i] - P.x[j]).norm() < support)
+          missing += !std::binary_search(list.begin(), list.end(), static_cast<std::uint32_t>(j));
+    }
+  }
+  INFO(kept << " steps on a kept list, " << sim->neighbour_builds() << " builds");
+  CHECK(kept > 150);
+  CHECK(sim->neighbour_builds() > 3);
+  CHECK(missing == 0);
+}
+
 TEST_CASE("simulation: a skin changes the result only at round-off", "[simulation][neighbours]") {
   // The sums skip the skin's pairs (the kernel is zero there). What differs: the order of the
   // terms (the list is permuted at other steps), and at the midpoint stage the pairs that came

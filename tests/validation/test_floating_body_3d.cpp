@@ -1,6 +1,6 @@
 // A body in 3D still water, coupled two-way with Bullet free in six degrees of freedom: a cube of
 // density 500 settles at its Archimedes draught, mass / (rho0 a^2) = a / 2 (the 3D form of
-// apps/examples/floating_box_3d.cpp, in a smaller tank). Coarse: a/dx = 6, c0 = 20 m/s; coupled
+// apps/examples/floating_box_3d.cpp, in a smaller tank). Coarse: a/dx = 8, c0 = 20 m/s; coupled
 // dynamic treatment with coupling::body_treatment_options() on the cube, dynamic on the tank.
 #include <catch2/catch.hpp>
 
@@ -24,7 +24,7 @@ TEST_CASE("a cube of density 500 settles at its Archimedes draught in 3D", "[val
   // A tank 0.45 m x 0.45 m (0.4 m high), water 0.25 m deep, the cube 0.15 m across in its middle:
   // 0.15 m of water beside each face and 0.175 m under it, and its faces on the lattice's cell faces
   // (x, y from 0.15 to 0.3 m) so that the water fills up to them.
-  const double dx = 0.025, length = 0.45, height = 0.4, depth = 0.25, a = 0.15, rho_body = 500;
+  const double dx = 0.01875, length = 0.45, height = 0.4, depth = 0.25, a = 0.15, rho_body = 500;
   Settings<3> s;
   s.dx = Real(dx);
   s.eos.c0 = 20;  // 10 sqrt(g depth) and more
@@ -79,10 +79,13 @@ TEST_CASE("a cube of density 500 settles at its Archimedes draught in 3D", "[val
   const double draught = surface + a / 2 - sum / n, archimedes = submerged / (a * a);
   INFO("draught " << draught << " m, Archimedes " << archimedes << " m: error " << (draught - archimedes) / a
                   << " a = " << (draught - archimedes) / dx << " dx; tilt at the end " << tilt << " rad");
-  // The issue's bound, 0.05 a = 7.5 mm = 0.3 dx here. Measured -0.032 a (the cube floats 0.19 dx
-  // high; 89 s on one loaded core). The mean over the last second removes the remaining heave
-  // oscillation (period about 0.6 s). The bias is a fraction of dx, so at a/dx = 6 it is a large
-  // part of the bound: the same cube dropped from above into the example's wider tank floats
+  // The issue's bound, 0.05 a = 7.5 mm = 0.4 dx here. Measured -0.015 a (the cube floats 0.12 dx
+  // high; 51 s on two loaded cores) with velocity Verlet, +0.022 a (0.18 dx deep) with the
+  // predictor-corrector (167 s on one). The mean over the last second removes the remaining heave
+  // oscillation (period about 0.6 s). The bias is a fraction of dx, so at coarse dx it is a large
+  // part of the bound: at a/dx = 6 (dx = 0.025 m, where this test ran before) velocity Verlet read
+  // -0.053 a, its cube at rest from 1.5 s, and the predictor-corrector -0.032 a, its cube still
+  // sinking 1 mm/s at 2.5 s; the same cube dropped from above into the example's wider tank floats
   // higher still (floating_box_3d --dx 0.025 --tilt 0: -0.08 a), the reason this test releases it
   // near its equilibrium.
   CHECK(std::abs(draught - archimedes) < 0.05 * a);

@@ -74,7 +74,7 @@ struct Settings {
   DensityDiffusion diffusion = DensityDiffusion::none;
   Real delta = Real(0.1);           ///< density diffusion coefficient
   int shepard_interval = 0;         ///< re-initialise fluid density by Shepard every n steps (0 = off)
-  TimeScheme time_scheme = TimeScheme::predictor_corrector;
+  TimeScheme time_scheme = TimeScheme::velocity_verlet;
   bool adaptive_dt = true;
   double dt = 1.0e-5;               ///< fixed time step [s] when adaptive_dt is false
   Real cfl_sound = Real(0.2);       ///< dt <= cfl_sound h / (c0 + |v|max)

@@ -195,6 +195,7 @@ class Simulation {
   void step_velocity_verlet();
   void finish_step();  // after time_ += dt: treatments, Shepard, pressures, checks
   void build_neighbour_list(bool permute);
+  void assign_roles();  // in_sums_, evolves_rho_ and the boundaries' members, in the current order
   void evaluate_rates(double t);
   void fluid_rates();
   double stable_dt() const;
