@@ -118,6 +118,53 @@ TEST_CASE("runner: a run restarted from a checkpoint reaches the same state as o
   CHECK(last >= 0.2);
 }
 
+TEST_CASE("runner: a run stored before time_scheme existed continues with the predictor-corrector it ran",
+          "[runner]") {
+  // Its case.toml has no time_scheme line (the key came with velocity Verlet, now the default):
+  // the restart takes predictor_corrector, so it ends where the uninterrupted run of that
+  // scheme ends, bit for bit.
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  const auto whole = scratch("pc_whole"), split = scratch("pc_split");
+  auto pc = [](std::vector<std::string> args) {
+    args.insert(args.end(), {"--set", "time_scheme=predictor_corrector"});
+    return args;
+  };
+  REQUIRE(run(pc(coarse(whole, 0.2))) == 0);
+  REQUIRE(run(pc(coarse(split, 0.1))) == 0);
+  {
+    std::ifstream in(split / "case.toml");
+    std::ostringstream kept;
+    std::string line;
+    std::size_t dropped = 0;
+    while (std::getline(in, line)) {
+      if (line.rfind("time_scheme", 0) == 0) {
+        ++dropped;
+        continue;
+      }
+      kept << line << "\n";
+    }
+    REQUIRE(dropped == 1);
+    in.close();
+    std::ofstream(split / "case.toml") << kept.str();
+  }
+  REQUIRE(run({"--restart", split.string(), "--set", "end_time=0.2"}) == 0);
+  omp_set_num_threads(threads);
+  ParticleSet<2> a, b;
+  io::CheckpointMeta ma, mb;
+  io::read_checkpoint<2>(whole / "checkpoint.h5", a, ma);
+  io::read_checkpoint<2>(split / "checkpoint.h5", b, mb);
+  CHECK(ma.step == mb.step);
+  REQUIRE(a.size() == b.size());
+  const auto ia = by_id(a), ib = by_id(b);
+  std::size_t differ = 0;
+  for (const auto& [id, i] : ia) {
+    const std::size_t j = ib.at(id);
+    if (a.x[i] != b.x[j] || a.v[i] != b.v[j] || a.rho[i] != b.rho[j]) ++differ;
+  }
+  CHECK(differ == 0);
+}
+
 TEST_CASE("runner: bad input stops before any work with exit code 2", "[runner]") {
   const auto dir = scratch("bad");
   fs::create_directories(dir);
