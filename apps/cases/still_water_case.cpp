@@ -1,6 +1,9 @@
 #include "cases/still_water_case.hpp"
 
 #include <sph/geometry.hpp>
+#include <sph/settle.hpp>
+
+#include <iostream>
 
 #include <cmath>
 
@@ -23,6 +26,19 @@ CaseDefinition<2> still_water_case() {
     p.declare_real("tank.length", 1.2, "m", "tank length (inner), filled with water", 0.01, 1e3);
     p.declare_real("tank.height", 0.8, "m", "tank height (inner; closed)", 0.01, 1e3);
     p.declare_real("water.depth", 0.6, "m", "water depth H", 0.001, 1e3);
+    p.declare_real("settle.time", 0, "s",
+                   "simulated time the water settles with its velocities damped before the run's t = 0, so that the "
+                   "initial square lattice rearranges first (0 = start from the lattice)", 0, 1e4);
+    p.declare_real("settle.damping_rate", 1.5, "1/s",
+                   "while settling, the fluid's velocities decay as exp(-rate t)", 0, 1e6);
+  };
+  def.prepare = [](Simulation<2>& sim, const ParameterSet& p) {
+    const double time = p.real("settle.time");
+    if (!(time > 0)) return;
+    std::cerr << "[still_water] settling for " << time << " s (velocities damped at "
+              << p.real("settle.damping_rate") << " 1/s)\n";
+    const long long steps = settle<2>(sim, time, p.real("settle.damping_rate"));
+    std::cerr << "[still_water] settled in " << steps << " steps; the run starts at t = 0 from there\n";
   };
   def.build = [](const ParameterSet& p) {
     Settings<2> s = settings_from<2>(p);

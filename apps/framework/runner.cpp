@@ -146,8 +146,12 @@ class Run {
       series_.emplace_back(h);
     }
     const double end_time = params_.real("end_time");
-    if (opt_.restart) restore();
-    else sim_->initialize();
+    if (opt_.restart) {
+      restore();
+    } else {
+      sim_->initialize();
+      if (def_.prepare) def_.prepare(*sim_, params_);
+    }
 
     snapshots_.interval = params_.real("output.snapshot_interval");
     probe_clock_.interval = params_.real("output.probe_interval");

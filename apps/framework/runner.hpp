@@ -51,6 +51,9 @@ struct CaseDefinition {
   /// Builds the simulation from the parameters: particles laid, initial state set, domain set;
   /// not yet initialized. Throws CaseError for inconsistent input.
   std::function<std::unique_ptr<Simulation<D>>(const ParameterSet&)> build;
+  /// Called once on a fresh run (not on a restart) after the simulation is initialized, before
+  /// any output (optional): still water's settling (sph::settle).
+  std::function<void(Simulation<D>&, const ParameterSet&)> prepare;
   /// Extra time series (sampled with the probes).
   std::function<std::vector<TimeSeriesSpec<D>>(const ParameterSet&)> series;
   /// Checks the finished run against the reference (optional): prints what it finds and writes it

@@ -52,6 +52,9 @@ def main():
             label += ", wall velocity in continuity"
         if case_key(r, "wall_artificial_viscosity") == "false":
             label += ", no wall art. visc."
+        # Runs made before the key time_scheme existed used the predictor-corrector.
+        if case_key(r, "time_scheme") == "velocity_verlet":
+            label += ", velocity Verlet"
         info.append((label, r, s))
         with open(os.path.join(r, "validation.csv")) as f:
             for row in csv.DictReader(f):

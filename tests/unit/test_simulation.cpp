@@ -6,6 +6,7 @@
 #include <sph/boundary/registry.hpp>
 #include <sph/geometry.hpp>
 #include <sph/io/simulation_checkpoint.hpp>
+#include <sph/settle.hpp>
 #include <sph/simulation.hpp>
 
 #include <omp.h>
@@ -504,4 +505,29 @@ TEST_CASE("simulation: a skin changes the result only at round-off", "[simulatio
   Real moved = 0;
   for (std::size_t k = 0; k < plain.x.size(); ++k) moved = std::max(moved, (plain.x[k] - start.x[k]).norm());
   CHECK(moved > Real(0.005));
+}
+
+TEST_CASE("simulation: settle damps the fluid and starts the clock again at zero", "[simulation]") {
+  // A column collapsing in the small tank: settled with its velocities damped at 200 1/s for
+  // 0.05 s it moves far less than left alone, and the run then starts at t = 0, step 0.
+  auto s = base_settings<2>();
+  auto free = make_tank<2>(s, collapsing_2d());
+  while (free->time() < 0.05) free->step();
+  auto settled = make_tank<2>(s, collapsing_2d());
+  const long long steps = sph::settle<2>(*settled, 0.05, 200.0);
+  CHECK(steps > 10);
+  CHECK(settled->time() == 0);
+  CHECK(settled->step_count() == 0);
+  auto ke = [](const Simulation<2>& sim) {
+    double e = 0;
+    const auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == sph::Kind::fluid) e += 0.5 * double(P.m[i]) * double(P.v[i].squaredNorm());
+    return e;
+  };
+  INFO("kinetic energy after 0.05 s: " << ke(*free) << " J/m free, " << ke(*settled) << " J/m settled");
+  CHECK(ke(*settled) < 0.1 * ke(*free));
+  settled->step();  // and it runs on from there
+  CHECK_FALSE(settled->failure().has_value());
+  CHECK(settled->time() > 0);
 }
