@@ -85,10 +85,7 @@ void Simulation<D>::step_predictor_corrector() {
   advance_drivers(time_, dt, false);
   timer.reset();
   timer.emplace(phase_times_, Phase::integration);
-  for (auto& b : boundaries_) {
-    auto ctx = context(b, time_ + 0.5 * dt);
-    b.treatment->after_density_update(ctx);
-  }
+  after_density_update(time_ + 0.5 * dt);
   timer.reset();
 
   // Stage 2: rates at the midpoint, then the full step from t^n.
@@ -146,10 +143,7 @@ void Simulation<D>::step_velocity_verlet() {
   rebuild_neighbours();
   timer.reset();
   timer.emplace(phase_times_, Phase::integration);
-  for (auto& b : boundaries_) {
-    auto ctx = context(b, time_ + dt);
-    b.treatment->after_density_update(ctx);
-  }
+  after_density_update(time_ + dt);
   timer.reset();
 
   evaluate_rates(time_ + dt);
@@ -171,14 +165,19 @@ void Simulation<D>::step_velocity_verlet() {
 }
 
 template <int D>
+void Simulation<D>::after_density_update(double t) {
+  for (auto& b : boundaries_) {
+    auto ctx = context(b, t);
+    b.treatment->after_density_update(ctx);
+  }
+}
+
+template <int D>
 void Simulation<D>::finish_step() {
   PhaseTimer timer(phase_times_, Phase::integration);
   auto& P = particles_;
   const std::size_t n = P.size();
-  for (auto& b : boundaries_) {
-    auto ctx = context(b, time_);
-    b.treatment->after_density_update(ctx);
-  }
+  after_density_update(time_);
   if (settings_.shepard_interval > 0 && step_ % settings_.shepard_interval == 0) shepard_filter();
   // Pressures consistent with the final densities, for probes and snapshots.
 #pragma omp parallel for schedule(static)
@@ -255,6 +254,7 @@ void Simulation<D>::check_state() {
   template void Simulation<D>::step_predictor_corrector(); \
   template void Simulation<D>::step_velocity_verlet(); \
   template void Simulation<D>::finish_step();       \
+  template void Simulation<D>::after_density_update(double); \
   template void Simulation<D>::shepard_filter();    \
   template void Simulation<D>::check_state();
 SPH_STEP(2)

@@ -52,6 +52,28 @@ std::map<std::uint32_t, std::size_t> by_id(const ParticleSet<2>& p) {
   return m;
 }
 
+/// The final checkpoints of two runs: their metadata, and the particles (matched by id) whose
+/// position, velocity or density differ in any bit.
+struct CheckpointComparison {
+  io::CheckpointMeta a, b;
+  std::size_t sizes_a = 0, sizes_b = 0, differ = 0;
+};
+CheckpointComparison compare_checkpoints(const fs::path& a_dir, const fs::path& b_dir) {
+  CheckpointComparison c;
+  ParticleSet<2> a, b;
+  io::read_checkpoint<2>(a_dir / "checkpoint.h5", a, c.a);
+  io::read_checkpoint<2>(b_dir / "checkpoint.h5", b, c.b);
+  c.sizes_a = a.size();
+  c.sizes_b = b.size();
+  if (a.size() != b.size()) return c;
+  const auto ia = by_id(a), ib = by_id(b);
+  for (const auto& [id, i] : ia) {
+    const std::size_t j = ib.at(id);
+    if (a.x[i] != b.x[j] || a.v[i] != b.v[j] || a.rho[i] != b.rho[j]) ++c.differ;
+  }
+  return c;
+}
+
 }  // namespace
 
 TEST_CASE("runner: a dam break writes probes.csv, front.csv, the XDMF series and case.toml", "[runner]") {
@@ -89,20 +111,11 @@ TEST_CASE("runner: a run restarted from a checkpoint reaches the same state as o
   REQUIRE(run({"--restart", split.string(), "--set", "end_time=0.2"}) == 0);
   omp_set_num_threads(threads);
 
-  ParticleSet<2> a, b;
-  io::CheckpointMeta ma, mb;
-  io::read_checkpoint<2>(whole / "checkpoint.h5", a, ma);
-  io::read_checkpoint<2>(split / "checkpoint.h5", b, mb);
-  CHECK(ma.step == mb.step);
-  CHECK(ma.time == mb.time);
-  REQUIRE(a.size() == b.size());
-  const auto ia = by_id(a), ib = by_id(b);
-  std::size_t differ = 0;
-  for (const auto& [id, i] : ia) {
-    const std::size_t j = ib.at(id);
-    if (a.x[i] != b.x[j] || a.v[i] != b.v[j] || a.rho[i] != b.rho[j]) ++differ;
-  }
-  CHECK(differ == 0);  // bit for bit
+  const auto c = compare_checkpoints(whole, split);
+  CHECK(c.a.step == c.b.step);
+  CHECK(c.a.time == c.b.time);
+  REQUIRE(c.sizes_a == c.sizes_b);
+  CHECK(c.differ == 0);  // bit for bit
   // The time series continue without a gap or a repeated row.
   std::ifstream in(split / "probes.csv");
   std::string line;
@@ -150,19 +163,10 @@ TEST_CASE("runner: a run stored before time_scheme existed continues with the pr
   }
   REQUIRE(run({"--restart", split.string(), "--set", "end_time=0.2"}) == 0);
   omp_set_num_threads(threads);
-  ParticleSet<2> a, b;
-  io::CheckpointMeta ma, mb;
-  io::read_checkpoint<2>(whole / "checkpoint.h5", a, ma);
-  io::read_checkpoint<2>(split / "checkpoint.h5", b, mb);
-  CHECK(ma.step == mb.step);
-  REQUIRE(a.size() == b.size());
-  const auto ia = by_id(a), ib = by_id(b);
-  std::size_t differ = 0;
-  for (const auto& [id, i] : ia) {
-    const std::size_t j = ib.at(id);
-    if (a.x[i] != b.x[j] || a.v[i] != b.v[j] || a.rho[i] != b.rho[j]) ++differ;
-  }
-  CHECK(differ == 0);
+  const auto c = compare_checkpoints(whole, split);
+  CHECK(c.a.step == c.b.step);
+  REQUIRE(c.sizes_a == c.sizes_b);
+  CHECK(c.differ == 0);
 }
 
 TEST_CASE("runner: bad input stops before any work with exit code 2", "[runner]") {

@@ -194,6 +194,7 @@ class Simulation {
   void step_predictor_corrector();
   void step_velocity_verlet();
   void finish_step();  // after time_ += dt: treatments, Shepard, pressures, checks
+  void after_density_update(double t);  // every treatment's hook once the densities moved
   void build_neighbour_list(bool permute);
   void assign_roles();  // in_sums_, evolves_rho_ and the boundaries' members, in the current order
   void evaluate_rates(double t);
