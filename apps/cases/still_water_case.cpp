@@ -42,6 +42,7 @@ CaseDefinition<2> still_water_case() {
   };
   def.build = [](const ParameterSet& p) {
     Settings<2> s = settings_from<2>(p);
+    s.wall_loads = true;  // the floor's load (walls.csv's floor_pressure) needs the wall particles' forces
     const Real L = Real(p.real("tank.length")), Ht = Real(p.real("tank.height")), H = Real(p.real("water.depth"));
     if (H > Ht) throw CaseError("water.depth = " + std::to_string(H) + " m exceeds tank.height");
     const Real margin = 3 * s.h();
@@ -57,8 +58,20 @@ CaseDefinition<2> still_water_case() {
   def.series = [](const ParameterSet& p) {
     const double dx = p.real("dx"), L = p.real("tank.length"), H = p.real("water.depth");
     const double rho0 = p.real("rho0"), g = -p.vector("gravity")[1];
-    TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls", "near_wall_noise"}, [=](const Simulation<2>& sim) {
+    // floor_pressure: the load on the middle half of the floor (x in [L/4, 3L/4]), minus the sum of
+    // the vertical forces the fluid puts on the wall particles below y = 0 there (every layer;
+    // the pair reactions and any repulsive or contact force), over the length L/2 [Pa]. In still
+    // water it is the column's weight per length, rho0 g H, whatever gap the treatment keeps
+    // between the fluid and the floor, where a probe at a fixed height reads the column's level
+    // as well (a column standing higher reads higher).
+    TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls", "near_wall_noise", "floor_pressure"}, [=](const Simulation<2>& sim) {
                               const auto& P = sim.particles();
+                              const auto& f = sim.wall_force();
+                              double floor = 0;
+                              for (std::size_t i = 0; i < P.size() && i < f.size(); ++i)
+                                if (P.kind[i] != Kind::fluid && P.x[i].y() < 0 && P.x[i].x() >= 0.25 * L &&
+                                    P.x[i].x() < 0.75 * L)
+                                  floor -= double(f[i].y());
                               double sum = 0;
                               std::size_t n = 0;
                               for (std::size_t i = 0; i < P.size(); ++i) {
@@ -70,7 +83,7 @@ CaseDefinition<2> still_water_case() {
                                 ++n;
                               }
                               return std::vector<double>{double(sim.entered()),
-                                                         n ? std::sqrt(sum / double(n)) : 0.0};
+                                                         n ? std::sqrt(sum / double(n)) : 0.0, floor / (0.5 * L)};
                             }};
     // The fluid's kinetic energy per metre of depth, sum m v^2 / 2: still water that stays still
     // lets it decay after the start-up (the reliability issue's 20 s run).
