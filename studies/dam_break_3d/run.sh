@@ -7,7 +7,7 @@
 # runs at once; SCHEME sets time_scheme (the runs in docs/dam_break_3d.md were made with
 # predictor_corrector, the default before 2026-12-17, night; table.py labels velocity Verlet runs). Wall times on one core of the project's machine with another run on the other core
 # (2026-12-17 build; summary.toml): dx = 0.05 m 5 minutes (dynamic) and 10 (coupled_dynamic),
-# 0.04 m 13 and 23, 0.03 m 34 (dynamic; coupled_dynamic not run at 0.03 m).
+# 0.04 m 13 and 23, 0.03 m 34 (dynamic) and 74 (coupled_dynamic, 2026-12-18, partly stopped; RUNS="0.03:coupled_dynamic").
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
