@@ -16,7 +16,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
 #include <iostream>
 #include <sstream>
 
@@ -87,21 +86,6 @@ bool run_plot_script(const std::string& script, const std::vector<std::string>& 
 }
 
 namespace {
-
-/// Whether a stored case.toml assigns `key` (a line "key = ..."): every key the run had is
-/// written there, so a key missing is one the code did not have when the run was made.
-bool stored_case_sets(const fs::path& file, const std::string& key) {
-  std::ifstream in(file);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto start = line.find_first_not_of(" \t");
-    if (start == std::string::npos || line.compare(start, key.size(), key) != 0) continue;
-    const auto rest = line.find_first_not_of(" \t", start + key.size());
-    if (rest != std::string::npos && line[rest] == '=') return true;
-  }
-  return false;
-}
-
 
 std::string clock_text(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
@@ -395,7 +379,9 @@ int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
       params.load_file(dir / "case.toml");
       // A run stored before time_scheme existed ran the predictor-corrector: it continues with it
       // (the default is now velocity Verlet), unless --set says otherwise.
-      if (!stored_case_sets(dir / "case.toml", "time_scheme")) params.set_override("time_scheme=predictor_corrector");
+      // (Every key a run had is written to its case.toml, so one not set there is one the code
+      // did not have then.)
+      if (!params.is_set("time_scheme")) params.set_override("time_scheme=predictor_corrector");
       for (const auto& s : cli.options.sets) params.set_override(s);
     }
     // The case's own checks (a column longer than its tank, a body through a wall) name keys

@@ -1,17 +1,18 @@
 // Twenty seconds of still water (the reliability issue, item 5): the pool settled first, then run
-// for 20 s with the dam break's default walls and with coupled_dynamic. No fluid particle may enter a wall at any step, the
-// bottom must read hydrostatic within 1% at the end (both the probe and the floor's load), and
-// the kinetic energy must fall over the run.
+// for 20 s with the dam break's default walls and with coupled_dynamic. No fluid particle may
+// enter a wall at any step, the bottom must read hydrostatic within 1% at the end (both the probe
+// and the floor's load), and the kinetic energy must fall over the run.
 #include <catch2/catch.hpp>
 
 #include "cases/still_water_case.hpp"
 
 #include <sph/io/time_series.hpp>
 
+#include <toml++/toml.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <string>
 
 namespace fs = std::filesystem;
@@ -30,16 +31,6 @@ double mean_between(const io::TimeSeries& series, std::size_t col, double a, dou
     }
   REQUIRE(n > 0);
   return sum / n;
-}
-
-/// summary.toml's `fluid_ever_inside`.
-long ever_inside(const fs::path& dir) {
-  std::ifstream in(dir / "summary.toml");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("fluid_ever_inside", 0) == 0) return std::stol(line.substr(line.find('=') + 1));
-  FAIL("no fluid_ever_inside in " << (dir / "summary.toml").string());
-  return -1;
 }
 
 /// What item 5 asks of a 20 s run.
@@ -75,7 +66,9 @@ LongRun run_long(const std::string& name, const std::vector<std::string>& walls)
   const auto energy = io::TimeSeries::load(out / "energy.csv");
   const double rho_g = 1000 * 9.81, H = 0.3, dx = 0.02;
   LongRun r{};
-  r.ever_inside = ever_inside(out);
+  const auto summary = toml::parse_file((out / "summary.toml").string());
+  REQUIRE(summary["fluid_ever_inside"].is_integer());
+  r.ever_inside = summary["fluid_ever_inside"].value_or(-1L);
   r.probe_error = (mean_between(probes, 1, 19.5, 20.0) - rho_g * (H - 1.5 * dx)) / (rho_g * (H - 1.5 * dx));
   r.floor_error = (mean_between(wall_series, 3, 19.5, 20.0) - rho_g * H) / (rho_g * H);
   r.ke_start = mean_between(energy, 1, 0.0, 2.0);
