@@ -188,8 +188,8 @@ bool Simulation<D>::neighbour_list_holds() const {
   const auto& P = particles_;
   const std::size_t n = P.size();
   Real d2max = 0, v2max = 0, v2fluid = 0;
-#pragma omp parallel for schedule(static) reduction(max : d2max, v2max, v2fluid)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel reduction(max : d2max, v2max, v2fluid)
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
     // A wall or body particle moves with its wall (v_wall); its v may be a treatment's own.
     const bool fluid = P.kind[i] == Kind::fluid;
@@ -240,6 +240,11 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   if (keeps_neighbour_list()) x_ref_ = particles_.x;
   else x_ref_.clear();
   grid_.build(particles_.x, radius);
+  // The work of a fluid particle in the pair sums grows with its neighbours; a wall particle's
+  // is a few array updates.
+  split_.balance(particles_.size(), omp_get_max_threads(), [this](std::size_t i) {
+    return particles_.kind[i] == Kind::fluid ? 2 + grid_.neighbours(i).size() : std::size_t(1);
+  });
   ++builds_;
 }
 

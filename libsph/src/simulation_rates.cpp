@@ -55,7 +55,7 @@ struct PairGeometry {
 /// i's own neighbours), and stored in kgc for the bodies' reactions.
 template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
 void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
-                const Settings<D>& settings, const std::vector<std::uint8_t>& in_sums,
+                const Settings<D>& settings, const WorkSplit& split, const std::vector<std::uint8_t>& in_sums,
                 const std::vector<Real>& p_rho2, const std::vector<Real>& volume,
                 std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
   const std::size_t n = P.size();
@@ -76,12 +76,11 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
     PairGeometry<D> pairs;  // this thread's neighbours of its current i
     pairs.hold(64);
     const Kernel<D> local_kernel = kernel;
-    // Chunks handed out as threads free up: the particles are ordered by cell, so a static split
-    // gives one thread the floor's rows, full of fluid, and the other the tall walls' rows, with
-    // little. Each i's sums are made by one thread in its list's order, so any split gives the
-    // same bits.
-#pragma omp for schedule(dynamic, 256)
-    for (std::size_t i = 0; i < n; ++i) {
+    // The step's split (WorkSplit): ranges of equal pair work, not of equal particle count (the
+    // particles are ordered by cell, so an even split by index gives one thread the floor's
+    // rows, full of fluid, and the other the tall walls' rows, with little). Each i's sums are
+    // made by one thread in its list's order, so any split gives the same bits.
+    for (auto [i, end] = split.range(n); i < end; ++i) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xi = P.x[i], vi = P.v[i];
       // The neighbours in the sums and inside the support (the list may hold a Verlet skin
@@ -175,10 +174,10 @@ void Simulation<D>::fluid_rates() {
   const bool kgc = settings_.kernel_gradient_correction;
   if (kernel_.type() == KernelType::wendland_c2)
     fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
-                                                in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+                                                split_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
   else
     fluid_sums_kgc<D, KernelType::cubic_spline>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
-                                                 in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+                                                 split_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
 }
 
 template <int D>
@@ -190,8 +189,8 @@ void Simulation<D>::evaluate_rates(double t) {
   // densities, not those of the step's start, or the wall lags the fluid by half a step.
   {
     PhaseTimer timer(phase_times_, Phase::virtual_update);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel
+    for (auto [i, end] = split_.range(n); i < end; ++i)
       if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
     for (auto& b : boundaries_) {
       auto ctx = context(b, t);
@@ -200,8 +199,8 @@ void Simulation<D>::evaluate_rates(double t) {
   }
   {
     PhaseTimer timer(phase_times_, Phase::fluid_sums);
-#pragma omp parallel for schedule(static)
-    for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+    for (auto [i, end] = split_.range(n); i < end; ++i) {
       p_rho2_[i] = P.p[i] / (P.rho[i] * P.rho[i]);
       volume_[i] = P.m[i] / P.rho[i];
       if (P.kind[i] != Kind::fluid) {

@@ -24,8 +24,8 @@ double Simulation<D>::stable_dt() const {
   Real vmax2 = 0, amax2 = 0;
   const std::size_t n = P.size();
   // A max is exact in any order: the same dt for any number of threads.
-#pragma omp parallel for schedule(static) reduction(max : vmax2, amax2)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel reduction(max : vmax2, amax2)
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     vmax2 = std::max(vmax2, P.v[i].squaredNorm());
     amax2 = std::max(amax2, accel_[i].squaredNorm());
@@ -70,8 +70,8 @@ void Simulation<D>::step_predictor_corrector() {
   x0_.resize(n);
   v0_.resize(n);
   rho0_.resize(n);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     x0_[i] = P.x[i];
     v0_[i] = P.v[i];
     rho0_[i] = P.rho[i];
@@ -92,8 +92,8 @@ void Simulation<D>::step_predictor_corrector() {
   evaluate_rates(time_ + 0.5 * dt);
   timer.emplace(phase_times_, Phase::integration);
   const Real full = Real(dt);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (evolves_rho_[i]) P.rho[i] = rho0_[i] + full * drho_[i];
     if (P.kind[i] != Kind::fluid) continue;
     P.v[i] = v0_[i] + full * accel_[i];
@@ -122,8 +122,8 @@ void Simulation<D>::step_velocity_verlet() {
   rho_half_.resize(n);
   // Half kick, drift, and the Euler prediction of v and rho at t^n+1 for the evaluation there:
   // x^{n+1} = x^n + dt v^{n+1/2} = x^n + dt v^n + dt^2/2 a^n, v* = v^{n+1/2} + dt/2 a^n.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (evolves_rho_[i]) {
       rho_half_[i] = P.rho[i] + half * drho_[i];
       P.rho[i] = rho_half_[i] + half * drho_[i];
@@ -150,8 +150,8 @@ void Simulation<D>::step_velocity_verlet() {
 
   // Second half kick with the new rates: the trapezoidal rule over the step.
   timer.emplace(phase_times_, Phase::integration);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (evolves_rho_[i]) P.rho[i] = rho_half_[i] + half * drho_[i];
     if (P.kind[i] == Kind::fluid) P.v[i] = v_half_[i] + half * accel_[i];
   }
@@ -180,8 +180,8 @@ void Simulation<D>::finish_step() {
   after_density_update(time_);
   if (settings_.shepard_interval > 0 && step_ % settings_.shepard_interval == 0) shepard_filter();
   // Pressures consistent with the final densities, for probes and snapshots.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i)
+#pragma omp parallel
+  for (auto [i, end] = split_.range(n); i < end; ++i)
     if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
   check_state();
 }
@@ -195,8 +195,8 @@ void Simulation<D>::shepard_filter() {
   const std::size_t n = P.size();
   std::vector<Real> filtered(n);
   const Real W0 = kernel_.W(0);
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     Real num = P.m[i] * W0, den = P.m[i] / P.rho[i] * W0;
     for (std::uint32_t j : grid_.neighbours(i)) {
@@ -217,8 +217,8 @@ void Simulation<D>::check_state() {
   const std::size_t n = P.size();
   // Scan first (cheap, parallel); build a message only for the first bad particle.
   std::size_t bad = n;
-#pragma omp parallel for schedule(static) reduction(min : bad)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel reduction(min : bad)
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     const bool finite = P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) &&
                         std::isfinite(P.p[i]);
     const bool outside = P.kind[i] == Kind::fluid &&

@@ -44,8 +44,8 @@ void Simulation<D>::track_crossings() {
     inside_recent_.resize(n, 0);
   }
   // Each particle writes only its own id's entries: no race, any thread count gives the same.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
+#pragma omp parallel
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     const std::int32_t b = solid_holding<D>(boundaries_, P.x[i]);
     if (b < 0) continue;

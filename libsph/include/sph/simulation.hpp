@@ -10,6 +10,7 @@
 #include <sph/phase_times.hpp>
 #include <sph/rigid_motion.hpp>
 #include <sph/settings.hpp>
+#include <sph/work_split.hpp>
 
 #include <memory>
 #include <optional>
@@ -213,6 +214,7 @@ class Simulation {
   ParticleSet<D> particles_;
   std::vector<Boundary<D>> boundaries_;
   NeighbourGrid<D> grid_;
+  WorkSplit split_;  // every per-step particle loop's ranges, balanced at each list build
 
   // Work arrays, indexed like the particles.
   std::vector<Vec<D>> accel_;
