@@ -26,6 +26,10 @@ CaseDefinition<2> still_water_case() {
     p.declare_real("tank.length", 1.2, "m", "tank length (inner), filled with water", 0.01, 1e3);
     p.declare_real("tank.height", 0.8, "m", "tank height (inner; closed)", 0.01, 1e3);
     p.declare_real("water.depth", 0.6, "m", "water depth H", 0.001, 1e3);
+    p.declare_choice("water.lattice", "square", {"square", "hexagonal"},
+                     "how the water's particles are laid: the case's square lattice of spacing dx, or the "
+                     "close (hexagonal) packing of the same density that water at rest settles into "
+                     "(sph::fill_box_hexagonal)");
     p.declare_real("settle.time", 0, "s",
                    "simulated time the water settles with its velocities damped before the run's t = 0, so that the "
                    "initial square lattice rearranges first (0 = start from the lattice)", 0, 1e4);
@@ -49,7 +53,8 @@ CaseDefinition<2> still_water_case() {
     s.domain_lo = Vec<2>(-margin, -margin);
     s.domain_hi = Vec<2>(L + margin, Ht + margin);
     auto sim = std::make_unique<Simulation<2>>(s);
-    fill_box<2>(sim->particles(), s, Vec<2>(0, 0), Vec<2>(L, H));
+    if (p.string("water.lattice") == "hexagonal") fill_box_hexagonal(sim->particles(), s, Vec<2>(0, 0), Vec<2>(L, H));
+    else fill_box<2>(sim->particles(), s, Vec<2>(0, 0), Vec<2>(L, H));
     set_hydrostatic<2>(sim->particles(), s, H);
     sim->add_boundary("tank", make_boundary_treatment<2>(p.string("boundary"), treatment_options(p)),
                       box_tank<2>(Vec<2>(0, 0), Vec<2>(L, Ht), 3 * s.h()));

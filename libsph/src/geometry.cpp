@@ -157,6 +157,32 @@ std::size_t fill_box(ParticleSet<D>& particles, const Settings<D>& settings, con
   return pts.size();
 }
 
+std::size_t fill_box_hexagonal(ParticleSet<2>& particles, const Settings<2>& settings, const Vec<2>& lo,
+                               const Vec<2>& hi) {
+  const double dx = double(settings.dx), width = double(hi.x() - lo.x()), height = double(hi.y() - lo.y());
+  if (!(width > 0) || !(height > 0)) return 0;
+  // The close packing of area dx^2 per particle: neighbour distance a with (sqrt(3)/2) a^2 = dx^2,
+  // rows sqrt(3)/2 a apart.
+  const double a = dx * std::sqrt(2 / std::sqrt(3.0));
+  const double row = std::sqrt(3.0) / 2 * a;
+  const long rows = std::max(1L, std::lround(height / row));
+  const long columns = std::max(1L, std::lround(width / a));
+  const double dy = height / double(rows), ax = width / double(columns);
+  const Real rho0 = settings.eos.rho0;
+  const Real mass = rho0 * Real(ax * dy);
+  std::size_t added = 0;
+  for (long r = 0; r < rows; ++r) {
+    const double shift = r % 2 == 0 ? 0.25 : 0.75;
+    const double y = double(lo.y()) + (double(r) + 0.5) * dy;
+    for (long k = 0; k < columns; ++k) {
+      const Vec<2> p(Real(double(lo.x()) + (double(k) + shift) * ax), Real(y));
+      particles.add(p, Vec<2>::Zero(), rho0, mass, Kind::fluid);
+      ++added;
+    }
+  }
+  return added;
+}
+
 std::size_t fill_polygon(ParticleSet<2>& particles, const Settings<2>& settings, const Polygon& region,
                          const std::vector<const SolidGeometry<2>*>& solids) {
   Vec<2> lo, hi;

@@ -155,6 +155,45 @@ TEST_CASE("geometry: fill_box adds the lattice as resting fluid, outside solids"
   CHECK(P3.m[0] == s3.eos.rho0 * s3.particle_volume());                               // the same expression
 }
 
+TEST_CASE("geometry: fill_box_hexagonal lays the close packing of the square lattice's density", "[geometry]") {
+  sph::Settings<2> s;
+  s.dx = Real(0.02);
+  sph::ParticleSet<2> P;
+  // The still-water pool: 0.6 m x 0.3 m. Rows 0.3 / (0.931 dx) = 16.1 -> 16, columns
+  // 0.6 / (1.075 dx) = 27.9 -> 28.
+  const Real L = Real(0.6), H = Real(0.3);
+  const std::size_t n = sph::fill_box_hexagonal(P, s, Vec<2>(0, 0), Vec<2>(L, H));
+  REQUIRE(n == 16 * 28);
+  REQUIRE(P.size() == n);
+  CHECK(P.count(sph::Kind::fluid) == n);
+  // The mass is the box's: every particle carries rho0 times its cell, and the cells tile it.
+  double mass = 0;
+  for (std::size_t i = 0; i < n; ++i) mass += double(P.m[i]);
+  CHECK(mass == Approx(double(s.eos.rho0 * L * H)).epsilon(1e-12));
+  // Each particle's six nearest neighbours at the close packing's spacing (1.075 dx, stretched
+  // here by 0.3% along rows and 0.7% across), none nearer; the nearest side is a quarter
+  // column away.
+  const double a = 0.6 / 28, row = 0.3 / 16, diagonal = std::hypot(a / 2, row);
+  double nearest = 1, side = 1;
+  for (std::size_t i = 0; i < n; ++i) {
+    REQUIRE(P.rho[i] == s.eos.rho0);
+    REQUIRE(P.v[i].isZero(0));
+    side = std::min({side, double(P.x[i].x()), double(L - P.x[i].x()), double(P.x[i].y()), double(H - P.x[i].y())});
+    for (std::size_t j = 0; j < n; ++j)
+      if (j != i) nearest = std::min(nearest, double((P.x[i] - P.x[j]).norm()));
+  }
+  CHECK(nearest == Approx(std::min(a, diagonal)).epsilon(1e-9));
+  CHECK(a / 0.02 == Approx(1.0746).epsilon(0.005));
+  CHECK(diagonal / 0.02 == Approx(1.0746).epsilon(0.01));
+  CHECK(side == Approx(a / 4).epsilon(1e-9));
+  // Rows alternate a quarter and three quarters of a column from the left side.
+  CHECK(double(P.x[0].x()) == Approx(a / 4).epsilon(1e-9));
+  CHECK(double(P.x[28].x()) == Approx(3 * a / 4).epsilon(1e-9));
+  // An empty box adds nothing.
+  sph::ParticleSet<2> Q;
+  CHECK(sph::fill_box_hexagonal(Q, s, Vec<2>(0, 0), Vec<2>(0, H)) == 0);
+}
+
 TEST_CASE("geometry: box_distance signs and values", "[geometry]") {
   const Vec<2> lo(0, 0), hi(1, 2);
   CHECK(std::abs(sph::box_distance<2>(Vec<2>(Real(0.5), 1), lo, hi) - Real(-0.5)) < geo_tol);

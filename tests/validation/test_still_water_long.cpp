@@ -1,5 +1,6 @@
 // Twenty seconds of still water (the reliability issue, item 5): the pool settled first, then run
-// for 20 s with the dam break's default walls and with coupled_dynamic. No fluid particle may
+// for 20 s with the dam break's default walls, with coupled_dynamic, and with still water's own
+// default walls laid in the close packing. No fluid particle may
 // enter a wall at any step, the bottom must read hydrostatic within 1% at the end (both the probe
 // and the floor's load), and the kinetic energy must fall over the run.
 #include <catch2/catch.hpp>
@@ -112,4 +113,14 @@ TEST_CASE("still water: 20 s with coupled_dynamic and the contact repulsion, set
   // +0.73%, floor load -0.05%, KE 2.2e-5 J/m over 0-2 s and 3e-8 over 18-20 s.
   check_still(run_long("coupled_dynamic", {"boundary=coupled_dynamic", "kgc=false", "repulsion=contact",
                                            "continuity_velocity=wall", "wall_artificial_viscosity=false"}));
+}
+
+TEST_CASE("still water: 20 s with still water's default walls, laid in the close packing and settled, stays still", "[validation]") {
+  // Still water's own default (dynamic walls, KGC). From the square lattice its energy does not
+  // fall: the lattice slides into the close packing between 4 and 18 s in bursts of 2-4e-5 J/m
+  // (studies/still_water/results.md). Laid in that packing (water.lattice = hexagonal) it has
+  // nothing to rearrange. About 50 s on one core. Measured on 2026-12-18: probe -0.07%, floor
+  // load -0.56%, KE 7.6e-6 J/m over 0-2 s and 6.9e-7 over 18-20 s (flat at 5e-7 to 1e-6 from
+  // 9 s on: KGC's unequal pair forces keep a residue that the scheme does not damp).
+  check_still(run_long("dynamic_kgc_hexagonal", {"water.lattice=hexagonal"}));
 }

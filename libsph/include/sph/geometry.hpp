@@ -61,6 +61,18 @@ Vec<D> surface_normal(const SolidGeometry<D>& solid, const Vec<D>& p, Real eps);
 template <int D>
 std::size_t fill_box(ParticleSet<D>& particles, const Settings<D>& settings, const Vec<D>& lo,
                      const Vec<D>& hi, const std::vector<const SolidGeometry<D>*>& solids = {});
+/// Fluid particles on a hexagonal (triangular) lattice filling the box [lo, hi] (2D), at the
+/// number density of the square lattice of spacing dx: rows about dx (sqrt(3)/2)^(1/2) = 0.931 dx
+/// apart, about 1.075 dx between neighbours in a row, every other row shifted by half of that.
+/// Both spacings are stretched (by less than half a row or column over the box) so that whole
+/// rows and columns fill the box, and each particle's mass is rho0 times its cell, row spacing
+/// by column spacing. Rows sit at a quarter column from the box's sides, alternately left and
+/// right, so the two sides see the same rows. The square lattice is not the fluid's resting
+/// arrangement: in water at rest its particles slide, over seconds, into this close packing (six
+/// neighbours at about 1.07 dx), and the energy of that change does not damp away quickly;
+/// water laid this way starts from the packing it would reach. Returns the number added.
+std::size_t fill_box_hexagonal(ParticleSet<2>& particles, const Settings<2>& settings, const Vec<2>& lo,
+                               const Vec<2>& hi);
 /// The same for a polygonal fluid region (2D).
 std::size_t fill_polygon(ParticleSet<2>& particles, const Settings<2>& settings, const Polygon& region,
                          const std::vector<const SolidGeometry<2>*>& solids = {});
