@@ -35,6 +35,8 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius) {
     throw std::runtime_error("neighbour search: domain spans too many cells (a particle flew away?)");
   cell_of_.resize(n);
   cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
+  std::size_t out_of_order = 0;
+  std::int64_t previous = 0;
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t c = 0;
     for (int d = D - 1; d >= 0; --d) {
@@ -44,7 +46,10 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius) {
     }
     cell_of_[i] = static_cast<std::uint32_t>(c);
     ++cell_start_[c + 1];
+    out_of_order += static_cast<std::size_t>(c < previous);
+    previous = c;
   }
+  out_of_order_ = out_of_order;
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   sorted_.resize(n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
@@ -58,9 +63,28 @@ std::vector<std::uint32_t> NeighbourGrid<D>::cell_order(const std::vector<Vec<D>
 }
 
 template <int D>
+void NeighbourGrid<D>::follow_binned_order() {
+  const std::size_t n = sorted_.size();
+  // Counting sort is stable, so particle k of the new order is the k-th by cell: its cell is
+  // that of old particle sorted_[k], and the new order by cell is 0, 1, ..., n - 1.
+  followed_.resize(n);
+  for (std::size_t k = 0; k < n; ++k) followed_[k] = cell_of_[sorted_[k]];
+  cell_of_.swap(followed_);
+  for (std::size_t k = 0; k < n; ++k) sorted_[k] = static_cast<std::uint32_t>(k);
+  out_of_order_ = 0;
+}
+
+template <int D>
 void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
   bin(x, radius);
+  build_list(x);
+}
+
+template <int D>
+void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
   const std::size_t n = x.size();
+  if (n != cell_of_.size()) throw std::logic_error("NeighbourGrid::build_list: positions differ from the bin's");
+  const Real radius = radius_;
   const Real r2max = radius * radius;
   const int nthreads = omp_get_max_threads();
   block_indices_.resize(static_cast<std::size_t>(nthreads));

@@ -33,37 +33,14 @@ std::size_t ParticleSet<D>::add(const Vec<D>& pos, const Vec<D>& vel, Real densi
   return x.size() - 1;
 }
 
-namespace {
-template <class T>
-void apply_order(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
-  scratch.resize(order.size());
-  const std::size_t n = order.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) scratch[i] = a[order[i]];
-  a.swap(scratch);
-}
-}  // namespace
-
 template <int D>
-void ParticleSet<D>::permute(const std::vector<std::uint32_t>& order) {
+void ParticleSet<D>::permute(const std::vector<std::uint32_t>& order, PermuteScratch<D>& scratch) {
   assert(order.size() == size());
-  std::vector<Vec<D>> sv;
-  std::vector<Real> sr;
-  apply_order(x, order, sv);
-  apply_order(v, order, sv);
-  apply_order(normal, order, sv);
-  apply_order(normal_body, order, sv);
-  apply_order(x_body, order, sv);
-  apply_order(v_wall, order, sv);
-  apply_order(rho, order, sr);
-  apply_order(p, order, sr);
-  apply_order(m, order, sr);
-  std::vector<Kind> sk;
-  apply_order(kind, order, sk);
-  std::vector<std::int32_t> sb;
-  apply_order(body, order, sb);
-  std::vector<std::uint32_t> si;
-  apply_order(id, order, si);
+  for (auto* a : {&x, &v, &normal, &normal_body, &x_body, &v_wall}) reorder(*a, order, scratch.vec);
+  for (auto* a : {&rho, &p, &m}) reorder(*a, order, scratch.real);
+  reorder(kind, order, scratch.kind);
+  reorder(body, order, scratch.i32);
+  reorder(id, order, scratch.u32);
 }
 
 template <int D>

@@ -159,7 +159,7 @@ void Simulation<D>::advance_drivers(double t0, double dt, bool final) {
 
 template <int D>
 StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
-  StageContext<D> ctx{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, t};
+  StageContext<D> ctx{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, b.fluid_neighbours, t};
   if (b.rigid) {
     ctx.pose = &b.pose;
     ctx.initial_pose = &b.initial_pose;
@@ -217,29 +217,40 @@ template <int D>
 void Simulation<D>::build_neighbour_list(bool permute) {
   const Real support = kernel_.support_radius();
   const Real radius = support * (1 + std::max(settings_.neighbour_skin, Real(0)));
+  // One bin serves the reorder and the list when no treatment moves a particle in between.
+  bool binned = false;
   if (permute) {
-    const auto order = grid_.cell_order(particles_.x, radius);
-    particles_.permute(order);
+    grid_.bin(particles_.x, radius);
+    const auto& order = grid_.binned_order();
+    particles_.permute(order, permute_scratch_);
     // Velocity Verlet builds between its half kick and its evaluation: the half-kicked state
     // follows the particles.
-    auto follow = [&order](auto& a) {
-      if (a.size() != order.size()) return;
-      auto moved = a;
-      for (std::size_t i = 0; i < order.size(); ++i) moved[i] = a[order[i]];
-      a.swap(moved);
-    };
-    follow(v_half_);
-    follow(rho_half_);
+    if (v_half_.size() == order.size()) reorder(v_half_, order, permute_scratch_.vec);
+    if (rho_half_.size() == order.size()) reorder(rho_half_, order, permute_scratch_.real);
+    grid_.follow_binned_order();
+    binned = true;
   }
-
+  // A kept list needs the positions it is built from (x_ref_); copied before the treatments'
+  // hook, they also tell whether the hook moved a particle after the bin.
+  const bool keep = keeps_neighbour_list();
+  if (keep && binned) x_ref_ = particles_.x;
   assign_roles();
   for (auto& b : boundaries_) {
     auto ctx = context(b, time_);
     b.treatment->before_neighbour_search(ctx);
   }
-  if (keeps_neighbour_list()) x_ref_ = particles_.x;
-  else x_ref_.clear();
-  grid_.build(particles_.x, radius);
+  if (keep) {
+    if (!(binned && std::equal(x_ref_.begin(), x_ref_.end(), particles_.x.begin()))) {
+      x_ref_ = particles_.x;
+      binned = false;
+    }
+  } else {
+    x_ref_.clear();
+    binned = false;  // nothing to tell whether the hook moved a particle
+  }
+  if (!binned) grid_.bin(particles_.x, radius);
+  grid_.build_list(particles_.x);
+  for (auto& b : boundaries_) b.fluid_neighbours.build(b.members, grid_, particles_.kind);
   // The work of a fluid particle in the pair sums grows with its neighbours; a wall particle's
   // is a few array updates.
   split_.balance(particles_.size(), omp_get_max_threads(), [this](std::size_t i) {

@@ -240,17 +240,18 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
   const PairConstants k_wall = wall_pair_constants(settings_, kernel_);
   const bool kgc = settings_.kernel_gradient_correction && settings_.kgc_walls;
   const auto& members = b.members;
+  const auto& fluid = b.fluid_neighbours;
   const std::size_t n = members.size();
-#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
-  for (std::size_t q = 0; q < n; ++q) {
+  // Members near the fluid cost more: the ranges are balanced by their fluid neighbours.
+#pragma omp parallel
+  for (auto [q, end] = fluid.split().range(n); q < end; ++q) {
     const std::uint32_t j = members[q];
     if (!in_sums_[j]) continue;
     // The fluid's p_i / rho_i^2 as fluid_sums put it into the pair (tension dropped if bit 1).
     const bool pushing = in_sums_[j] & 2;
     auto pi_rho2 = [&](std::uint32_t i) { return pushing ? std::max(p_rho2_[i], Real(0)) : p_rho2_[i]; };
     Vec<D> f = Vec<D>::Zero();
-    for (std::uint32_t i : grid_.neighbours(j)) {
-      if (P.kind[i] != Kind::fluid) continue;
+    for (std::uint32_t i : fluid.of(q)) {
       const Vec<D> xij = P.x[i] - P.x[j];
       const Real r2 = xij.squaredNorm();
       const Real F = kernel_.F(std::sqrt(r2));

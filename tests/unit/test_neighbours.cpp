@@ -244,3 +244,68 @@ TEST_CASE("neighbours: the list is identical with 1, 2 and 3 OpenMP threads", "[
   check_thread_independence<3>(32u);
   CHECK(omp_get_max_threads() == before);  // restored
 }
+
+namespace {
+
+template <int D>
+std::vector<std::uint32_t> flat_list(const NeighbourGrid<D>& grid) {
+  std::vector<std::uint32_t> flat;
+  for (std::size_t i = 0; i < grid.size(); ++i) {
+    flat.push_back(std::numeric_limits<std::uint32_t>::max());  // row separator: counts compared too
+    for (auto j : grid.neighbours(i)) flat.push_back(j);
+  }
+  return flat;
+}
+
+template <int D>
+void check_follow_binned_order(std::uint32_t seed) {
+  const auto x = point_set<D>(seed, 1500, 300);
+  const Real radius = Real(0.05);
+  // One bin, the particles permuted by it, the bin following them: the list is the one a bin of
+  // the permuted positions from scratch gives, entry for entry.
+  NeighbourGrid<D> followed;
+  followed.bin(x, radius);
+  CHECK(followed.out_of_cell_order() > 0);  // random points are far from cell order
+  const std::vector<std::uint32_t> order = followed.binned_order();
+  std::vector<Vec<D>> xp(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) xp[i] = x[order[i]];
+  followed.follow_binned_order();
+  CHECK(followed.out_of_cell_order() == 0);
+  followed.build_list(xp);
+  NeighbourGrid<D> fresh;
+  fresh.bin(xp, radius);
+  CHECK(fresh.out_of_cell_order() == 0);  // positions in cell order
+  std::vector<std::uint32_t> identity(x.size());
+  std::iota(identity.begin(), identity.end(), 0u);
+  CHECK(bool(fresh.binned_order() == identity));
+  CHECK(bool(followed.binned_order() == identity));
+  fresh.build_list(xp);
+  CHECK(followed.pair_count() == fresh.pair_count());
+  CHECK(bool(flat_list(followed) == flat_list(fresh)));
+  // One particle from the middle put where the first is (so the bounding box, and with it every
+  // other particle's cell, stays): out of cell order by one.
+  auto moved = xp;
+  const std::size_t mid = xp.size() / 2;
+  moved[mid] = xp[0];
+  auto box = [](const std::vector<Vec<D>>& p) {
+    Vec<D> lo = p[0], hi = p[0];
+    for (const auto& q : p) {
+      lo = lo.cwiseMin(q);
+      hi = hi.cwiseMax(q);
+    }
+    return std::pair{lo, hi};
+  };
+  REQUIRE(box(moved) == box(xp));
+  NeighbourGrid<D> one;
+  one.bin(moved, radius);
+  CHECK(one.out_of_cell_order() == 1);
+  // build_list wants the bin's particles.
+  CHECK_THROWS_AS(one.build_list(std::vector<Vec<D>>(moved.begin(), moved.end() - 1)), std::logic_error);
+}
+
+}  // namespace
+
+TEST_CASE("neighbours: a bin that follows the particles' reorder gives the list of a fresh bin", "[neighbours]") {
+  check_follow_binned_order<2>(31u);
+  check_follow_binned_order<3>(32u);
+}

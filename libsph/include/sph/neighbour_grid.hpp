@@ -21,8 +21,25 @@ class NeighbourGrid {
   /// with ParticleSet::permute for cache locality.
   std::vector<std::uint32_t> cell_order(const std::vector<Vec<D>>& x, Real radius);
 
-  /// Builds the neighbour list of positions x for the given search radius.
+  /// Builds the neighbour list of positions x for the given search radius (bin, then build_list).
   void build(const std::vector<Vec<D>>& x, Real radius);
+
+  /// The two halves of build, for a caller that reorders the particles in between.
+  /// bin: each particle's cell and the particles ordered by cell (a stable counting sort).
+  void bin(const std::vector<Vec<D>>& x, Real radius);
+  /// The order of the last bin by cell (new index k takes old index order[k]).
+  const std::vector<std::uint32_t>& binned_order() const { return sorted_; }
+  /// How far the binned particles are from that order: the number of i > 0 whose cell comes
+  /// before i - 1's. Zero when they are in cell order; about the number of particles that
+  /// changed cell since they were ordered.
+  std::size_t out_of_cell_order() const { return out_of_order_; }
+  /// The particles were permuted by binned_order(): the bin follows them (cells unchanged, each
+  /// particle's cell moved with it, the order by cell now the identity), as binning the permuted
+  /// positions anew would give, without a second pass over them.
+  void follow_binned_order();
+  /// The neighbour list of x, which must be the positions of the last bin (or their permutation
+  /// by binned_order() after follow_binned_order()).
+  void build_list(const std::vector<Vec<D>>& x);
 
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
@@ -33,13 +50,14 @@ class NeighbourGrid {
   Real radius() const { return radius_; }
 
  private:
-  void bin(const std::vector<Vec<D>>& x, Real radius);
   Real radius_ = 0;
+  std::size_t out_of_order_ = 0;
   Vec<D> lo_;
   Eigen::Matrix<std::int64_t, D, 1> ncell_;
   std::vector<std::uint32_t> cell_of_;       // cell index per particle
   std::vector<std::uint32_t> cell_start_;    // CSR over cells
   std::vector<std::uint32_t> sorted_;        // particles ordered by cell
+  std::vector<std::uint32_t> followed_;      // follow_binned_order's scratch, kept between builds
   std::vector<std::uint32_t> offsets_, indices_;
   std::vector<std::vector<std::uint32_t>> block_indices_;
   std::vector<std::vector<std::uint32_t>> block_counts_;

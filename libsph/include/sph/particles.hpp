@@ -26,6 +26,29 @@ std::string_view kind_name(Kind k);
 /// rigid body it belongs to (an index into the solver's list of boundaries).
 inline constexpr std::int32_t fluid_body = -1;
 
+/// Reorders one field: a[i] becomes a[order[i]]. The gathered copy is made in `scratch`, which
+/// then holds the old field: passing the same scratch again and again reuses its memory.
+template <class T>
+void reorder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::vector<T>& scratch) {
+  const std::size_t n = order.size();
+  scratch.resize(n);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) scratch[i] = a[order[i]];
+  a.swap(scratch);
+}
+
+/// The buffers ParticleSet::permute gathers into, one per field type, kept between reorders so
+/// that a reorder neither allocates nor touches fresh memory (at a kept neighbour list's every
+/// build that was most of the reorder's time).
+template <int D>
+struct PermuteScratch {
+  std::vector<Vec<D>> vec;
+  std::vector<Real> real;
+  std::vector<Kind> kind;
+  std::vector<std::int32_t> i32;
+  std::vector<std::uint32_t> u32;
+};
+
 template <int D>
 struct ParticleSet {
   std::vector<Vec<D>> x;       ///< position [m]
@@ -57,7 +80,11 @@ struct ParticleSet {
                   std::int32_t owner = fluid_body, const Vec<D>& wall_normal = Vec<D>::Zero());
 
   /// Reorder every field by `order` (new index i takes old index order[i]).
-  void permute(const std::vector<std::uint32_t>& order);
+  void permute(const std::vector<std::uint32_t>& order, PermuteScratch<D>& scratch);
+  void permute(const std::vector<std::uint32_t>& order) {
+    PermuteScratch<D> scratch;
+    permute(order, scratch);
+  }
 
   std::size_t count(Kind k) const;
 };

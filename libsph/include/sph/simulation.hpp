@@ -66,6 +66,7 @@ struct Boundary {
   std::string name;
   std::unique_ptr<BoundaryTreatment<D>> treatment;
   std::vector<std::uint32_t> members;
+  FluidNeighbours<D> fluid_neighbours;  ///< of the members, made at each list build
   SolidGeometry<D> solid;  ///< as laid (lab frame, at the initial pose for a body); no
                            ///< signed_distance for a body laid from your own particles
   bool rigid = false;
@@ -233,6 +234,7 @@ class Simulation {
   std::vector<Real> rho_half_;
   bool rates_ready_ = false;  // accel_, drho_ and the loads hold the last evaluation's rates
   std::vector<Vec<D>> x_ref_;               // positions the list was built from (with a skin)
+  PermuteScratch<D> permute_scratch_;       // the reorders' gather buffers, kept between builds
   long long builds_ = 0;
   // By particle id: the boundary a fluid particle was last found inside (+1; 0 = never), and
   // whether that happened since the last reset_entered().

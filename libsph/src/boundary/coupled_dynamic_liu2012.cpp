@@ -58,8 +58,7 @@ void CoupledDynamicBoundary<D>::interpolate_kind(StageContext<D>& ctx, Kind kind
       // g - a_v: on a moving body the fluid's momentum balance carried to the particle includes
       // the body's acceleration there (Adami et al. 2012, eq 27).
       const Vec<D> g = ctx.settings.gravity - (ctx.pose ? ctx.pose->acceleration_at(P.x[i]) : Vec<D>(Vec<D>::Zero()));
-      for (std::uint32_t j : ctx.neighbours.neighbours(i)) {
-        if (P.kind[j] != Kind::fluid) continue;
+      for (std::uint32_t j : ctx.fluid_neighbours.of(k)) {
         const Vec<D> xvf = P.x[i] - P.x[j];
         const Real W = ctx.kernel.W(xvf.norm());
         if (W <= 0) continue;
@@ -91,10 +90,10 @@ void CoupledDynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
   const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
   const Real scale = options_.repulsion_scale;
   const Repulsion mode = options_.repulsion;
-  for (std::uint32_t j : ctx.members) {
+  for (std::size_t k = 0; k < ctx.members.size(); ++k) {
+    const std::uint32_t j = ctx.members[k];
     if (P.kind[j] != Kind::repulsive) continue;
-    for (std::uint32_t i : ctx.neighbours.neighbours(j)) {
-      if (P.kind[i] != Kind::fluid) continue;
+    for (std::uint32_t i : ctx.fluid_neighbours.of(k)) {
       const Vec<D> xij = P.x[i] - P.x[j];
       const bool approaching = (P.v[i] - P.v_wall[j]).dot(xij) < 0;
       if (mode == Repulsion::approaching && !approaching) continue;

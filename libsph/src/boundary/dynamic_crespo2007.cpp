@@ -20,10 +20,10 @@ void DynamicBoundary<D>::initialize(StageContext<D>& ctx) {
   // Start from the Shepard average of the neighbouring fluid's (hydrostatic) density, so the wall
   // holds the initial pressure instead of absorbing a start-up shock.
   auto& P = ctx.particles;
-  for (std::uint32_t b : ctx.members) {
+  for (std::size_t k = 0; k < ctx.members.size(); ++k) {
+    const std::uint32_t b = ctx.members[k];
     Real num = 0, den = 0;
-    for (std::uint32_t j : ctx.neighbours.neighbours(b)) {
-      if (P.kind[j] != Kind::fluid) continue;
+    for (std::uint32_t j : ctx.fluid_neighbours.of(k)) {
       const Real W = ctx.kernel.W((P.x[b] - P.x[j]).norm());
       num += P.m[j] * W;
       den += P.m[j] / P.rho[j] * W;
@@ -53,12 +53,13 @@ void DynamicBoundary<D>::density_rates(StageContext<D>& ctx) {
   const Real h = ctx.kernel.h(), eta2 = Real(0.01) * h * h;
   const Real delta_h_c0 = S.delta * h * S.eos.c0;
   const Vec<D> g_rho_c2 = S.gravity * (S.eos.rho0 / (S.eos.c0 * S.eos.c0));
-#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
-  for (std::size_t k = 0; k < n; ++k) {
+  const auto& fluid = ctx.fluid_neighbours;
+  // The members near the fluid hold the work: ranges balanced by their fluid neighbours.
+#pragma omp parallel
+  for (auto [k, end] = fluid.split().range(n); k < end; ++k) {
     const std::uint32_t b = members[k];
     Real dr = 0, diff = 0;
-    for (std::uint32_t j : ctx.neighbours.neighbours(b)) {
-      if (P.kind[j] != Kind::fluid) continue;
+    for (std::uint32_t j : fluid.of(k)) {
       const Vec<D> xbj = P.x[b] - P.x[j];
       const Real r2 = xbj.squaredNorm();
       const Real F = ctx.kernel.F(std::sqrt(r2));

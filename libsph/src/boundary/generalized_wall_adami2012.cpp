@@ -18,14 +18,15 @@ void GeneralizedWallBoundary<D>::update_virtual(StageContext<D>& ctx) {
   const auto& members = ctx.members;
   const auto& eos = ctx.settings.eos;
   const Vec<D> g = ctx.settings.gravity;
+  const auto& fluid = ctx.fluid_neighbours;
   const std::size_t n = members.size();
-#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
-  for (std::size_t k = 0; k < n; ++k) {
+  // The members near the fluid hold the work: ranges balanced by their fluid neighbours.
+#pragma omp parallel
+  for (auto [k, end] = fluid.split().range(n); k < end; ++k) {
     const std::uint32_t w = members[k];
     Real sw = 0, sp = 0;
     Vec<D> srx = Vec<D>::Zero(), sv = Vec<D>::Zero();
-    for (std::uint32_t f : ctx.neighbours.neighbours(w)) {
-      if (P.kind[f] != Kind::fluid) continue;
+    for (std::uint32_t f : fluid.of(k)) {
       const Vec<D> xwf = P.x[w] - P.x[f];
       const Real W = ctx.kernel.W(xwf.norm());
       sw += W;

@@ -17,9 +17,9 @@ void RepulsiveLJBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
   // the same sum whatever the thread count.
   auto& P = ctx.particles;
   const Real r0 = ctx.settings.dx;
-  for (std::uint32_t j : ctx.members) {
-    for (std::uint32_t i : ctx.neighbours.neighbours(j)) {
-      if (P.kind[i] != Kind::fluid) continue;
+  for (std::size_t k = 0; k < ctx.members.size(); ++k) {
+    const std::uint32_t j = ctx.members[k];
+    for (std::uint32_t i : ctx.fluid_neighbours.of(k)) {
       const Vec<D> xij = P.x[i] - P.x[j];
       const Real r2 = xij.squaredNorm();
       if (r2 >= r0 * r0 || r2 <= 0) continue;

@@ -13,6 +13,7 @@
 ///      kind takes part (in_fluid_sums) act as neighbours with their own rho, p, v, m;
 ///   3. add_fluid_forces(): extra forces on fluid particles (repulsive forces, eqs 10, 15);
 ///   4. density_rates():    d rho/dt of its own particles when their density evolves (dynamic).
+#include <sph/fluid_neighbours.hpp>
 #include <sph/kernel.hpp>
 #include <sph/neighbour_grid.hpp>
 #include <sph/particles.hpp>
@@ -40,6 +41,9 @@ struct StageContext {
   /// exact reaction.
   std::vector<Vec<D>>& wall_force;
   std::span<const std::uint32_t> members;  ///< indices of this boundary's particles (current order)
+  /// The fluid neighbours of each member (of(k) for members[k]) and the members' split for the
+  /// threads; like `neighbours`, stale in before_neighbour_search.
+  const FluidNeighbours<D>& fluid_neighbours;
   double time;
   /// The body's current pose and the pose it had when its particles were laid (both null for a
   /// fixed wall): a treatment that keeps geometry of its own maps it with

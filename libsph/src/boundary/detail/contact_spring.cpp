@@ -10,9 +10,11 @@ void add_contact_spring(StageContext<D>& ctx) {
   auto& P = ctx.particles;
   const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
   const Real dd2 = dd * dd;
-  for (std::uint32_t w : ctx.members) {
-    for (std::uint32_t i : ctx.neighbours.neighbours(w)) {
-      if (P.kind[i] != Kind::fluid) continue;
+  // Scattered from the wall's particles to their fluid neighbours in member order, on one thread:
+  // the same sums in the same order whatever the thread count.
+  for (std::size_t k = 0; k < ctx.members.size(); ++k) {
+    const std::uint32_t w = ctx.members[k];
+    for (std::uint32_t i : ctx.fluid_neighbours.of(k)) {
       const Vec<D> xiw = P.x[i] - P.x[w];
       const Real r2 = xiw.squaredNorm();
       if (!(r2 < dd2)) continue;

@@ -1,0 +1,50 @@
+#pragma once
+/// The fluid neighbours of one boundary's particles: for each member of the boundary, the
+/// neighbours in the list that are fluid, in the list's order. Made at each list build.
+///
+/// Why: every treatment's loop over its members (the virtual particles' fields, eq 27 of Adami
+/// et al.; the wall's continuity; the repulsive and contact forces; a body's reactions) reads
+/// only fluid neighbours, but a wall particle's list is mostly other wall particles, and most
+/// wall particles (deep in the wall, high on the tank's sides) have no fluid within reach at
+/// all. Scanning the whole list for fluid every stage was most of those loops' time. The
+/// sub-list holds the same pairs in the same order, so a loop over it gives the same bits.
+///
+/// It also carries a split of the members into contiguous ranges of equal work (a member weighs
+/// 1 plus its fluid neighbours), for the treatments' parallel loops: the work is in the few
+/// members near the fluid, which an even split by count would give to one thread.
+#include <sph/neighbour_grid.hpp>
+#include <sph/particles.hpp>
+#include <sph/work_split.hpp>
+
+#include <cassert>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace sph {
+
+template <int D>
+class FluidNeighbours {
+ public:
+  /// From the list of `grid`: member k's neighbours j with kind[j] == Kind::fluid.
+  void build(std::span<const std::uint32_t> members, const NeighbourGrid<D>& grid, const std::vector<Kind>& kind);
+
+  /// The fluid neighbours of members[k].
+  std::span<const std::uint32_t> of(std::size_t k) const {
+    assert(k + 1 < offsets_.size());
+    return {indices_.data() + offsets_[k], indices_.data() + offsets_[k + 1]};
+  }
+  /// Members the list was made for.
+  std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
+  /// The members cut into equal-work ranges for the threads (WorkSplit::range(size())).
+  const WorkSplit& split() const { return split_; }
+
+ private:
+  std::vector<std::uint32_t> offsets_, indices_;
+  WorkSplit split_;
+};
+
+extern template class FluidNeighbours<2>;
+extern template class FluidNeighbours<3>;
+
+}  // namespace sph
