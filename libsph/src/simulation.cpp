@@ -207,8 +207,8 @@ bool Simulation<D>::neighbour_list_holds() const {
 template <int D>
 void Simulation<D>::rebuild_neighbours() {
   if (neighbour_list_holds()) return;
-  // A list rebuilt every step is reordered every reorder_interval steps; a kept one at each of
-  // its builds (a permutation would invalidate it).
+  // A list rebuilt every step is reordered every reorder_interval steps; a kept one only at its
+  // builds (a permutation would invalidate it), where the particles have left the cell order.
   const int every = settings_.reorder_interval;
   build_neighbour_list(every > 0 && (keeps_neighbour_list() || step_ % every == 0));
 }
@@ -219,8 +219,17 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   const Real radius = support * (1 + std::max(settings_.neighbour_skin, Real(0)));
   // One bin serves the reorder and the list when no treatment moves a particle in between.
   bool binned = false;
+  const bool keep = keeps_neighbour_list();
   if (permute) {
     grid_.bin(particles_.x, radius);
+    binned = true;
+    // A kept list is built every few steps, and each time only a few particles (0.6-0.8% in the
+    // dam break) have changed cell: reordering then costs more than the pair loops lose to
+    // the disorder. The reorder waits until 1/32 of the particles are out of cell order. The
+    // test reads only the positions and the order, so a restart decides as the run did.
+    if (keep && grid_.out_of_cell_order() * 32 <= particles_.size()) permute = false;
+  }
+  if (permute) {
     const auto& order = grid_.binned_order();
     particles_.permute(order, permute_scratch_);
     // Velocity Verlet builds between its half kick and its evaluation: the half-kicked state
@@ -228,11 +237,9 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     if (v_half_.size() == order.size()) reorder(v_half_, order, permute_scratch_.vec);
     if (rho_half_.size() == order.size()) reorder(rho_half_, order, permute_scratch_.real);
     grid_.follow_binned_order();
-    binned = true;
   }
   // A kept list needs the positions it is built from (x_ref_); copied before the treatments'
   // hook, they also tell whether the hook moved a particle after the bin.
-  const bool keep = keeps_neighbour_list();
   if (keep && binned) x_ref_ = particles_.x;
   assign_roles();
   for (auto& b : boundaries_) {

@@ -92,12 +92,14 @@ void Simulation<D>::step_predictor_corrector() {
   evaluate_rates(time_ + 0.5 * dt);
   timer.emplace(phase_times_, Phase::integration);
   const Real full = Real(dt);
+  const auto& eos = settings_.eos;
 #pragma omp parallel
   for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (evolves_rho_[i]) P.rho[i] = rho0_[i] + full * drho_[i];
     if (P.kind[i] != Kind::fluid) continue;
     P.v[i] = v0_[i] + full * accel_[i];
     P.x[i] = x0_[i] + half * (v0_[i] + P.v[i]);
+    P.p[i] = eos.pressure(P.rho[i]);  // finish_step's, in the same pass
   }
   timer.reset();
   timer.emplace(phase_times_, Phase::bodies);
@@ -150,10 +152,15 @@ void Simulation<D>::step_velocity_verlet() {
 
   // Second half kick with the new rates: the trapezoidal rule over the step.
   timer.emplace(phase_times_, Phase::integration);
+  // The fluid's pressures at the step's end in the same pass (finish_step's, unless a Shepard
+  // filter changes the densities after it).
+  const auto& eos = settings_.eos;
 #pragma omp parallel
   for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (evolves_rho_[i]) P.rho[i] = rho_half_[i] + half * drho_[i];
-    if (P.kind[i] == Kind::fluid) P.v[i] = v_half_[i] + half * accel_[i];
+    if (P.kind[i] != Kind::fluid) continue;
+    P.v[i] = v_half_[i] + half * accel_[i];
+    P.p[i] = eos.pressure(P.rho[i]);
   }
   timer.reset();
   timer.emplace(phase_times_, Phase::bodies);
@@ -178,11 +185,15 @@ void Simulation<D>::finish_step() {
   auto& P = particles_;
   const std::size_t n = P.size();
   after_density_update(time_);
-  if (settings_.shepard_interval > 0 && step_ % settings_.shepard_interval == 0) shepard_filter();
-  // Pressures consistent with the final densities, for probes and snapshots.
+  // Pressures consistent with the final densities, for probes and snapshots: the last kick set
+  // the fluid's from its densities (a treatment's hook changes only its own particles'), so
+  // they are made again only where the Shepard filter changed the densities.
+  if (settings_.shepard_interval > 0 && step_ % settings_.shepard_interval == 0) {
+    shepard_filter();
 #pragma omp parallel
-  for (auto [i, end] = split_.range(n); i < end; ++i)
-    if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+    for (auto [i, end] = split_.range(n); i < end; ++i)
+      if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+  }
   check_state();
 }
 
@@ -215,16 +226,34 @@ template <int D>
 void Simulation<D>::check_state() {
   const auto& P = particles_;
   const std::size_t n = P.size();
-  // Scan first (cheap, parallel); build a message only for the first bad particle.
+  // A reduction first, without a branch per particle: x * 0 is 0 for a finite x and NaN for
+  // a NaN or an infinity, so the sum of the fields times 0 is 0 exactly when all are finite;
+  // the fluid's bounding box tells whether any fluid left the domain. Only then is the first
+  // bad particle looked for, to name it.
+  const Vec<D> lo = settings_.domain_lo, hi = settings_.domain_hi;
+  Real nonfinite = 0;
+  bool outside = false;
+#pragma omp parallel reduction(+ : nonfinite) reduction(|| : outside)
+  {
+    Real z = 0;
+    Vec<D> below = Vec<D>::Zero(), above = Vec<D>::Zero();  // how far fluid lies past lo and hi
+    for (auto [i, end] = split_.range(n); i < end; ++i) {
+      z += (P.x[i].sum() + P.v[i].sum() + P.rho[i] + P.p[i]) * Real(0);
+      const Real fluid = P.kind[i] == Kind::fluid ? Real(1) : Real(0);
+      below = below.cwiseMax(fluid * (lo - P.x[i]));
+      above = above.cwiseMax(fluid * (P.x[i] - hi));
+    }
+    nonfinite += z;
+    outside = outside || (below.array() > 0).any() || (above.array() > 0).any();
+  }
+  if (nonfinite == 0 && !outside) return;
   std::size_t bad = n;
-#pragma omp parallel reduction(min : bad)
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
+  for (std::size_t i = 0; i < n && bad == n; ++i) {
     const bool finite = P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) &&
                         std::isfinite(P.p[i]);
-    const bool outside = P.kind[i] == Kind::fluid &&
-                         ((P.x[i].array() < settings_.domain_lo.array()).any() ||
-                          (P.x[i].array() > settings_.domain_hi.array()).any());
-    if (!finite || outside) bad = std::min(bad, i);
+    const bool out = P.kind[i] == Kind::fluid &&
+                     ((P.x[i].array() < lo.array()).any() || (P.x[i].array() > hi.array()).any());
+    if (!finite || out) bad = i;
   }
   if (bad == n) return;
   auto vec = [](const Vec<D>& v) {

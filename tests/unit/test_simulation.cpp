@@ -273,6 +273,36 @@ TEST_CASE("simulation: a fluid particle outside the domain is reported by failur
   CHECK_FALSE(fine->failure().has_value());
 }
 
+TEST_CASE("simulation: a non-finite state is reported by failure(), naming a particle that has it", "[simulation]") {
+  auto s = base_settings<2>();
+  s.domain_lo = Vec<2>(Real(-0.1), Real(-0.1));
+  s.domain_hi = Vec<2>(Real(0.4), Real(0.3));
+  auto sim = make_tank<2>(s, small_2d());
+  // An infinite density in one fluid particle: its pressure is infinite, p / rho^2 NaN, and the
+  // step's rates carry the NaN into it and its neighbours.
+  auto& P = sim->particles();
+  std::size_t f = 0;
+  while (P.kind[f] != sph::Kind::fluid) ++f;
+  P.rho[f] = std::numeric_limits<Real>::infinity();
+  sim->step();
+  REQUIRE(sim->failure().has_value());
+  const std::string& msg = *sim->failure();
+  INFO(msg);
+  CHECK(msg.find("non-finite state") != std::string::npos);
+  const std::string tag = " particle id ";
+  const auto at = msg.find(tag);
+  REQUIRE(at != std::string::npos);
+  const unsigned long id = std::stoul(msg.substr(at + tag.size()));
+  const auto& Q = sim->particles();
+  std::size_t i = 0;
+  while (i < Q.size() && Q.id[i] != id) ++i;
+  REQUIRE(i < Q.size());
+  CHECK_FALSE((Q.x[i].allFinite() && Q.v[i].allFinite() && std::isfinite(Q.rho[i]) && std::isfinite(Q.p[i])));
+  // It is the first such particle in the current order.
+  for (std::size_t k = 0; k < i; ++k)
+    CHECK((Q.x[k].allFinite() && Q.v[k].allFinite() && std::isfinite(Q.rho[k]) && std::isfinite(Q.p[k])));
+}
+
 TEST_CASE("simulation: a wall pushes a fluid particle in tension away unless wall_tension is on", "[simulation]") {
   // One fluid particle dx/2 above the floor, alone, with p = c0^2 (990 - 1000) = -4000 Pa and no
   // gravity: every treatment keeps its wall pressure >= 0, so with wall_tension off the pair terms

@@ -94,7 +94,9 @@ class BoundaryTreatment {
   virtual void update_virtual(StageContext<D>& /*ctx*/) {}
   virtual void add_fluid_forces(StageContext<D>& /*ctx*/) {}
   virtual void density_rates(StageContext<D>& /*ctx*/) {}
-  /// Called after the integrator updated densities, e.g. to clamp them.
+  /// Called after the integrator updated densities, e.g. to clamp them. Only the treatment's own
+  /// particles' densities may change here: the fluid's pressures are made from the fluid's
+  /// densities as the integrator leaves them.
   virtual void after_density_update(StageContext<D>& /*ctx*/) {}
 };
 
