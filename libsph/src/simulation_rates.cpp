@@ -79,7 +79,9 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
     // The step's split (WorkSplit): ranges of equal pair work, not of equal particle count (the
     // particles are ordered by cell, so an even split by index gives one thread the floor's
     // rows, full of fluid, and the other the tall walls' rows, with little). Each i's sums are
-    // made by one thread in its list's order, so any split gives the same bits.
+    // made by one thread in its list's order, so any split gives the same bits. Each thread's
+    // time for its range goes to the split, which follows the threads' speeds.
+    const double started = omp_get_wtime();
     for (auto [i, end] = split.range(n); i < end; ++i) {
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xi = P.x[i], vi = P.v[i];
@@ -149,6 +151,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       accel[i] = a + gravity;
       drho[i] = dr + delta_h_c0 * diff;
     }
+    split.record(omp_get_wtime() - started);
   }
 }
 

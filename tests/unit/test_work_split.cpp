@@ -1,4 +1,5 @@
-// WorkSplit: contiguous ranges of about equal weight, one per thread, and the even fall-back.
+// WorkSplit: contiguous ranges of about equal weight, one per thread, the even fall-back, and the
+// shares that follow the threads' recorded speeds.
 #include <catch2/catch.hpp>
 
 #include <sph/work_split.hpp>
@@ -64,4 +65,48 @@ TEST_CASE("work split: an even split by index for another n or another thread co
   const auto e = ranges(none, 10, 2);
   CHECK(e[0] == std::pair<std::size_t, std::size_t>{0, 5});
   CHECK(e[1] == std::pair<std::size_t, std::size_t>{5, 10});
+}
+
+TEST_CASE("work split: the shares follow the threads' recorded speeds", "[split]") {
+  const std::size_t n = 1200;
+  auto weight = [](std::size_t) { return 1.0; };
+  sph::WorkSplit split;
+  split.balance(n, 2, weight);
+  REQUIRE(split.shares() == std::vector<double>{0.5, 0.5});  // nothing recorded yet: even
+  // Thread 1 takes twice as long for the same work: it gets a third of the work. Recorded in
+  // a region of two threads, each thread its own time.
+  auto record = [&](double t0, double t1) {
+    bool two = false;
+#pragma omp parallel num_threads(2)
+    {
+      if (omp_get_num_threads() == 2) {
+        two = true;
+        split.record(omp_get_thread_num() == 0 ? t0 : t1);
+      }
+    }
+    return two;
+  };
+  if (!record(1.0, 2.0)) return;  // one thread only on this runtime
+  split.balance(n, 2, weight);
+  CHECK(split.shares()[0] == Approx(2.0 / 3.0));
+  CHECK(split.shares()[1] == Approx(1.0 / 3.0));
+  const auto r = ranges(split, n, 2);
+  CHECK(r[0].second == 800);  // two thirds of the 1200 equal weights
+  CHECK(r[1] == std::pair<std::size_t, std::size_t>{800, 1200});
+  // Both now take 1 s for their ranges of 800 and 400: speeds 800 and 400 per second, in the
+  // ratio of the last (600 and 300); smoothed (half old, half new: 700 and 350) the shares stay.
+  REQUIRE(record(1.0, 1.0));
+  split.balance(n, 2, weight);
+  CHECK(split.shares()[0] == Approx(2.0 / 3.0));
+  // A thread far slower is held at half its even share.
+  REQUIRE(record(1.0, 100.0));
+  split.balance(n, 2, weight);
+  CHECK(split.shares()[1] == Approx(0.25));
+  CHECK(split.shares()[0] == Approx(0.75));
+  // No record since the last balance: the shares stay as they are.
+  split.balance(n, 2, weight);
+  CHECK(split.shares()[1] == Approx(0.25));
+  // Another thread count: even shares again.
+  split.balance(n, 3, weight);
+  CHECK(split.shares() == std::vector<double>(3, 1.0 / 3.0));
 }

@@ -9,8 +9,16 @@
 /// thread reads mostly what it wrote itself; only the neighbours across a range's edge are the
 /// other core's. Each i is still computed by one thread from the same inputs, so the split changes
 /// no bit of the results.
+///
+/// The ranges also follow the threads' measured speeds. On a virtual machine one core may run a
+/// quarter slower than the other for hundreds of steps (the host's other work), and a split by
+/// work alone then leaves the faster thread waiting at every loop's end. The pair loop records
+/// each thread's time for its range (record); at the next balance each thread's share of the
+/// work is set in proportion to its speed (work per second, smoothed over the balances). Which
+/// thread computes a particle never changes a bit of it, so this only moves the cut.
 #include <omp.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -19,20 +27,28 @@ namespace sph {
 
 class WorkSplit {
  public:
-  /// Cuts [0, n) into `threads` contiguous ranges of about equal total weight(i) (>= 0).
+  /// Cuts [0, n) into `threads` contiguous ranges of weight(i) (>= 0) in proportion to the
+  /// threads' speeds recorded since the last balance (equal shares before any record).
   template <class Weight>
   void balance(std::size_t n, int threads, Weight&& weight) {
     const auto t_count = static_cast<std::size_t>(threads > 0 ? threads : 1);
+    update_shares(t_count);
     double total = 0;
     for (std::size_t i = 0; i < n; ++i) total += double(weight(i));
     bounds_.assign(t_count + 1, n);
     bounds_[0] = 0;
-    double sum = 0;
+    range_weight_.assign(t_count, 0);
+    double sum = 0, target = total * shares_[0];
     std::size_t t = 1;
-    for (std::size_t i = 0; i < n && t < t_count; ++i) {
-      sum += double(weight(i));
-      // Range t - 1 ends after i once it holds its share of the total.
-      while (t < t_count && sum >= total * double(t) / double(t_count)) bounds_[t++] = i + 1;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double w = double(weight(i));
+      sum += w;
+      range_weight_[t - 1] += w;
+      // Range t - 1 ends after i once the ranges so far hold their shares of the total.
+      while (t < t_count && sum >= target) {
+        bounds_[t++] = i + 1;
+        target += total * shares_[t - 1];
+      }
     }
   }
 
@@ -46,8 +62,58 @@ class WorkSplit {
     return {n * t / nt, n * (t + 1) / nt};
   }
 
+  /// Inside a parallel region, after the calling thread's loop over its range(n) of a loop whose
+  /// work the weights measure: how long that loop took it. Each thread writes its own slot.
+  void record(double seconds) const {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    if (t >= slots_.size() || static_cast<std::size_t>(omp_get_num_threads()) != slots_.size()) return;
+    slots_[t].seconds += seconds;
+    ++slots_[t].loops;
+  }
+
+  /// Each thread's share of the work at the last balance (they sum to 1).
+  const std::vector<double>& shares() const { return shares_; }
+
  private:
+  /// The shares from the speeds recorded since the last balance, which are then cleared.
+  void update_shares(std::size_t t_count) {
+    bool measured = shares_.size() == t_count && slots_.size() == t_count && range_weight_.size() == t_count;
+    for (std::size_t t = 0; measured && t < t_count; ++t)
+      measured = slots_[t].loops > 0 && slots_[t].seconds > 0 && range_weight_[t] > 0;
+    if (measured) {
+      // Work per second of each thread, smoothed (half the last value, half the new one) so
+      // that one preempted loop does not swing the cut; the shares follow the speeds, each held
+      // within half and one and a half of the even share.
+      if (speed_.size() != t_count) speed_.assign(t_count, 0);
+      double sum = 0;
+      for (std::size_t t = 0; t < t_count; ++t) {
+        const double v = range_weight_[t] * slots_[t].loops / slots_[t].seconds;
+        speed_[t] = speed_[t] > 0 ? 0.5 * (speed_[t] + v) : v;
+        sum += speed_[t];
+      }
+      const double even = 1.0 / double(t_count);
+      double norm = 0;
+      for (std::size_t t = 0; t < t_count; ++t) {
+        shares_[t] = std::clamp(speed_[t] / sum, 0.5 * even, 1.5 * even);
+        norm += shares_[t];
+      }
+      for (auto& s : shares_) s /= norm;
+    } else if (shares_.size() != t_count) {
+      shares_.assign(t_count, 1.0 / double(t_count));
+      speed_.clear();
+    }
+    slots_.assign(t_count, Slot{});
+  }
+
+  struct alignas(64) Slot {  // one cache line per thread: the threads write theirs at once
+    double seconds = 0;
+    long loops = 0;
+  };
   std::vector<std::size_t> bounds_;
+  std::vector<double> range_weight_;  // each range's weight at the last balance
+  std::vector<double> shares_;        // each thread's share of the total weight
+  std::vector<double> speed_;         // each thread's smoothed weight per second
+  mutable std::vector<Slot> slots_;   // time recorded since the last balance
 };
 
 }  // namespace sph
