@@ -247,7 +247,8 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     b.treatment->before_neighbour_search(ctx);
   }
   if (keep) {
-    if (!(binned && std::equal(x_ref_.begin(), x_ref_.end(), particles_.x.begin()))) {
+    // (A hook that added or removed particles differs in length.)
+    if (!(binned && std::equal(x_ref_.begin(), x_ref_.end(), particles_.x.begin(), particles_.x.end()))) {
       x_ref_ = particles_.x;
       binned = false;
     }

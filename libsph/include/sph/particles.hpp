@@ -38,8 +38,7 @@ void reorder(std::vector<T>& a, const std::vector<std::uint32_t>& order, std::ve
 }
 
 /// The buffers ParticleSet::permute gathers into, one per field type, kept between reorders so
-/// that a reorder neither allocates nor touches fresh memory (at a kept neighbour list's every
-/// build that was most of the reorder's time).
+/// that a reorder does not allocate them anew each time.
 template <int D>
 struct PermuteScratch {
   std::vector<Vec<D>> vec;
