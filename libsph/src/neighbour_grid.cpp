@@ -33,16 +33,24 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius) {
   }
   if (total > std::int64_t(1) << 31)
     throw std::runtime_error("neighbour search: domain spans too many cells (a particle flew away?)");
+  // The cells are numbered along the axis with the fewest cells first and the one with the most
+  // last. A thread's share of the particles (a contiguous range of this order) is then a slab
+  // across the longest side, and the faces between the threads' slabs, where each reads the
+  // particles the other writes, are the smallest cross-sections of the particles' box. (Along x
+  // first, the dam break's threads met across the whole 3.2 m of its floor.)
+  for (int d = 0; d < D; ++d) axes_[d] = d;
+  std::stable_sort(axes_.begin(), axes_.end(), [this](int a, int b) { return ncell_[a] < ncell_[b]; });
   cell_of_.resize(n);
   cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
   std::size_t out_of_order = 0;
   std::int64_t previous = 0;
   for (std::size_t i = 0; i < n; ++i) {
     std::int64_t c = 0;
-    for (int d = D - 1; d >= 0; --d) {
+    for (int r = D - 1; r >= 0; --r) {
+      const int d = axes_[r];
       auto k = static_cast<std::int64_t>((x[i][d] - lo[d]) / radius);
       k = std::clamp<std::int64_t>(k, 0, ncell_[d] - 1);
-      c = c * ncell_[d] + k;  // x is the fastest index: cells along x are contiguous
+      c = c * ncell_[d] + k;  // axes_[0] is the fastest index: cells along it are contiguous
     }
     cell_of_[i] = static_cast<std::uint32_t>(c);
     ++cell_start_[c + 1];
@@ -110,33 +118,36 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
     cnt.assign(end - begin, 0);
     for (std::size_t i = begin; i < end; ++i) {
       const Vec<D> xi = x[i];
-      // Cell coordinates of i.
+      // Cell coordinates of i, fastest axis first.
       std::int64_t c = cell_of_[i];
       Eigen::Matrix<std::int64_t, D, 1> k;
-      for (int d = 0; d < D; ++d) {
-        k[d] = c % ncell_[d];
-        c /= ncell_[d];
+      for (int r = 0; r < D; ++r) {
+        k[r] = c % ncell_[axes_[r]];
+        c /= ncell_[axes_[r]];
       }
+      const std::int64_t n0 = ncell_[axes_[0]];
       const std::int64_t x_lo = std::max<std::int64_t>(k[0] - 1, 0);
-      const std::int64_t x_hi = std::min<std::int64_t>(k[0] + 1, ncell_[0] - 1);
+      const std::int64_t x_hi = std::min<std::int64_t>(k[0] + 1, n0 - 1);
       const std::size_t before = used;
-      // Iterate the 3^(D-1) rows of cells; each row of three x-cells is contiguous in sorted_.
+      // Iterate the 3^(D-1) rows of cells; each row of three cells along the fastest axis is
+      // contiguous in sorted_.
       constexpr int rows = D == 2 ? 3 : 9;
       for (int r = 0; r < rows; ++r) {
         std::int64_t cell = 0;
         bool inside = true;
         int rr = r;
-        for (int d = D - 1; d >= 1; --d) {
-          const std::int64_t kd = k[d] + (rr % 3) - 1;
+        for (int q = D - 1; q >= 1; --q) {
+          const std::int64_t nq = ncell_[axes_[q]];
+          const std::int64_t kq = k[q] + (rr % 3) - 1;
           rr /= 3;
-          if (kd < 0 || kd >= ncell_[d]) {
+          if (kq < 0 || kq >= nq) {
             inside = false;
             break;
           }
-          cell = cell * ncell_[d] + kd;
+          cell = cell * nq + kq;
         }
         if (!inside) continue;
-        const std::int64_t row = cell * ncell_[0];
+        const std::int64_t row = cell * n0;
         const std::uint32_t jb = cell_start_[row + x_lo];
         const std::uint32_t je = cell_start_[row + x_hi + 1];
         if (used + (je - jb) > idx.size()) idx.resize(std::max<std::size_t>(2 * idx.size(), used + (je - jb)));

@@ -111,12 +111,16 @@ void check_cell_order(std::uint32_t seed) {
   std::vector<std::uint32_t> identity(x.size());
   std::iota(identity.begin(), identity.end(), 0u);
   CHECK(bool(sorted == identity));
-  // Ordered by cell: the lexicographic cell key (slowest axis D-1, fastest x) never decreases.
+  // Ordered by cell: the lexicographic cell key (slowest axis first) never decreases.
   Vec<D> lo = x[0];
   for (const auto& p : x) lo = lo.cwiseMin(p);
+  const auto axes = grid.axes();
   auto key = [&](std::uint32_t i) {
     std::vector<long> k(D);
-    for (int d = 0; d < D; ++d) k[static_cast<std::size_t>(D - 1 - d)] = long((x[i][d] - lo[d]) / radius);
+    for (int r = 0; r < D; ++r) {
+      const int d = axes[static_cast<std::size_t>(r)];
+      k[static_cast<std::size_t>(D - 1 - r)] = long((x[i][d] - lo[d]) / radius);
+    }
     return k;
   };
   std::size_t decreasing = 0;
@@ -231,6 +235,47 @@ TEST_CASE("neighbours: a NaN position is rejected wherever it is in the list", "
   CHECK_THROWS_AS(grid.build({Vec<2>(nan, 0), Vec<2>(0, 0)}, Real(0.1)), std::runtime_error);
   CHECK_THROWS_AS(grid.build({Vec<2>(0, 0), Vec<2>(nan, 0)}, Real(0.1)), std::runtime_error);
   CHECK_THROWS_AS(grid.build({Vec<2>(0, 0), Vec<2>(1, 1), Vec<2>(0, nan)}, Real(0.1)), std::runtime_error);
+}
+
+namespace {
+
+// The cells are numbered along the axis with the fewest cells first: stretched along each axis
+// in turn, the point set's longest axis is the slowest, and the list still equals brute force.
+template <int D>
+void check_axes_follow_the_box(std::uint32_t seed) {
+  auto base = point_set<D>(seed, 1200, 200);
+  // Only the unit cloud and its cluster (the far points would set the box).
+  base.erase(std::remove_if(base.begin(), base.end(),
+                            [](const Vec<D>& p) { return (p.array() < -0.5).any() || (p.array() > 1.5).any(); }),
+             base.end());
+  const Real radius = Real(0.08);
+  for (int a = 0; a < D; ++a) {
+    INFO(D << "D, stretched along axis " << a);
+    auto x = base;
+    for (auto& p : x) p[a] *= Real(3);
+    NeighbourGrid<D> grid;
+    grid.build(x, radius);
+    const auto& axes = grid.axes();
+    CHECK(axes[D - 1] == a);
+    std::vector<int> sorted(axes.begin(), axes.end());
+    std::sort(sorted.begin(), sorted.end());
+    for (int d = 0; d < D; ++d) CHECK(sorted[static_cast<std::size_t>(d)] == d);  // a permutation
+    const auto expected = brute_force<D>(x, radius);
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      std::vector<std::uint32_t> got(grid.neighbours(i).begin(), grid.neighbours(i).end());
+      std::sort(got.begin(), got.end());
+      mismatches += got != expected[i];
+    }
+    CHECK(mismatches == 0);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("neighbours: the cells are numbered along the box's shortest side first", "[neighbours]") {
+  check_axes_follow_the_box<2>(41u);
+  check_axes_follow_the_box<3>(42u);
 }
 
 TEST_CASE("neighbours: cell_order returns a permutation sorted by cell", "[neighbours]") {

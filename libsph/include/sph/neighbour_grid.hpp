@@ -8,6 +8,7 @@
 /// is the same whatever the number of threads.
 #include <sph/real.hpp>
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -48,12 +49,16 @@ class NeighbourGrid {
   std::size_t pair_count() const { return indices_.size(); }
   double mean_neighbours() const { return size() ? double(indices_.size()) / double(size()) : 0.0; }
   Real radius() const { return radius_; }
+  /// The axes in the order the last bin numbered the cells: fastest first (the one with the
+  /// fewest cells), slowest last (the most; ties keep the lower axis faster).
+  const std::array<int, D>& axes() const { return axes_; }
 
  private:
   Real radius_ = 0;
   std::size_t out_of_order_ = 0;
   Vec<D> lo_;
   Eigen::Matrix<std::int64_t, D, 1> ncell_;
+  std::array<int, D> axes_{};
   std::vector<std::uint32_t> cell_of_;       // cell index per particle
   std::vector<std::uint32_t> cell_start_;    // CSR over cells
   std::vector<std::uint32_t> sorted_;        // particles ordered by cell
