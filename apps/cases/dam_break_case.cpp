@@ -128,8 +128,10 @@ CaseDefinition<2> dam_break_case() {
                               if (P.x[i].x() > L) right += double(f[i].x());
                             }
                           }
-                          for (Real y = dx / 2; y < Ht; y += dx)
-                            integral += double(probe_pressure<2>(P, sim.kernel(), Vec<2>(L, y))) * double(dx);
+                          std::vector<Vec<2>> points;
+                          for (Real y = dx / 2; y < Ht; y += dx) points.emplace_back(L, y);
+                          for (const Real pressure : probe_pressures<2>(P, sim.kernel(), points))
+                            integral += double(pressure) * double(dx);
                           return std::vector<double>{right, tank, px, integral};
                         }});
     }

@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
+#include <utility>
 
 namespace sph::app {
 
@@ -301,9 +302,14 @@ class Run {
   void sample() {
     const double t = sim_->time();
     std::vector<double> row{t};
+    // Every probe's sample points in one pass over the particles.
+    std::vector<Vec<D>> points;
+    for (const auto& p : probes_def_) points.insert(points.end(), p.samples.begin(), p.samples.end());
+    const auto values = probe_pressures<D>(std::as_const(*sim_).particles(), sim_->kernel(), points);
+    std::size_t k = 0;
     for (const auto& p : probes_def_) {
       double sum = 0;
-      for (const auto& x : p.samples) sum += double(probe_pressure<D>(sim_->particles(), sim_->kernel(), x));
+      for (std::size_t s = 0; s < p.samples.size(); ++s) sum += double(values[k++]);
       row.push_back(sum / double(p.samples.size()));
     }
     probes_.append(row);

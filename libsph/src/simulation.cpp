@@ -4,6 +4,7 @@
 
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -159,7 +160,7 @@ void Simulation<D>::advance_drivers(double t0, double dt, bool final) {
 
 template <int D>
 StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
-  StageContext<D> ctx{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, b.fluid_neighbours, t};
+  StageContext<D> ctx{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, b.fluid_neighbours, split_, t};
   if (b.rigid) {
     ctx.pose = &b.pose;
     ctx.initial_pose = &b.initial_pose;
@@ -272,7 +273,21 @@ void Simulation<D>::assign_roles() {
   const std::size_t n = particles_.size();
   in_sums_.resize(n);
   evolves_rho_.resize(n);
-  for (auto& b : boundaries_) b.members.clear();
+  // Each boundary's roles by particle kind, asked of its treatment once per build rather than
+  // per particle. Bit 0: a neighbour in the fluid's sums; bit 1: the fluid's tension stays out
+  // of the pair; bit 2: the continuity sum takes it at the wall's velocity.
+  constexpr std::size_t kinds = 4;  // Kind's values
+  std::vector<std::array<std::uint8_t, kinds>> sums(boundaries_.size());
+  std::vector<std::uint8_t> evolves(boundaries_.size());
+  for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+    const auto& t = *boundaries_[b].treatment;
+    const bool tension = settings_.wall_tension && t.fluid_tension_enters();
+    const int wall_velocity = t.continuity_takes_wall_velocity() ? 4 : 0;
+    for (std::size_t k = 0; k < kinds; ++k)
+      sums[b][k] = t.in_fluid_sums(static_cast<Kind>(k)) ? std::uint8_t((tension ? 1 : 3) | wall_velocity) : 0;
+    evolves[b] = t.evolves_density() ? 1 : 0;
+    boundaries_[b].members.clear();
+  }
   for (std::size_t i = 0; i < n; ++i) {
     const Kind k = particles_.kind[i];
     if (k == Kind::fluid) {
@@ -280,14 +295,10 @@ void Simulation<D>::assign_roles() {
       evolves_rho_[i] = 1;
       continue;
     }
-    auto& b = boundaries_.at(static_cast<std::size_t>(particles_.body[i]));
-    b.members.push_back(static_cast<std::uint32_t>(i));
-    // Bit 0: a neighbour in the fluid's sums; bit 1: the fluid's tension stays out of the pair;
-    // bit 2: the continuity sum takes it at the wall's velocity.
-    const bool tension = settings_.wall_tension && b.treatment->fluid_tension_enters();
-    const int wall_velocity = b.treatment->continuity_takes_wall_velocity() ? 4 : 0;
-    in_sums_[i] = b.treatment->in_fluid_sums(k) ? std::uint8_t((tension ? 1 : 3) | wall_velocity) : 0;
-    evolves_rho_[i] = b.treatment->evolves_density() ? 1 : 0;
+    const auto b = static_cast<std::size_t>(particles_.body[i]);
+    boundaries_.at(b).members.push_back(static_cast<std::uint32_t>(i));
+    in_sums_[i] = sums[b][static_cast<std::size_t>(k)];
+    evolves_rho_[i] = evolves[b];
   }
 }
 

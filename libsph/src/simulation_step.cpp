@@ -1,7 +1,9 @@
 // Simulation: the time step. The stable dt, the two-stage predictor-corrector and the
 // one-evaluation velocity Verlet with the bodies' drivers, the Shepard density filter and the
-// check that every particle is finite and inside.
+// check that every particle is finite and inside (with the wall-crossing flags in its pass).
 #include <sph/simulation.hpp>
+
+#include "wall_crossings.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -43,8 +45,8 @@ void Simulation<D>::step() {
   if (!initialized_) throw std::logic_error("Simulation::step before initialize");
   if (settings_.time_scheme == TimeScheme::velocity_verlet) step_velocity_verlet();
   else step_predictor_corrector();
-  PhaseTimer crossings(phase_times_, Phase::crossings);
-  track_crossings();
+  PhaseTimer timer(phase_times_, Phase::crossings);
+  check_state();
 }
 
 template <int D>
@@ -194,7 +196,6 @@ void Simulation<D>::finish_step() {
     for (auto [i, end] = split_.range(n); i < end; ++i)
       if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
   }
-  check_state();
 }
 
 template <int D>
@@ -226,6 +227,11 @@ template <int D>
 void Simulation<D>::check_state() {
   const auto& P = particles_;
   const std::size_t n = P.size();
+  // Ids are 0 .. n-1 (ParticleSet::add numbers particles in order; reordering keeps the set).
+  if (inside_body_.size() < n) {
+    inside_body_.resize(n, 0);
+    inside_recent_.resize(n, 0);
+  }
   // A reduction first, without a branch per particle: x * 0 is 0 for a finite x and NaN for
   // a NaN or an infinity, so the sum of the fields times 0 is 0 exactly when all are finite;
   // the fluid's bounding box tells whether any fluid left the domain. Only then is the first
@@ -245,6 +251,16 @@ void Simulation<D>::check_state() {
     }
     nonfinite += z;
     outside = outside || (below.array() > 0).any() || (above.array() > 0).any();
+    // The wall-crossing flags (wall_crossings.cpp) over the same range in the same region, while
+    // it is in this core's cache: every fluid particle inside a solid now. Each particle writes
+    // only its own id's entries: no race, any thread count gives the same.
+    for (auto [i, end] = split_.range(n); i < end; ++i) {
+      if (P.kind[i] != Kind::fluid) continue;
+      const std::int32_t b = detail::solid_holding<D>(boundaries_, P.x[i]);
+      if (b < 0) continue;
+      inside_body_[P.id[i]] = b + 1;
+      inside_recent_[P.id[i]] = 1;
+    }
   }
   if (nonfinite == 0 && !outside) return;
   std::size_t bad = n;

@@ -1,8 +1,9 @@
 /// Fluid inside a solid: the count now (fluid_inside_walls) and the distinct particles found
-/// inside at any step (entered, ever_entered). A fluid particle is inside a solid when the
+/// inside at any step (entered, ever_entered; flagged after each step in check_state's pass,
+/// simulation_step.cpp). A fluid particle is inside a solid when the
 /// solid's signed distance at its position is positive; a body's solid is the one laid at its
 /// initial pose, so the point is carried there from the body's current pose.
-#include <sph/simulation.hpp>
+#include "wall_crossings.hpp"
 
 #include <algorithm>
 #include <stdexcept>
@@ -10,19 +11,7 @@
 
 namespace sph {
 
-namespace {
-
-/// The boundary whose solid holds x (its index), or -1.
-template <int D>
-std::int32_t solid_holding(const std::vector<Boundary<D>>& boundaries, const Vec<D>& x) {
-  for (std::size_t b = 0; b < boundaries.size(); ++b) {
-    const auto& B = boundaries[b];
-    if (B.solid.signed_distance && B.depth_of(x) > 0) return static_cast<std::int32_t>(b);
-  }
-  return -1;
-}
-
-}  // namespace
+using detail::solid_holding;
 
 template <int D>
 std::size_t Simulation<D>::fluid_inside_walls() const {
@@ -32,26 +21,6 @@ std::size_t Simulation<D>::fluid_inside_walls() const {
   for (std::size_t i = 0; i < P.size(); ++i)
     if (P.kind[i] == Kind::fluid && solid_holding<D>(boundaries_, P.x[i]) >= 0) ++count;
   return count;
-}
-
-template <int D>
-void Simulation<D>::track_crossings() {
-  const auto& P = particles_;
-  const std::size_t n = P.size();
-  // Ids are 0 .. n-1 (ParticleSet::add numbers particles in order; reordering keeps the set).
-  if (inside_body_.size() < n) {
-    inside_body_.resize(n, 0);
-    inside_recent_.resize(n, 0);
-  }
-  // Each particle writes only its own id's entries: no race, any thread count gives the same.
-#pragma omp parallel
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
-    const std::int32_t b = solid_holding<D>(boundaries_, P.x[i]);
-    if (b < 0) continue;
-    inside_body_[P.id[i]] = b + 1;
-    inside_recent_[P.id[i]] = 1;
-  }
 }
 
 template <int D>
@@ -100,7 +69,6 @@ void Simulation<D>::set_crossing_flags(const std::vector<std::int32_t>& flags) {
 
 #define SPH_INSTANTIATE(D)                                                         \
   template std::size_t Simulation<D>::fluid_inside_walls() const;                  \
-  template void Simulation<D>::track_crossings();                                  \
   template std::size_t Simulation<D>::entered(std::int32_t) const;                 \
   template std::size_t Simulation<D>::entered() const;                             \
   template void Simulation<D>::reset_entered();                                    \

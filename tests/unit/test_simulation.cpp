@@ -50,11 +50,13 @@ sph::Settings<D> base_settings() {
 }
 
 template <int D>
-std::unique_ptr<Simulation<D>> make_tank(const sph::Settings<D>& s, const Case<D>& c) {
+std::unique_ptr<Simulation<D>> make_tank(const sph::Settings<D>& s, const Case<D>& c,
+                                         const std::string& treatment = "dynamic",
+                                         const sph::TreatmentOptions& options = {}) {
   auto sim = std::make_unique<Simulation<D>>(s);
   const Real layers = std::ceil(2 * s.h() / s.dx);
   const auto tank = sph::box_tank<D>(Vec<D>::Zero(), c.tank_hi, layers * s.dx);
-  sim->add_boundary("tank", sph::make_boundary_treatment<D>("dynamic"), tank);
+  sim->add_boundary("tank", sph::make_boundary_treatment<D>(treatment, options), tank);
   sph::fill_box<D>(sim->particles(), s, Vec<D>::Zero(), c.water_hi, {&tank});
   sph::set_hydrostatic<D>(sim->particles(), s, c.water_hi[D - 1]);
   sim->initialize();
@@ -91,10 +93,11 @@ State<D> by_id(const sph::ParticleSet<D>& P) {
 }
 
 template <int D>
-State<D> run(const sph::Settings<D>& s, const Case<D>& c, int threads, int steps, double* time = nullptr) {
+State<D> run(const sph::Settings<D>& s, const Case<D>& c, int threads, int steps, double* time = nullptr,
+             const std::string& treatment = "dynamic", const sph::TreatmentOptions& options = {}) {
   ThreadCountGuard guard;
   omp_set_num_threads(threads);
-  auto sim = make_tank<D>(s, c);
+  auto sim = make_tank<D>(s, c, treatment, options);
   for (int k = 0; k < steps; ++k) {
     sim->step();
     REQUIRE_FALSE(sim->failure().has_value());
@@ -120,14 +123,15 @@ std::size_t differences(const State<D>& a, const State<D>& b) {
 }
 
 template <int D>
-void check_thread_independence(const sph::Settings<D>& s, const Case<D>& c, int steps) {
+void check_thread_independence(const sph::Settings<D>& s, const Case<D>& c, int steps,
+                               const std::string& treatment = "dynamic", const sph::TreatmentOptions& options = {}) {
   double t1 = 0, t2 = 0;
-  const auto one = run<D>(s, c, 1, steps, &t1);
-  const auto two = run<D>(s, c, 2, steps, &t2);
+  const auto one = run<D>(s, c, 1, steps, &t1, treatment, options);
+  const auto two = run<D>(s, c, 2, steps, &t2, treatment, options);
   CHECK(t1 == t2);  // adaptive dt from identical states is identical
   CHECK(differences<D>(one, two) == 0);
   // The run did something: the fluid moved off the lattice and its density changed.
-  const auto start = run<D>(s, c, 1, 0);
+  const auto start = run<D>(s, c, 1, 0, nullptr, treatment, options);
   std::size_t moved = 0;
   for (std::size_t k = 0; k < one.x.size(); ++k)
     if (one.kind[k] == sph::Kind::fluid && one.x[k] != start.x[k]) ++moved;
@@ -208,6 +212,27 @@ TEST_CASE("simulation: velocity Verlet, 1 and 2 threads give bit-identical resul
   auto s3 = base_settings<3>();
   s3.time_scheme = sph::TimeScheme::velocity_verlet;
   check_thread_independence<3>(s3, tiny_3d(), 50);
+}
+
+TEST_CASE("simulation: 1 and 2 threads give bit-identical results with every boundary treatment", "[simulation]") {
+  // The treatments' own parallel loops (virtual particles, contact and repulsive forces, wall
+  // densities) split their members and the fluid among the threads: each sum must still take
+  // its terms in one order.
+  ThreadCountGuard guard;
+  auto s = base_settings<2>();
+  s.time_scheme = sph::TimeScheme::velocity_verlet;
+  s.kernel = sph::KernelType::wendland_c2;
+  s.diffusion = sph::DensityDiffusion::fourtakas;
+  sph::TreatmentOptions contact;
+  contact.words["wall_contact"] = "on";
+  for (const std::string treatment : {"dynamic", "generalized_wall", "coupled_dynamic", "repulsive_lj", "ghost_mirror"}) {
+    INFO(treatment);
+    check_thread_independence<2>(s, small_2d(), 40, treatment);
+  }
+  for (const std::string treatment : {"dynamic", "generalized_wall"}) {
+    INFO(treatment << " with wall_contact = on");
+    check_thread_independence<2>(s, small_2d(), 40, treatment, contact);
+  }
 }
 
 TEST_CASE("simulation: velocity Verlet evaluates the rates once per step, the predictor-corrector twice",

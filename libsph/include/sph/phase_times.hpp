@@ -14,9 +14,9 @@ enum class Phase : std::size_t {
   virtual_update,   ///< the fluid's pressure and the treatments' virtual particles (update_virtual)
   fluid_sums,       ///< KGC matrices and the fluid's continuity and momentum sums
   boundary_forces,  ///< the treatments' own forces and wall densities, the bodies' reactions and loads
-  integration,      ///< dt, the stages' updates, the Shepard filter, the state check
+  integration,      ///< dt, the stages' updates, the Shepard filter
   bodies,           ///< the body drivers (rigid-body solver, Bullet) between the stages
-  crossings,        ///< the per-step check of fluid inside the solids
+  crossings,        ///< after each step, in one pass: fluid inside the solids, and the state check
   count
 };
 

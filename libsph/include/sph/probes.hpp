@@ -3,6 +3,8 @@
 #include <sph/kernel.hpp>
 #include <sph/particles.hpp>
 
+#include <vector>
+
 namespace sph {
 
 /// Pressure at a point: Shepard interpolation over fluid particles, sum p_j V_j W / sum V_j W.
@@ -12,6 +14,14 @@ namespace sph {
 template <int D>
 Real probe_pressure(const ParticleSet<D>& particles, const Kernel<D>& kernel, const Vec<D>& point);
 
+/// probe_pressure at each of `points`, in one pass over the particles shared among the threads
+/// (each value the same bits as probe_pressure's at that point, for any number of threads).
+template <int D>
+std::vector<Real> probe_pressures(const ParticleSet<D>& particles, const Kernel<D>& kernel,
+                                  const std::vector<Vec<D>>& points);
+
+extern template std::vector<Real> probe_pressures<2>(const ParticleSet<2>&, const Kernel<2>&, const std::vector<Vec<2>>&);
+extern template std::vector<Real> probe_pressures<3>(const ParticleSet<3>&, const Kernel<3>&, const std::vector<Vec<3>>&);
 extern template Real probe_pressure<2>(const ParticleSet<2>&, const Kernel<2>&, const Vec<2>&);
 extern template Real probe_pressure<3>(const ParticleSet<3>&, const Kernel<3>&, const Vec<3>&);
 

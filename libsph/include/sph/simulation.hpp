@@ -204,8 +204,7 @@ class Simulation {
   double stable_dt() const;
   double sound_dt(double vmax) const;  // dt <= cfl_sound h / (c0 + vmax)
   void shepard_filter();
-  void check_state();
-  void track_crossings();
+  void check_state();  // after each step: every particle finite, the fluid in the domain, the crossing flags
   StageContext<D> context(Boundary<D>& b, double t);
   void body_reactions(Boundary<D>& b);
   void advance_drivers(double t0, double dt, bool final);

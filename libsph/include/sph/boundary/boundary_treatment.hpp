@@ -19,6 +19,7 @@
 #include <sph/particles.hpp>
 #include <sph/rigid_motion.hpp>
 #include <sph/settings.hpp>
+#include <sph/work_split.hpp>
 
 #include <cstdint>
 #include <span>
@@ -44,6 +45,10 @@ struct StageContext {
   /// The fluid neighbours of each member (of(k) for members[k]) and the members' split for the
   /// threads; like `neighbours`, stale in before_neighbour_search.
   const FluidNeighbours<D>& fluid_neighbours;
+  /// The step's split of all the particles for the threads (range(particles.size())), which
+  /// every per-particle loop of a step takes: a loop that writes fluid particles' entries takes
+  /// it too, so that each core writes the particles it owns in the other loops.
+  const WorkSplit& particle_split;
   double time;
   /// The body's current pose and the pose it had when its particles were laid (both null for a
   /// fixed wall): a treatment that keeps geometry of its own maps it with
