@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -109,6 +110,10 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
     used = nt;
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
     const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    // The cell counts in the cells' order (fastest axis first), a local copy: the candidate
+    // stores below could otherwise alias them and make the compiler reload them.
+    std::array<std::int64_t, D> nc;
+    for (int r = 0; r < D; ++r) nc[static_cast<std::size_t>(r)] = ncell_[axes_[static_cast<std::size_t>(r)]];
     auto& idx = block_indices_[static_cast<std::size_t>(t)];
     auto& cnt = block_counts_[static_cast<std::size_t>(t)];
     // idx is written past its used part without a branch per candidate (below), so it keeps
@@ -122,10 +127,10 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
       std::int64_t c = cell_of_[i];
       Eigen::Matrix<std::int64_t, D, 1> k;
       for (int r = 0; r < D; ++r) {
-        k[r] = c % ncell_[axes_[r]];
-        c /= ncell_[axes_[r]];
+        k[r] = c % nc[r];
+        c /= nc[r];
       }
-      const std::int64_t n0 = ncell_[axes_[0]];
+      const std::int64_t n0 = nc[0];
       const std::int64_t x_lo = std::max<std::int64_t>(k[0] - 1, 0);
       const std::int64_t x_hi = std::min<std::int64_t>(k[0] + 1, n0 - 1);
       const std::size_t before = used;
@@ -137,7 +142,7 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
         bool inside = true;
         int rr = r;
         for (int q = D - 1; q >= 1; --q) {
-          const std::int64_t nq = ncell_[axes_[q]];
+          const std::int64_t nq = nc[q];
           const std::int64_t kq = k[q] + (rr % 3) - 1;
           rr /= 3;
           if (kq < 0 || kq >= nq) {
