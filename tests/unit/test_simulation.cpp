@@ -201,12 +201,22 @@ TEST_CASE("simulation: 1 and 2 threads give bit-identical results in 3D", "[simu
   check_thread_independence<3>(base_settings<3>(), tiny_3d(), 50);
 }
 
-TEST_CASE("simulation: velocity Verlet, 1 and 2 threads give bit-identical results in 2D and 3D", "[simulation]") {
-  ThreadCountGuard guard;
+namespace {
+
+// Velocity Verlet with the Wendland kernel and Fourtakas' density diffusion (the issue's dam break's).
+sph::Settings<2> verlet_settings_2d() {
   auto s = base_settings<2>();
   s.time_scheme = sph::TimeScheme::velocity_verlet;
   s.kernel = sph::KernelType::wendland_c2;
   s.diffusion = sph::DensityDiffusion::fourtakas;
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("simulation: velocity Verlet, 1 and 2 threads give bit-identical results in 2D and 3D", "[simulation]") {
+  ThreadCountGuard guard;
+  auto s = verlet_settings_2d();
   s.shepard_interval = 10;
   check_thread_independence<2>(s, small_2d(), 50);
   auto s3 = base_settings<3>();
@@ -219,10 +229,7 @@ TEST_CASE("simulation: 1 and 2 threads give bit-identical results with every bou
   // densities) split their members and the fluid among the threads: each sum must still take
   // its terms in one order.
   ThreadCountGuard guard;
-  auto s = base_settings<2>();
-  s.time_scheme = sph::TimeScheme::velocity_verlet;
-  s.kernel = sph::KernelType::wendland_c2;
-  s.diffusion = sph::DensityDiffusion::fourtakas;
+  const auto s = verlet_settings_2d();
   sph::TreatmentOptions contact;
   contact.words["wall_contact"] = "on";
   for (const std::string treatment : {"dynamic", "generalized_wall", "coupled_dynamic", "repulsive_lj", "ghost_mirror"}) {
