@@ -99,17 +99,22 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
   block_indices_.resize(static_cast<std::size_t>(nthreads));
   block_counts_.resize(static_cast<std::size_t>(nthreads));
   block_used_.resize(static_cast<std::size_t>(nthreads));
+  block_begin_.resize(static_cast<std::size_t>(nthreads));
   offsets_.resize(n + 1);
-  int used = 1;
+  int team = 1;  // the threads the region got
+  // The threads' ranges hold as many particles as their speeds in the last builds allow: on a
+  // virtual machine one core can run a third slower than the other for minutes, and an even
+  // split then leaves the faster one waiting for a third of the build. Each block is joined in
+  // particle order below, so the cut changes no entry of the list.
+  split_.balance_count(n, nthreads);
 
 #pragma omp parallel num_threads(nthreads)
   {
+    const double started = omp_get_wtime();
     const int t = omp_get_thread_num();
-    const int nt = omp_get_num_threads();
-#pragma omp single
-    used = nt;
-    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(nt);
-    const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(nt);
+    if (t == 0) team = omp_get_num_threads();
+    const auto [begin, end] = split_.range(n);
+    block_begin_[static_cast<std::size_t>(t)] = begin;
     // The cell counts in the cells' order (fastest axis first), a local copy: the candidate
     // stores below could otherwise alias them and make the compiler reload them.
     std::array<std::int64_t, D> nc;
@@ -169,18 +174,19 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
       cnt[i - begin] = static_cast<std::uint32_t>(used - before);
     }
     block_used_[static_cast<std::size_t>(t)] = used;
+    split_.record(omp_get_wtime() - started);
   }
   offsets_[0] = 0;
   std::size_t i = 0;
-  for (int t = 0; t < used; ++t)
+  for (int t = 0; t < team; ++t)
     for (std::uint32_t c : block_counts_[static_cast<std::size_t>(t)]) {
       offsets_[i + 1] = offsets_[i] + c;
       ++i;
     }
   indices_.resize(offsets_[n]);
-#pragma omp parallel for schedule(static) num_threads(used)
-  for (int t = 0; t < used; ++t) {
-    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(used);
+#pragma omp parallel for schedule(static) num_threads(team)
+  for (int t = 0; t < team; ++t) {
+    const std::size_t begin = block_begin_[static_cast<std::size_t>(t)];
     const auto& idx = block_indices_[static_cast<std::size_t>(t)];
     std::copy(idx.begin(), idx.begin() + static_cast<std::ptrdiff_t>(block_used_[static_cast<std::size_t>(t)]),
               indices_.begin() + offsets_[begin]);

@@ -110,3 +110,35 @@ TEST_CASE("work split: the shares follow the threads' recorded speeds", "[split]
   split.balance(n, 3, weight);
   CHECK(split.shares() == std::vector<double>(3, 1.0 / 3.0));
 }
+
+TEST_CASE("work split: balance_count cuts by index count in proportion to the recorded speeds", "[split]") {
+  const std::size_t n = 1200;
+  sph::WorkSplit by_count, by_weight;
+  by_count.balance_count(n, 2);
+  const auto even = ranges(by_count, n, 2);
+  if (even[1].second != 0) CHECK(even[0].second == 600);  // nothing recorded: even
+  bool two = false;
+#pragma omp parallel num_threads(2)
+  {
+    if (omp_get_num_threads() == 2) {
+      two = true;
+      // Thread 0 takes three times as long as thread 1 for its 600.
+      by_count.record(omp_get_thread_num() == 0 ? 3.0 : 1.0);
+    }
+  }
+  if (!two) return;  // one thread only on this runtime
+  by_count.balance_count(n, 2);
+  CHECK(by_count.shares()[0] == Approx(0.25));
+  const auto r = ranges(by_count, n, 2);
+  CHECK(r[0] == std::pair<std::size_t, std::size_t>{0, 300});
+  CHECK(r[1] == std::pair<std::size_t, std::size_t>{300, 1200});
+  // The same as balance with every weight 1 at the same shares: three threads, even.
+  by_count.balance_count(n, 3);
+  by_weight.balance(n, 3, [](std::size_t) { return 1.0; });
+  const auto a = ranges(by_count, n, 3), b = ranges(by_weight, n, 3);
+  if (a[2].second == 0) return;  // fewer than three threads on this runtime
+  CHECK(a == b);
+  // An empty range set: every bound 0.
+  by_count.balance_count(0, 2);
+  CHECK(ranges(by_count, 0, 2)[1] == std::pair<std::size_t, std::size_t>{0, 0});
+}

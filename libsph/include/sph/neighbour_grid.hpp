@@ -7,6 +7,7 @@
 /// own block, and the blocks are joined in particle order: the list, and every gather loop over it,
 /// is the same whatever the number of threads.
 #include <sph/real.hpp>
+#include <sph/work_split.hpp>
 
 #include <array>
 #include <cstdint>
@@ -67,6 +68,8 @@ class NeighbourGrid {
   std::vector<std::vector<std::uint32_t>> block_indices_;
   std::vector<std::vector<std::uint32_t>> block_counts_;
   std::vector<std::size_t> block_used_;      // filled length of each block_indices_
+  std::vector<std::size_t> block_begin_;     // first particle of each block
+  WorkSplit split_;                          // the build's ranges, following the threads' speeds
 };
 
 extern template class NeighbourGrid<2>;

@@ -19,6 +19,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -49,6 +50,24 @@ class WorkSplit {
         bounds_[t++] = i + 1;
         target += total * shares_[t - 1];
       }
+    }
+  }
+
+  /// Cuts [0, n) into `threads` contiguous ranges of as many indices as the threads' recorded
+  /// speeds ask (balance with every weight 1), without a pass over the indices.
+  void balance_count(std::size_t n, int threads) {
+    const auto t_count = static_cast<std::size_t>(threads > 0 ? threads : 1);
+    update_shares(t_count);
+    bounds_.assign(t_count + 1, n);
+    bounds_[0] = 0;
+    range_weight_.assign(t_count, 0);
+    double cumulative = 0;
+    for (std::size_t t = 0; t < t_count; ++t) {
+      cumulative += shares_[t];
+      if (t + 1 < t_count)
+        bounds_[t + 1] = std::clamp<std::size_t>(static_cast<std::size_t>(std::llround(cumulative * double(n))),
+                                                 bounds_[t], n);
+      range_weight_[t] = double(bounds_[t + 1] - bounds_[t]);
     }
   }
 
