@@ -184,17 +184,22 @@ void Simulation<D>::fluid_rates() {
 }
 
 template <int D>
-void Simulation<D>::evaluate_rates(double t) {
+void Simulation<D>::evaluate_rates(double t, bool fluid_pressures_set) {
   const std::size_t n = particles_.size();
   auto& P = particles_;
   // The fluid's pressure first: treatments that carry it into the wall (generalized_wall's eq 27,
   // coupled_dynamic's hydrostatic virtual pressure) must read p = EOS(rho) of this stage's
-  // densities, not those of the step's start, or the wall lags the fluid by half a step.
+  // densities, not those of the step's start, or the wall lags the fluid by half a step. A kick
+  // that has just moved the densities makes them in its own pass (fluid_pressures_set), which
+  // spares the threads a region of their own (a fork and a join, 3 us on this project's
+  // two-core machines, every step).
   {
     PhaseTimer timer(phase_times_, Phase::virtual_update);
+    if (!fluid_pressures_set) {
 #pragma omp parallel
-    for (auto [i, end] = split_.range(n); i < end; ++i)
-      if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+      for (auto [i, end] = split_.range(n); i < end; ++i)
+        if (P.kind[i] == Kind::fluid) P.p[i] = settings_.eos.pressure(P.rho[i]);
+    }
     for (auto& b : boundaries_) {
       auto ctx = context(b, t);
       b.treatment->update_virtual(ctx);
@@ -270,7 +275,7 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
 
 #define SPH_RATES(D)                                        \
   template void Simulation<D>::fluid_rates();               \
-  template void Simulation<D>::evaluate_rates(double);      \
+  template void Simulation<D>::evaluate_rates(double, bool); \
   template void Simulation<D>::body_reactions(Boundary<D>&);
 SPH_RATES(2)
 SPH_RATES(3)

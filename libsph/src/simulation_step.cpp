@@ -32,6 +32,12 @@ double Simulation<D>::stable_dt() const {
     vmax2 = std::max(vmax2, P.v[i].squaredNorm());
     amax2 = std::max(amax2, accel_[i].squaredNorm());
   }
+  return dt_from_maxima(vmax2, amax2);
+}
+
+template <int D>
+double Simulation<D>::dt_from_maxima(Real vmax2, Real amax2) const {
+  if (!settings_.adaptive_dt) return settings_.dt;
   const double h = kernel_.h();
   double dt = sound_dt(std::sqrt(double(vmax2)));
   if (amax2 > 0) dt = std::min(dt, settings_.cfl_force * std::sqrt(h / std::sqrt(double(amax2))));
@@ -81,6 +87,7 @@ void Simulation<D>::step_predictor_corrector() {
     if (P.kind[i] != Kind::fluid) continue;
     P.x[i] = x0_[i] + half * v0_[i];
     P.v[i] = v0_[i] + half * accel_[i];
+    P.p[i] = settings_.eos.pressure(P.rho[i]);  // evaluate_rates' first pass, in this one
   }
   timer.reset();
   timer.emplace(phase_times_, Phase::bodies);
@@ -90,8 +97,10 @@ void Simulation<D>::step_predictor_corrector() {
   after_density_update(time_ + 0.5 * dt);
   timer.reset();
 
-  // Stage 2: rates at the midpoint, then the full step from t^n.
-  evaluate_rates(time_ + 0.5 * dt);
+  // Stage 2: rates at the midpoint, then the full step from t^n (the fluid's pressures made in the
+  // half step's pass; a treatment's hooks since changed only its own particles, but a driver may
+  // have changed anything).
+  evaluate_rates(time_ + 0.5 * dt, drivers_.empty());
   timer.emplace(phase_times_, Phase::integration);
   const Real full = Real(dt);
   const auto& eos = settings_.eos;
@@ -119,24 +128,54 @@ void Simulation<D>::step_velocity_verlet() {
   auto& P = particles_;
   const std::size_t n = P.size();
   std::optional<PhaseTimer> timer(std::in_place, phase_times_, Phase::integration);
-  const double dt = stable_dt();
-  dt_ = dt;
-  const Real half = Real(0.5 * dt), full = Real(dt);
   v_half_.resize(n);
   rho_half_.resize(n);
-  // Half kick, drift, and the Euler prediction of v and rho at t^n+1 for the evaluation there:
-  // x^{n+1} = x^n + dt v^{n+1/2} = x^n + dt v^n + dt^2/2 a^n, v* = v^{n+1/2} + dt/2 a^n.
+  thread_maxima_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  const auto& eos = settings_.eos;
+  const bool adaptive = settings_.adaptive_dt;
+  double dt = 0;
+  // stable_dt and the half kick in one region, joined by a barrier rather than a region's end and
+  // a new one's start (a fork and a join cost 3 us on this project's two-core machines, a barrier
+  // half that, every step): each thread's maxima of the fluid's |v|^2 and |a|^2 over its range,
+  // then every thread takes the same dt from all of them (a max is exact in any order, so the dt
+  // is stable_dt's for any number of threads).
 #pragma omp parallel
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
-    if (evolves_rho_[i]) {
-      rho_half_[i] = P.rho[i] + half * drho_[i];
-      P.rho[i] = rho_half_[i] + half * drho_[i];
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    const auto [first, end] = split_.range(n);
+    Real vmax2 = 0, amax2 = 0;
+    for (std::size_t i = first; adaptive && i < end; ++i) {
+      if (P.kind[i] != Kind::fluid) continue;
+      vmax2 = std::max(vmax2, P.v[i].squaredNorm());
+      amax2 = std::max(amax2, accel_[i].squaredNorm());
     }
-    if (P.kind[i] != Kind::fluid) continue;
-    v_half_[i] = P.v[i] + half * accel_[i];
-    P.x[i] += full * v_half_[i];
-    P.v[i] = v_half_[i] + half * accel_[i];
+    thread_maxima_[t] = {vmax2, amax2};
+#pragma omp barrier
+    for (std::size_t s = 0; s < nt; ++s) {
+      vmax2 = std::max(vmax2, thread_maxima_[s].v2);
+      amax2 = std::max(amax2, thread_maxima_[s].a2);
+    }
+    const double step_dt = dt_from_maxima(vmax2, amax2);
+    if (t == 0) dt = step_dt;
+    const Real half = Real(0.5 * step_dt), full = Real(step_dt);
+    // Half kick, drift, and the Euler prediction of v and rho at t^n+1 for the evaluation there:
+    // x^{n+1} = x^n + dt v^{n+1/2} = x^n + dt v^n + dt^2/2 a^n, v* = v^{n+1/2} + dt/2 a^n. The
+    // fluid's pressures of the predicted densities in the same pass (evaluate_rates' first).
+    for (std::size_t i = first; i < end; ++i) {
+      if (evolves_rho_[i]) {
+        rho_half_[i] = P.rho[i] + half * drho_[i];
+        P.rho[i] = rho_half_[i] + half * drho_[i];
+      }
+      if (P.kind[i] != Kind::fluid) continue;
+      v_half_[i] = P.v[i] + half * accel_[i];
+      P.x[i] += full * v_half_[i];
+      P.v[i] = v_half_[i] + half * accel_[i];
+      P.p[i] = eos.pressure(P.rho[i]);
+    }
   }
+  dt_ = dt;
+  const Real half = Real(0.5 * dt);
   timer.reset();
   // The bodies to t^n+1 under the loads at t^n (the same kick and drift for a second-order driver).
   timer.emplace(phase_times_, Phase::bodies);
@@ -150,13 +189,14 @@ void Simulation<D>::step_velocity_verlet() {
   after_density_update(time_ + dt);
   timer.reset();
 
-  evaluate_rates(time_ + dt);
+  // The half kick made the fluid's pressures; a treatment's hooks since changed only its own
+  // particles, but a driver may have changed anything.
+  evaluate_rates(time_ + dt, drivers_.empty());
 
   // Second half kick with the new rates: the trapezoidal rule over the step.
   timer.emplace(phase_times_, Phase::integration);
   // The fluid's pressures at the step's end in the same pass (finish_step's, unless a Shepard
   // filter changes the densities after it).
-  const auto& eos = settings_.eos;
 #pragma omp parallel
   for (auto [i, end] = split_.range(n); i < end; ++i) {
     if (evolves_rho_[i]) P.rho[i] = rho_half_[i] + half * drho_[i];
@@ -295,6 +335,7 @@ void Simulation<D>::check_state() {
 #define SPH_STEP(D)                                 \
   template double Simulation<D>::sound_dt(double) const; \
   template double Simulation<D>::stable_dt() const; \
+  template double Simulation<D>::dt_from_maxima(Real, Real) const; \
   template void Simulation<D>::step();              \
   template void Simulation<D>::step_predictor_corrector(); \
   template void Simulation<D>::step_velocity_verlet(); \

@@ -199,9 +199,12 @@ class Simulation {
   void after_density_update(double t);  // every treatment's hook once the densities moved
   void build_neighbour_list(bool permute);
   void assign_roles();  // in_sums_, evolves_rho_ and the boundaries' members, in the current order
-  void evaluate_rates(double t);
+  /// The rates at time t. fluid_pressures_set: the caller has just made p = EOS(rho) for every
+  /// fluid particle (a kick, in its own pass), so the pass that would make them is skipped.
+  void evaluate_rates(double t, bool fluid_pressures_set = false);
   void fluid_rates();
   double stable_dt() const;
+  double dt_from_maxima(Real vmax2, Real amax2) const;  // stable_dt's limits from the fluid's max |v|^2, |a|^2
   double sound_dt(double vmax) const;  // dt <= cfl_sound h / (c0 + vmax)
   void shepard_filter();
   void check_state();  // after each step: every particle finite, the fluid in the domain, the crossing flags
@@ -223,6 +226,10 @@ class Simulation {
   std::vector<std::uint8_t> evolves_rho_;   // density integrated in time
   std::vector<Real> p_rho2_;                // p / rho^2
   std::vector<Real> volume_;                // m / rho
+  struct alignas(64) ThreadMaxima {          // one cache line per thread: all write theirs at once
+    Real v2 = 0, a2 = 0;
+  };
+  std::vector<ThreadMaxima> thread_maxima_;  // velocity Verlet's dt: each thread's fluid max |v|^2, |a|^2
   std::vector<Mat<D>> kgc_;                 // kernel gradient correction matrices L_i
   std::vector<Vec<D>> wall_force_;          // fluid's force on each virtual particle of a body
   std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
