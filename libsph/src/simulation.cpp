@@ -177,7 +177,7 @@ bool Simulation<D>::keeps_neighbour_list() const {
 }
 
 template <int D>
-bool Simulation<D>::neighbour_list_holds() const {
+bool Simulation<D>::neighbour_list_holds(std::optional<Real> d2max_known) const {
   // A list built from x_ref with radius 2h + s holds every pair closer than 2h as long as no
   // particle is more than s/2 from where it was: |x_i - x_j|_ref <= |x_i - x_j| + d_i + d_j.
   // The predictor-corrector evaluates rates at t^n and at t^n + dt/2, so the test is made for
@@ -186,6 +186,8 @@ bool Simulation<D>::neighbour_list_holds() const {
   // just before its one evaluation, where the particles are: d_i now. Everything in the test is
   // a function of the state (no last dt), so a restart decides as the uninterrupted run does.
   if (!keeps_neighbour_list() || x_ref_.size() != particles_.size()) return false;
+  const Real half_skin = Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
+  if (d2max_known && settings_.time_scheme == TimeScheme::velocity_verlet) return std::sqrt(*d2max_known) <= half_skin;
   const auto& P = particles_;
   const std::size_t n = P.size();
   Real d2max = 0, v2max = 0, v2fluid = 0;
@@ -198,16 +200,15 @@ bool Simulation<D>::neighbour_list_holds() const {
     v2max = std::max(v2max, v2);
     if (fluid) v2fluid = std::max(v2fluid, v2);
   }
-  if (settings_.time_scheme == TimeScheme::velocity_verlet)
-    return std::sqrt(d2max) <= Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
+  if (settings_.time_scheme == TimeScheme::velocity_verlet) return std::sqrt(d2max) <= half_skin;
   const Real vmax = std::sqrt(v2max);
   const double dt = settings_.adaptive_dt ? sound_dt(std::sqrt(double(v2fluid))) : settings_.dt;
-  return std::sqrt(d2max) + Real(0.5 * dt) * vmax <= Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
+  return std::sqrt(d2max) + Real(0.5 * dt) * vmax <= half_skin;
 }
 
 template <int D>
-void Simulation<D>::rebuild_neighbours() {
-  if (neighbour_list_holds()) return;
+void Simulation<D>::rebuild_neighbours(std::optional<Real> d2max) {
+  if (neighbour_list_holds(d2max)) return;
   // A list rebuilt every step is reordered every reorder_interval steps; a kept one only at its
   // builds (a permutation would invalidate it), where the particles have left the cell order.
   const int every = settings_.reorder_interval;

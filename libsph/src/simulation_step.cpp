@@ -133,7 +133,11 @@ void Simulation<D>::step_velocity_verlet() {
   thread_maxima_.resize(static_cast<std::size_t>(omp_get_max_threads()));
   const auto& eos = settings_.eos;
   const bool adaptive = settings_.adaptive_dt;
+  // With no driver to move a body after the kick, the particles are where the list is tested
+  // once the kick is done: the kick also takes their largest distance from the list's positions.
+  const bool track = drivers_.empty() && keeps_neighbour_list() && x_ref_.size() == n;
   double dt = 0;
+  std::size_t team = 1;
   // stable_dt and the half kick in one region, joined by a barrier rather than a region's end and
   // a new one's start (a fork and a join cost 3 us on this project's two-core machines, a barrier
   // half that, every step): each thread's maxima of the fluid's |v|^2 and |a|^2 over its range,
@@ -143,6 +147,7 @@ void Simulation<D>::step_velocity_verlet() {
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    if (t == 0) team = nt;
     const auto [first, end] = split_.range(n);
     Real vmax2 = 0, amax2 = 0;
     for (std::size_t i = first; adaptive && i < end; ++i) {
@@ -150,7 +155,7 @@ void Simulation<D>::step_velocity_verlet() {
       vmax2 = std::max(vmax2, P.v[i].squaredNorm());
       amax2 = std::max(amax2, accel_[i].squaredNorm());
     }
-    thread_maxima_[t] = {vmax2, amax2};
+    thread_maxima_[t] = {vmax2, amax2, 0};
 #pragma omp barrier
     for (std::size_t s = 0; s < nt; ++s) {
       vmax2 = std::max(vmax2, thread_maxima_[s].v2);
@@ -162,19 +167,28 @@ void Simulation<D>::step_velocity_verlet() {
     // Half kick, drift, and the Euler prediction of v and rho at t^n+1 for the evaluation there:
     // x^{n+1} = x^n + dt v^{n+1/2} = x^n + dt v^n + dt^2/2 a^n, v* = v^{n+1/2} + dt/2 a^n. The
     // fluid's pressures of the predicted densities in the same pass (evaluate_rates' first).
+    Real d2max = 0;
     for (std::size_t i = first; i < end; ++i) {
       if (evolves_rho_[i]) {
         rho_half_[i] = P.rho[i] + half * drho_[i];
         P.rho[i] = rho_half_[i] + half * drho_[i];
       }
-      if (P.kind[i] != Kind::fluid) continue;
-      v_half_[i] = P.v[i] + half * accel_[i];
-      P.x[i] += full * v_half_[i];
-      P.v[i] = v_half_[i] + half * accel_[i];
-      P.p[i] = eos.pressure(P.rho[i]);
+      if (P.kind[i] == Kind::fluid) {
+        v_half_[i] = P.v[i] + half * accel_[i];
+        P.x[i] += full * v_half_[i];
+        P.v[i] = v_half_[i] + half * accel_[i];
+        P.p[i] = eos.pressure(P.rho[i]);
+      }
+      if (track) d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
     }
+    thread_maxima_[t].d2 = d2max;
   }
   dt_ = dt;
+  std::optional<Real> d2max;  // neighbour_list_holds' max, exact in any order
+  if (track) {
+    d2max = 0;
+    for (std::size_t s = 0; s < team; ++s) d2max = std::max(*d2max, thread_maxima_[s].d2);
+  }
   const Real half = Real(0.5 * dt);
   timer.reset();
   // The bodies to t^n+1 under the loads at t^n (the same kick and drift for a second-order driver).
@@ -183,7 +197,7 @@ void Simulation<D>::step_velocity_verlet() {
   timer.reset();
   // The list must hold where the rates are evaluated: at x^{n+1}, tested there.
   timer.emplace(phase_times_, Phase::neighbours);
-  rebuild_neighbours();
+  rebuild_neighbours(d2max);
   timer.reset();
   timer.emplace(phase_times_, Phase::integration);
   after_density_update(time_ + dt);

@@ -189,10 +189,12 @@ class Simulation {
   void set_crossing_flags(const std::vector<std::int32_t>& flags);
 
  private:
-  void rebuild_neighbours();
+  /// d2max: the largest squared distance of a particle from where the list was built, when the
+  /// caller has it (velocity Verlet's kick), for the test of a kept list without a pass of its own.
+  void rebuild_neighbours(std::optional<Real> d2max = std::nullopt);
   void check_body_overlap(std::int32_t body) const;  // add_body's check against the earlier boundaries
   bool keeps_neighbour_list() const;  // a skin, and no treatment that searches every step
-  bool neighbour_list_holds() const;
+  bool neighbour_list_holds(std::optional<Real> d2max) const;
   void step_predictor_corrector();
   void step_velocity_verlet();
   void finish_step();  // after time_ += dt: treatments, Shepard, pressures, checks
@@ -227,9 +229,11 @@ class Simulation {
   std::vector<Real> p_rho2_;                // p / rho^2
   std::vector<Real> volume_;                // m / rho
   struct alignas(64) ThreadMaxima {          // one cache line per thread: all write theirs at once
-    Real v2 = 0, a2 = 0;
+    Real v2 = 0, a2 = 0, d2 = 0;
   };
-  std::vector<ThreadMaxima> thread_maxima_;  // velocity Verlet's dt: each thread's fluid max |v|^2, |a|^2
+  // Velocity Verlet's kick: each thread's fluid max |v|^2 and |a|^2 (for dt), and its particles'
+  // max |x - x_ref|^2 (for the kept list's test).
+  std::vector<ThreadMaxima> thread_maxima_;
   std::vector<Mat<D>> kgc_;                 // kernel gradient correction matrices L_i
   std::vector<Vec<D>> wall_force_;          // fluid's force on each virtual particle of a body
   std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
