@@ -354,3 +354,52 @@ TEST_CASE("neighbours: a bin that follows the particles' reorder gives the list 
   check_follow_binned_order<2>(31u);
   check_follow_binned_order<3>(32u);
 }
+
+namespace {
+
+// bin() reads the positions on every thread, each over its range of a caller's split: any split
+// and any thread count give the one-thread bin (order, disorder count, axes) and list.
+template <int D>
+void check_bin_by_owners(std::uint32_t seed) {
+  ThreadCountGuard guard;
+  const auto x = point_set<D>(seed, 1500, 300);
+  const Real radius = Real(0.05);
+  omp_set_num_threads(1);
+  NeighbourGrid<D> reference;
+  reference.bin(x, radius);
+  const auto order = reference.binned_order();
+  const std::size_t disorder = reference.out_of_cell_order();
+  const auto axes = reference.axes();
+  reference.build_list(x);
+  const auto list = flat_list(reference);
+  REQUIRE(disorder > 0);
+  for (int threads : {1, 2, 3}) {
+    omp_set_num_threads(threads);
+    // A lopsided split: the first tenth of the particles weighs as much as the rest.
+    sph::WorkSplit owners;
+    owners.balance(x.size(), threads, [&x](std::size_t i) { return i < x.size() / 10 ? 9.0 : 1.0; });
+    const sph::WorkSplit* const none = nullptr;
+    for (const sph::WorkSplit* split : {none, static_cast<const sph::WorkSplit*>(&owners)}) {
+      INFO(D << "D, " << threads << " threads, " << (split ? "a lopsided split" : "an even split"));
+      NeighbourGrid<D> grid;
+      grid.bin(x, radius, split);
+      CHECK(bool(grid.binned_order() == order));
+      CHECK(grid.out_of_cell_order() == disorder);
+      CHECK(bool(grid.axes() == axes));
+      grid.build_list(x);
+      CHECK(bool(flat_list(grid) == list));
+    }
+    // A NaN in the last range is still found.
+    auto bad = x;
+    bad.back()[0] = std::numeric_limits<Real>::quiet_NaN();
+    NeighbourGrid<D> grid;
+    CHECK_THROWS_AS(grid.bin(bad, radius, &owners), std::runtime_error);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("neighbours: a bin shared among the threads by any split is the one-thread bin", "[neighbours]") {
+  check_bin_by_owners<2>(51u);
+  check_bin_by_owners<3>(52u);
+}
