@@ -11,6 +11,8 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <utility>
 
 namespace sph {
 
@@ -20,17 +22,27 @@ double Simulation<D>::sound_dt(double vmax) const {
 }
 
 template <int D>
-double Simulation<D>::stable_dt() const {
-  if (!settings_.adaptive_dt) return settings_.dt;
+std::pair<Real, Real> Simulation<D>::fluid_maxima(std::size_t first, std::size_t end) const {
   const auto& P = particles_;
   Real vmax2 = 0, amax2 = 0;
-  const std::size_t n = P.size();
-  // A max is exact in any order: the same dt for any number of threads.
-#pragma omp parallel reduction(max : vmax2, amax2)
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
+  for (std::size_t i = first; i < end; ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     vmax2 = std::max(vmax2, P.v[i].squaredNorm());
     amax2 = std::max(amax2, accel_[i].squaredNorm());
+  }
+  return {vmax2, amax2};
+}
+
+template <int D>
+double Simulation<D>::stable_dt() const {
+  if (!settings_.adaptive_dt) return settings_.dt;
+  Real vmax2 = 0, amax2 = 0;
+  const std::size_t n = particles_.size();
+  // A max is exact in any order: the same dt for any number of threads.
+#pragma omp parallel reduction(max : vmax2, amax2)
+  {
+    const auto [first, end] = split_.range(n);
+    std::tie(vmax2, amax2) = fluid_maxima(first, end);
   }
   return dt_from_maxima(vmax2, amax2);
 }
@@ -149,12 +161,7 @@ void Simulation<D>::step_velocity_verlet() {
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
     if (t == 0) team = nt;
     const auto [first, end] = split_.range(n);
-    Real vmax2 = 0, amax2 = 0;
-    for (std::size_t i = first; adaptive && i < end; ++i) {
-      if (P.kind[i] != Kind::fluid) continue;
-      vmax2 = std::max(vmax2, P.v[i].squaredNorm());
-      amax2 = std::max(amax2, accel_[i].squaredNorm());
-    }
+    auto [vmax2, amax2] = adaptive ? fluid_maxima(first, end) : std::pair<Real, Real>{0, 0};
     thread_maxima_[t] = {vmax2, amax2, 0};
 #pragma omp barrier
     for (std::size_t s = 0; s < nt; ++s) {
@@ -350,6 +357,7 @@ void Simulation<D>::check_state() {
   template double Simulation<D>::sound_dt(double) const; \
   template double Simulation<D>::stable_dt() const; \
   template double Simulation<D>::dt_from_maxima(Real, Real) const; \
+  template std::pair<Real, Real> Simulation<D>::fluid_maxima(std::size_t, std::size_t) const; \
   template void Simulation<D>::step();              \
   template void Simulation<D>::step_predictor_corrector(); \
   template void Simulation<D>::step_velocity_verlet(); \
