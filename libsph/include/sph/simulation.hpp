@@ -14,8 +14,8 @@
 
 #include <memory>
 #include <optional>
-#include <utility>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace sph {
@@ -207,8 +207,8 @@ class Simulation {
   void evaluate_rates(double t, bool fluid_pressures_set = false);
   void fluid_rates();
   double stable_dt() const;
-  double dt_from_maxima(Real vmax2, Real amax2) const;
-  std::pair<Real, Real> fluid_maxima(std::size_t first, std::size_t end) const;  // the fluid's max |v|^2, |a|^2 in [first, end)  // stable_dt's limits from the fluid's max |v|^2, |a|^2
+  double dt_from_maxima(Real vmax2, Real amax2) const;  // stable_dt's limits from the fluid's max |v|^2, |a|^2
+  std::pair<Real, Real> fluid_maxima(std::size_t first, std::size_t end) const;  // those maxima over [first, end)
   double sound_dt(double vmax) const;  // dt <= cfl_sound h / (c0 + vmax)
   void shepard_filter();
   void check_state();  // after each step: every particle finite, the fluid in the domain, the crossing flags
