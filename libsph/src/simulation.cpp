@@ -260,12 +260,12 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   }
   if (!binned) grid_.bin(particles_.x, radius);
   grid_.build_list(particles_.x);
-  for (auto& b : boundaries_) b.fluid_neighbours.build(b.members, grid_, particles_.kind);
   // The work of a fluid particle in the pair sums grows with its neighbours; a wall particle's
   // is a few array updates.
   split_.balance(particles_.size(), omp_get_max_threads(), [this](std::size_t i) {
     return particles_.kind[i] == Kind::fluid ? 2 + grid_.neighbours(i).size() : std::size_t(1);
   });
+  for (auto& b : boundaries_) b.fluid_neighbours.build(b.members, grid_, particles_.kind, split_);
   ++builds_;
 }
 

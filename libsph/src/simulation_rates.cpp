@@ -250,7 +250,7 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
   const auto& members = b.members;
   const auto& fluid = b.fluid_neighbours;
   const std::size_t n = members.size();
-  // Members near the fluid cost more: the ranges are balanced by their fluid neighbours.
+  // Each thread over the members among its own particles (FluidNeighbours' split).
 #pragma omp parallel
   for (auto [q, end] = fluid.split().range(n); q < end; ++q) {
     const std::uint32_t j = members[q];

@@ -1,12 +1,14 @@
 // FluidNeighbours: the fluid part of each boundary member's list, in the list's order, and the
-// members' split by work.
+// members' split where the particles' split cuts.
 #include <catch2/catch.hpp>
 
 #include <sph/fluid_neighbours.hpp>
+#include <sph/work_split.hpp>
 
 #include <omp.h>
 
 #include <random>
+#include <tuple>
 #include <vector>
 
 using sph::FluidNeighbours;
@@ -36,8 +38,11 @@ TEST_CASE("fluid neighbours: each member's fluid neighbours in the list's order"
   for (const int threads : {1, 2}) {
     INFO(threads << " threads");
     omp_set_num_threads(threads);
+    // The particles' split: by weight, the fluid heavier, as Simulation cuts them.
+    sph::WorkSplit particles;
+    particles.balance(x.size(), threads, [&](std::size_t i) { return kind[i] == Kind::fluid ? 20 : 1; });
     FluidNeighbours<2> fluid;
-    fluid.build(members, grid, kind);
+    fluid.build(members, grid, kind, particles);
     REQUIRE(fluid.size() == members.size());
     std::size_t wrong = 0, without = 0, pairs = 0;
     for (std::size_t k = 0; k < members.size(); ++k) {
@@ -52,31 +57,29 @@ TEST_CASE("fluid neighbours: each member's fluid neighbours in the list's order"
     CHECK(wrong == 0);
     CHECK(without > members.size() / 2);  // most wall particles are out of the fluid's reach
     CHECK(pairs > 0);
-    // The split: contiguous ranges covering the members, each with about half the work.
-    std::vector<std::size_t> first(threads), last(threads);
+    // The split: contiguous ranges covering the members, thread t's the members among the
+    // particles of its range of the particles' split.
+    std::vector<std::size_t> first(threads), last(threads), lo(threads), hi(threads);
 #pragma omp parallel num_threads(threads)
     {
-      const auto [b, e] = fluid.split().range(members.size());
-      first[static_cast<std::size_t>(omp_get_thread_num())] = b;
-      last[static_cast<std::size_t>(omp_get_thread_num())] = e;
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      std::tie(first[t], last[t]) = fluid.split().range(members.size());
+      std::tie(lo[t], hi[t]) = particles.range(x.size());
     }
     CHECK(first[0] == 0);
     CHECK(last.back() == members.size());
+    std::size_t outside = 0;
+    for (int t = 0; t < threads; ++t) {
+      if (t > 0) CHECK(last[t - 1] == first[t]);
+      for (std::size_t k = first[t]; k < last[t]; ++k) outside += members[k] < lo[t] || members[k] >= hi[t];
+    }
+    CHECK(outside == 0);
     if (threads == 2) {
-      CHECK(last[0] == first[1]);
-      auto work = [&](std::size_t b, std::size_t e) {
-        std::size_t w = 0;
-        for (std::size_t k = b; k < e; ++k) w += 1 + fluid.of(k).size();
-        return w;
-      };
-      const std::size_t total = work(0, members.size());
-      // The cut falls between members: each range is within one member's weight of half.
-      std::size_t heaviest = 0;
-      for (std::size_t k = 0; k < members.size(); ++k) heaviest = std::max(heaviest, 1 + fluid.of(k).size());
-      CHECK(work(first[0], last[0]) * 2 + 2 * heaviest >= total);
-      CHECK(work(first[0], last[0]) * 2 <= total + 2 * heaviest);
-      // Balanced by work, not by count: the first range (the members by the fluid) is the shorter.
-      CHECK(last[0] - first[0] < members.size() / 2);
+      // The members' cut is the particles' cut: the last member below it, the first above.
+      CHECK(last[0] > 0);
+      CHECK(last[0] < members.size());
+      CHECK(members[last[0] - 1] < hi[0]);
+      CHECK(members[last[0]] >= hi[0]);
     }
   }
   omp_set_num_threads(1);

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -141,4 +142,31 @@ TEST_CASE("work split: balance_count cuts by index count in proportion to the re
   // An empty range set: every bound 0.
   by_count.balance_count(0, 2);
   CHECK(ranges(by_count, 0, 2)[1] == std::pair<std::size_t, std::size_t>{0, 0});
+}
+
+TEST_CASE("work split: follow cuts a sorted index list where the particles are cut", "[split]") {
+  const std::size_t n = 1000;
+  sph::WorkSplit particles;
+  particles.balance(n, 3, [](std::size_t i) { return i < 600 ? 25.0 : 1.0; });
+  // Every seventh particle, and the ones at the particles' cuts and just before them.
+  const auto cut = ranges(particles, n, 3);
+  if (cut.back().second == 0) return;  // fewer threads on this runtime
+  std::vector<std::uint32_t> members;
+  for (std::uint32_t i = 0; i < n; ++i)
+    if (i % 7 == 0 || i == cut[1].first || i + 1 == cut[1].first || i == cut[2].first) members.push_back(i);
+  sph::WorkSplit follow;
+  follow.follow(members, particles);
+  const auto r = ranges(follow, members.size(), 3);
+  for (std::size_t t = 0; t < 3; ++t) {
+    CHECK(r[t].first == (t == 0 ? 0 : r[t - 1].second));  // contiguous, covering every member
+    for (std::size_t k = r[t].first; k < r[t].second; ++k) {
+      CHECK(members[k] >= cut[t].first);
+      CHECK(members[k] < cut[t].second);
+    }
+  }
+  CHECK(r[2].second == members.size());
+  // Before the particles are balanced, an even split (range's fall-back).
+  sph::WorkSplit none, early;
+  early.follow(members, none);
+  CHECK(ranges(early, members.size(), 2)[0].second == members.size() / 2);
 }

@@ -9,9 +9,14 @@
 /// all. Scanning the whole list for fluid every stage was most of those loops' time. The
 /// sub-list holds the same pairs in the same order, so a loop over it gives the same bits.
 ///
-/// It also carries a split of the members into contiguous ranges of equal work (a member weighs
-/// 1 plus its fluid neighbours), for the treatments' parallel loops: the work is in the few
-/// members near the fluid, which an even split by count would give to one thread.
+/// It also carries the split of the members for the treatments' parallel loops: each thread
+/// takes the members that lie in its range of the particles (WorkSplit::follow). A split of its
+/// own, balanced by the members' fluid neighbours, would cut elsewhere (in the dam break it gave
+/// one thread the wall particles of the other's particles over 40% of that range): the wall's
+/// fields that the member loops write, and the fluid's they read, would then pass between the
+/// cores at every step, and each thread's next loop over its own particles would wait for them.
+/// The ranges are not balanced by the members' work; the threads wait at this loop's end instead
+/// (measured in docs/benchmark.md, session 34).
 #include <sph/neighbour_grid.hpp>
 #include <sph/particles.hpp>
 #include <sph/work_split.hpp>
@@ -26,8 +31,10 @@ namespace sph {
 template <int D>
 class FluidNeighbours {
  public:
-  /// From the list of `grid`: member k's neighbours j with kind[j] == Kind::fluid.
-  void build(std::span<const std::uint32_t> members, const NeighbourGrid<D>& grid, const std::vector<Kind>& kind);
+  /// From the list of `grid`: member k's neighbours j with kind[j] == Kind::fluid. The members
+  /// ascend; their split follows `particles` (the step's split of the particles).
+  void build(std::span<const std::uint32_t> members, const NeighbourGrid<D>& grid, const std::vector<Kind>& kind,
+             const WorkSplit& particles);
 
   /// The fluid neighbours of members[k].
   std::span<const std::uint32_t> of(std::size_t k) const {
@@ -36,7 +43,7 @@ class FluidNeighbours {
   }
   /// Members the list was made for.
   std::size_t size() const { return offsets_.empty() ? 0 : offsets_.size() - 1; }
-  /// The members cut into equal-work ranges for the threads (WorkSplit::range(size())).
+  /// The members cut where the particles are (WorkSplit::range(size())).
   const WorkSplit& split() const { return split_; }
 
  private:

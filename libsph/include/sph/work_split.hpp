@@ -21,6 +21,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -69,6 +71,24 @@ class WorkSplit {
                                                  bounds_[t], n);
       range_weight_[t] = double(bounds_[t + 1] - bounds_[t]);
     }
+  }
+
+  /// Cuts the positions [0, sorted.size()) of a list of ascending particle indices (a boundary's
+  /// members) where `particles` cuts the particles: thread t's range holds the entries whose
+  /// index falls in its range of the particles, so a loop over the list touches the particles
+  /// that thread owns in every other loop of the step (see the class comment). The ranges are
+  /// not balanced by the list's own work, and carry no speeds of their own (record does nothing).
+  void follow(std::span<const std::uint32_t> sorted, const WorkSplit& particles) {
+    bounds_.clear();
+    range_weight_.clear();
+    shares_ = particles.shares_;
+    speed_.clear();
+    slots_.clear();
+    if (particles.bounds_.empty()) return;
+    bounds_.reserve(particles.bounds_.size());
+    for (const std::size_t b : particles.bounds_)
+      bounds_.push_back(static_cast<std::size_t>(std::lower_bound(sorted.begin(), sorted.end(), b) - sorted.begin()));
+    bounds_.back() = sorted.size();
   }
 
   /// The calling thread's range [first, second) of [0, n). Inside a parallel region. Where the

@@ -2,8 +2,6 @@
 #include <sph/boundary/detail/contact_spring.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cmath>
 
@@ -56,30 +54,25 @@ void DynamicBoundary<D>::density_rates(StageContext<D>& ctx) {
   const Real delta_h_c0 = S.delta * h * S.eos.c0;
   const Vec<D> g_rho_c2 = S.gravity * (S.eos.rho0 / (S.eos.c0 * S.eos.c0));
   const auto& fluid = ctx.fluid_neighbours;
-  // The members near the fluid hold the work: ranges balanced by their fluid neighbours, and by
-  // the threads' speeds in this loop (its times go to the split).
+  // Each thread over the members among its own particles (FluidNeighbours' split).
 #pragma omp parallel
-  {
-    const double started = omp_get_wtime();
-    for (auto [k, end] = fluid.split().range(n); k < end; ++k) {
-      const std::uint32_t b = members[k];
-      Real dr = 0, diff = 0;
-      for (std::uint32_t j : fluid.of(k)) {
-        const Vec<D> xbj = P.x[b] - P.x[j];
-        const Real r2 = xbj.squaredNorm();
-        const Real F = ctx.kernel.F(std::sqrt(r2));
-        dr += P.m[j] * (P.v[b] - P.v[j]).dot(F * xbj);  // eq (5)
-        if (diffuse) {
-          // The fluid's diffusion term with the wall particle as i (Simulation's fluid sums): it
-          // relaxes rho_b toward the fluid's density carried hydrostatically to the wall particle.
-          Real d = P.rho[j] - P.rho[b];
-          if (hydrostatic) d += g_rho_c2.dot(xbj);
-          diff -= 2 * d * F * r2 / (r2 + eta2) * (P.m[j] / P.rho[j]);
-        }
+  for (auto [k, end] = fluid.split().range(n); k < end; ++k) {
+    const std::uint32_t b = members[k];
+    Real dr = 0, diff = 0;
+    for (std::uint32_t j : fluid.of(k)) {
+      const Vec<D> xbj = P.x[b] - P.x[j];
+      const Real r2 = xbj.squaredNorm();
+      const Real F = ctx.kernel.F(std::sqrt(r2));
+      dr += P.m[j] * (P.v[b] - P.v[j]).dot(F * xbj);  // eq (5)
+      if (diffuse) {
+        // The fluid's diffusion term with the wall particle as i (Simulation's fluid sums): it
+        // relaxes rho_b toward the fluid's density carried hydrostatically to the wall particle.
+        Real d = P.rho[j] - P.rho[b];
+        if (hydrostatic) d += g_rho_c2.dot(xbj);
+        diff -= 2 * d * F * r2 / (r2 + eta2) * (P.m[j] / P.rho[j]);
       }
-      ctx.density_rate[b] = dr + delta_h_c0 * diff;
     }
-    fluid.split().record(omp_get_wtime() - started);
+    ctx.density_rate[b] = dr + delta_h_c0 * diff;
   }
 }
 

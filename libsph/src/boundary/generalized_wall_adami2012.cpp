@@ -2,8 +2,6 @@
 #include <sph/boundary/detail/contact_spring.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
-#include <omp.h>
-
 #include <algorithm>
 
 namespace sph {
@@ -22,36 +20,31 @@ void GeneralizedWallBoundary<D>::update_virtual(StageContext<D>& ctx) {
   const Vec<D> g = ctx.settings.gravity;
   const auto& fluid = ctx.fluid_neighbours;
   const std::size_t n = members.size();
-  // The members near the fluid hold the work: ranges balanced by their fluid neighbours, and by
-  // the threads' speeds in this loop (its times go to the split).
+  // Each thread over the members among its own particles (FluidNeighbours' split).
 #pragma omp parallel
-  {
-    const double started = omp_get_wtime();
-    for (auto [k, end] = fluid.split().range(n); k < end; ++k) {
-      const std::uint32_t w = members[k];
-      Real sw = 0, sp = 0;
-      Vec<D> srx = Vec<D>::Zero(), sv = Vec<D>::Zero();
-      for (std::uint32_t f : fluid.of(k)) {
-        const Vec<D> xwf = P.x[w] - P.x[f];
-        const Real W = ctx.kernel.W(xwf.norm());
-        sw += W;
-        sp += P.p[f] * W;
-        srx += P.rho[f] * W * xwf;
-        sv += W * P.v[f];
-      }
-      const Vec<D> vw = P.v_wall[w];
-      if (sw <= 0) {
-        P.p[w] = 0;
-        P.rho[w] = eos.rho0;
-        P.v[w] = vw;
-        continue;
-      }
-      const Vec<D> a_wall = ctx.pose ? ctx.pose->acceleration_at(P.x[w]) : Vec<D>(Vec<D>::Zero());
-      P.p[w] = std::max(Real(0), (sp + (g - a_wall).dot(srx)) / sw);
-      P.rho[w] = eos.density(P.p[w]);
-      P.v[w] = no_slip_ ? Vec<D>(2 * vw - sv / sw) : vw;
+  for (auto [k, end] = fluid.split().range(n); k < end; ++k) {
+    const std::uint32_t w = members[k];
+    Real sw = 0, sp = 0;
+    Vec<D> srx = Vec<D>::Zero(), sv = Vec<D>::Zero();
+    for (std::uint32_t f : fluid.of(k)) {
+      const Vec<D> xwf = P.x[w] - P.x[f];
+      const Real W = ctx.kernel.W(xwf.norm());
+      sw += W;
+      sp += P.p[f] * W;
+      srx += P.rho[f] * W * xwf;
+      sv += W * P.v[f];
     }
-    fluid.split().record(omp_get_wtime() - started);
+    const Vec<D> vw = P.v_wall[w];
+    if (sw <= 0) {
+      P.p[w] = 0;
+      P.rho[w] = eos.rho0;
+      P.v[w] = vw;
+      continue;
+    }
+    const Vec<D> a_wall = ctx.pose ? ctx.pose->acceleration_at(P.x[w]) : Vec<D>(Vec<D>::Zero());
+    P.p[w] = std::max(Real(0), (sp + (g - a_wall).dot(srx)) / sw);
+    P.rho[w] = eos.density(P.p[w]);
+    P.v[w] = no_slip_ ? Vec<D>(2 * vw - sv / sw) : vw;
   }
 }
 
