@@ -98,9 +98,15 @@ CaseDefinition<2> dam_break_case() {
     const Real dx = Real(p.real("dx"));
     TimeSeriesSpec<2> front{"front.csv", {"x_front"}, [dx](const Simulation<2>& sim) {
                               // Surge front: the largest x of fluid particles within 2 dx of the floor.
+                              // Each thread over its own particles of the steps' split (a max is
+                              // exact in any order): one thread reading them all would leave the
+                              // other core's positions shared in its cache, and the next step's
+                              // kick would wait to take them back.
                               const auto& P = sim.particles();
+                              const auto& split = sim.split();
                               Real x = 0;
-                              for (std::size_t i = 0; i < P.size(); ++i)
+#pragma omp parallel reduction(max : x)
+                              for (auto [i, end] = split.range(P.size()); i < end; ++i)
                                 if (P.kind[i] == Kind::fluid && P.x[i].y() < 2 * dx) x = std::max(x, P.x[i].x());
                               return std::vector<double>{double(x)};
                             }};
@@ -130,7 +136,7 @@ CaseDefinition<2> dam_break_case() {
                           }
                           std::vector<Vec<2>> points;
                           for (Real y = dx / 2; y < Ht; y += dx) points.emplace_back(L, y);
-                          for (const Real pressure : probe_pressures<2>(P, sim.kernel(), points))
+                          for (const Real pressure : probe_pressures<2>(P, sim.kernel(), points, sim.split()))
                             integral += double(pressure) * double(dx);
                           return std::vector<double>{right, tank, px, integral};
                         }});

@@ -305,7 +305,7 @@ class Run {
     // Every probe's sample points in one pass over the particles.
     std::vector<Vec<D>> points;
     for (const auto& p : probes_def_) points.insert(points.end(), p.samples.begin(), p.samples.end());
-    const auto values = probe_pressures<D>(std::as_const(*sim_).particles(), sim_->kernel(), points);
+    const auto values = probe_pressures<D>(std::as_const(*sim_).particles(), sim_->kernel(), points, sim_->split());
     std::size_t k = 0;
     for (const auto& p : probes_def_) {
       double sum = 0;

@@ -65,5 +65,13 @@ TEST_CASE("probes: probe_pressures equals a scan at each point, on 1, 2 and 3 th
     INFO(threads << " threads");
     CHECK(differ == 0);
     CHECK(sph::probe_pressure<2>(P, kernel, points[5]) == expected[5]);
+    // Each thread over its range of a split weighted like the steps' (the fluid heavier): the
+    // same bits.
+    sph::WorkSplit split;
+    split.balance(P.size(), threads, [&](std::size_t i) { return P.kind[i] == sph::Kind::fluid ? 25 : 1; });
+    const auto by_split = sph::probe_pressures<2>(P, kernel, points, split);
+    differ = 0;
+    for (std::size_t q = 0; q < points.size(); ++q) differ += by_split[q] != expected[q];
+    CHECK(differ == 0);
   }
 }

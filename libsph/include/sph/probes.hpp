@@ -2,6 +2,7 @@
 /// Point measurements on the particle field.
 #include <sph/kernel.hpp>
 #include <sph/particles.hpp>
+#include <sph/work_split.hpp>
 
 #include <vector>
 
@@ -16,12 +17,16 @@ Real probe_pressure(const ParticleSet<D>& particles, const Kernel<D>& kernel, co
 
 /// probe_pressure at each of `points`, in one pass over the particles shared among the threads
 /// (each value the same bits as probe_pressure's at that point, for any number of threads).
+/// Each thread reads the particles of its range of `split` (Simulation::split(), so that each
+/// core reads the lines it writes in the steps; an even split by index without it).
 template <int D>
 std::vector<Real> probe_pressures(const ParticleSet<D>& particles, const Kernel<D>& kernel,
-                                  const std::vector<Vec<D>>& points);
+                                  const std::vector<Vec<D>>& points, const WorkSplit& split = WorkSplit{});
 
-extern template std::vector<Real> probe_pressures<2>(const ParticleSet<2>&, const Kernel<2>&, const std::vector<Vec<2>>&);
-extern template std::vector<Real> probe_pressures<3>(const ParticleSet<3>&, const Kernel<3>&, const std::vector<Vec<3>>&);
+extern template std::vector<Real> probe_pressures<2>(const ParticleSet<2>&, const Kernel<2>&, const std::vector<Vec<2>>&,
+                                                     const WorkSplit&);
+extern template std::vector<Real> probe_pressures<3>(const ParticleSet<3>&, const Kernel<3>&, const std::vector<Vec<3>>&,
+                                                     const WorkSplit&);
 extern template Real probe_pressure<2>(const ParticleSet<2>&, const Kernel<2>&, const Vec<2>&);
 extern template Real probe_pressure<3>(const ParticleSet<3>&, const Kernel<3>&, const Vec<3>&);
 

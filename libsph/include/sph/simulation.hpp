@@ -95,6 +95,10 @@ class Simulation {
   std::vector<Boundary<D>>& boundaries() { return boundaries_; }
   const std::vector<Boundary<D>>& boundaries() const { return boundaries_; }
   const std::vector<Vec<D>>& acceleration() const { return accel_; }
+  /// The particles' ranges for the threads that every loop of a step takes (WorkSplit): a loop
+  /// of the caller's over the particles between steps (a probe, a sampled series) that takes it
+  /// too reads the lines each core writes in the steps, and leaves them in that core.
+  const WorkSplit& split() const { return split_; }
 
   /// Adds a wall or body whose particles the treatment lays now; returns its body index.
   std::int32_t add_boundary(const std::string& name, std::unique_ptr<BoundaryTreatment<D>> treatment,
