@@ -5,60 +5,108 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace sph {
 
 template <int D>
-void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius) {
+void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const WorkSplit* owners) {
   if (!(radius > 0)) throw std::invalid_argument("neighbour search radius must be positive");
   radius_ = radius;
   const std::size_t n = x.size();
-  Vec<D> lo = Vec<D>::Constant(0), hi = Vec<D>::Constant(0);
-  if (n) {
-    lo = x[0];
-    hi = x[0];
-    bool finite = true;
-    for (const auto& p : x) {
-      finite = finite && p.allFinite();  // Eigen's min/max would silently drop a NaN
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-    }
-    if (!finite) throw std::runtime_error("neighbour search: a particle position is not finite");
-  }
-  lo_ = lo;
-  std::int64_t total = 1;
-  for (int d = 0; d < D; ++d) {
-    ncell_[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / radius)) + 1;
-    total *= ncell_[d];
-  }
-  if (total > std::int64_t(1) << 31)
-    throw std::runtime_error("neighbour search: domain spans too many cells (a particle flew away?)");
-  // The cells are numbered along the axis with the fewest cells first and the one with the most
-  // last. A thread's share of the particles (a contiguous range of this order) is then a slab
-  // across the longest side, and the faces between the threads' slabs, where each reads the
-  // particles the other writes, are the smallest cross-sections of the particles' box. (Along x
-  // first, the dam break's threads met across the whole 3.2 m of its floor.)
-  for (int d = 0; d < D; ++d) axes_[d] = d;
-  std::stable_sort(axes_.begin(), axes_.end(), [this](int a, int b) { return ncell_[a] < ncell_[b]; });
+  const int nthreads = omp_get_max_threads();
+  box_slots_.resize(static_cast<std::size_t>(nthreads));
   cell_of_.resize(n);
-  cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
-  std::size_t out_of_order = 0;
-  std::int64_t previous = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::int64_t c = 0;
-    for (int r = D - 1; r >= 0; --r) {
-      const int d = axes_[r];
-      auto k = static_cast<std::int64_t>((x[i][d] - lo[d]) / radius);
-      k = std::clamp<std::int64_t>(k, 0, ncell_[d] - 1);
-      c = c * ncell_[d] + k;  // axes_[0] is the fastest index: cells along it are contiguous
+  bool finite = true, too_many = false;
+  std::size_t team = 1;  // the threads the region got
+  // The two passes over the positions (their box, then each one's cell) are shared among the
+  // threads, each over the range it owns in the caller's other loops (owners): a position read
+  // here by another core would have to be taken back from it by the owner's next kick, the
+  // cost that made the second thread's kicks 40% slower than the first's while one thread
+  // binned for both. The box is a min and a max, exact in any order: the cells are those of a
+  // one-thread bin.
+#pragma omp parallel num_threads(nthreads)
+  {
+    const auto t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
+    const auto [first, end] = owners ? owners->range(n) : std::pair{n * t / nt, n * (t + 1) / nt};
+    BoxSlot& mine = box_slots_[t];
+    mine.lo = Vec<D>::Constant(std::numeric_limits<Real>::infinity());
+    mine.hi = Vec<D>::Constant(-std::numeric_limits<Real>::infinity());
+    mine.finite = true;
+    for (std::size_t i = first; i < end; ++i) {
+      mine.finite = mine.finite && x[i].allFinite();  // Eigen's min/max would silently drop a NaN
+      mine.lo = mine.lo.cwiseMin(x[i]);
+      mine.hi = mine.hi.cwiseMax(x[i]);
     }
-    cell_of_[i] = static_cast<std::uint32_t>(c);
-    ++cell_start_[c + 1];
-    out_of_order += static_cast<std::size_t>(c < previous);
-    previous = c;
+#pragma omp barrier
+    Vec<D> lo = Vec<D>::Constant(0), hi = Vec<D>::Constant(0);
+    bool all_finite = true;
+    if (n) {
+      lo = box_slots_[0].lo;
+      hi = box_slots_[0].hi;
+      for (std::size_t s = 0; s < nt; ++s) {
+        all_finite = all_finite && box_slots_[s].finite;
+        lo = lo.cwiseMin(box_slots_[s].lo);
+        hi = hi.cwiseMax(box_slots_[s].hi);
+      }
+    }
+    // Every thread makes the same cells from the same box.
+    Eigen::Matrix<std::int64_t, D, 1> ncell = Eigen::Matrix<std::int64_t, D, 1>::Ones();
+    std::int64_t total = 1;
+    for (int d = 0; all_finite && d < D; ++d) {
+      ncell[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / radius)) + 1;
+      total *= ncell[d];
+    }
+    // The cells are numbered along the axis with the fewest cells first and the one with the
+    // most last. A thread's share of the particles (a contiguous range of this order) is then a
+    // slab across the longest side, and the faces between the threads' slabs, where each reads
+    // the particles the other writes, are the smallest cross-sections of the particles' box.
+    // (Along x first, the dam break's threads met across the whole 3.2 m of its floor.)
+    std::array<int, D> axes;
+    for (int d = 0; d < D; ++d) axes[d] = d;
+    std::stable_sort(axes.begin(), axes.end(), [&ncell](int a, int b) { return ncell[a] < ncell[b]; });
+    const bool fits = all_finite && total <= std::int64_t(1) << 31;
+    auto cell = [&](const Vec<D>& p) {
+      std::int64_t c = 0;
+      for (int r = D - 1; r >= 0; --r) {
+        const int d = axes[r];
+        auto k = static_cast<std::int64_t>((p[d] - lo[d]) / radius);
+        k = std::clamp<std::int64_t>(k, 0, ncell[d] - 1);
+        c = c * ncell[d] + k;  // axes[0] is the fastest index: cells along it are contiguous
+      }
+      return c;
+    };
+    std::size_t out_of_order = 0;
+    if (fits) {
+      std::int64_t previous = first > 0 && first < end ? cell(x[first - 1]) : 0;
+      for (std::size_t i = first; i < end; ++i) {
+        const std::int64_t c = cell(x[i]);
+        cell_of_[i] = static_cast<std::uint32_t>(c);
+        out_of_order += static_cast<std::size_t>(c < previous);
+        previous = c;
+      }
+    }
+    mine.out_of_order = out_of_order;
+    if (t == 0) {
+      team = nt;
+      finite = all_finite;
+      too_many = !fits;
+      lo_ = lo;
+      ncell_ = ncell;
+      axes_ = axes;
+    }
   }
-  out_of_order_ = out_of_order;
+  if (!finite) throw std::runtime_error("neighbour search: a particle position is not finite");
+  if (too_many) throw std::runtime_error("neighbour search: domain spans too many cells (a particle flew away?)");
+  std::int64_t total = 1;
+  for (int d = 0; d < D; ++d) total *= ncell_[d];
+  out_of_order_ = 0;
+  for (std::size_t s = 0; s < team; ++s) out_of_order_ += box_slots_[s].out_of_order;
+  // The counting sort, by one thread: it reads only the cells.
+  cell_start_.assign(static_cast<std::size_t>(total) + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) ++cell_start_[cell_of_[i] + 1];
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   sorted_.resize(n);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);

@@ -222,8 +222,13 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   // One bin serves the reorder and the list when no treatment moves a particle in between.
   bool binned = false;
   const bool keep = keeps_neighbour_list();
+  // The passes over every particle are shared among the threads by the step's split, each over
+  // the particles its kicks write: read by one thread for all, the other's positions would have
+  // to be taken back from its cache by its next kick (the second thread's kicks were 40% slower
+  // than the first's).
+  const std::size_t n = particles_.size();
   if (permute) {
-    grid_.bin(particles_.x, radius);
+    grid_.bin(particles_.x, radius, &split_);
     binned = true;
     // A kept list is built every few steps, and each time only a few particles (0.6-0.8% in the
     // dam break) have changed cell: reordering then costs more than the pair loops lose to
@@ -242,7 +247,11 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   }
   // A kept list needs the positions it is built from (x_ref_); copied before the treatments'
   // hook, they also tell whether the hook moved a particle after the bin.
-  if (keep && binned) x_ref_ = particles_.x;
+  if (keep && binned) {
+    x_ref_.resize(n);
+#pragma omp parallel
+    for (auto [i, end] = split_.range(n); i < end; ++i) x_ref_[i] = particles_.x[i];
+  }
   assign_roles();
   for (auto& b : boundaries_) {
     auto ctx = context(b, time_);
@@ -250,7 +259,12 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   }
   if (keep) {
     // (A hook that added or removed particles differs in length.)
-    if (!(binned && std::equal(x_ref_.begin(), x_ref_.end(), particles_.x.begin(), particles_.x.end()))) {
+    bool same = binned && x_ref_.size() == particles_.size();
+    if (same) {
+#pragma omp parallel reduction(&& : same)
+      for (auto [i, end] = split_.range(n); i < end; ++i) same = same && x_ref_[i] == particles_.x[i];
+    }
+    if (!same) {
       x_ref_ = particles_.x;
       binned = false;
     }
@@ -258,7 +272,7 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     x_ref_.clear();
     binned = false;  // nothing to tell whether the hook moved a particle
   }
-  if (!binned) grid_.bin(particles_.x, radius);
+  if (!binned) grid_.bin(particles_.x, radius, &split_);
   grid_.build_list(particles_.x);
   // The work of a fluid particle in the pair sums grows with its neighbours; a wall particle's
   // is a few array updates.

@@ -28,7 +28,9 @@ class NeighbourGrid {
 
   /// The two halves of build, for a caller that reorders the particles in between.
   /// bin: each particle's cell and the particles ordered by cell (a stable counting sort).
-  void bin(const std::vector<Vec<D>>& x, Real radius);
+  /// owners: the threads' ranges of the particles in the caller's other loops; each thread reads
+  /// the positions of its own (an even split by index without it).
+  void bin(const std::vector<Vec<D>>& x, Real radius, const WorkSplit* owners = nullptr);
   /// The order of the last bin by cell (new index k takes old index order[k]).
   const std::vector<std::uint32_t>& binned_order() const { return sorted_; }
   /// How far the binned particles are from that order: the number of i > 0 whose cell comes
@@ -70,6 +72,12 @@ class NeighbourGrid {
   std::vector<std::size_t> block_used_;      // filled length of each block_indices_
   std::vector<std::size_t> block_begin_;     // first particle of each block
   WorkSplit split_;                          // the build's ranges, following the threads' speeds
+  struct alignas(64) BoxSlot {               // one thread's part of the bin, a cache line each
+    Vec<D> lo, hi;
+    bool finite = true;
+    std::size_t out_of_order = 0;
+  };
+  std::vector<BoxSlot> box_slots_;
 };
 
 extern template class NeighbourGrid<2>;
