@@ -26,6 +26,24 @@ void FluidNeighbours<D>::build(std::span<const std::uint32_t> members, const Nei
     for (std::uint32_t j : grid.neighbours(members[k]))
       if (kind[j] == Kind::fluid) *out++ = j;
   }
+  // Where the members do not lie among every thread's particles (particles never reordered by
+  // cell, a case that lays its walls before its fluid: all the members in the first thread's
+  // range), following the particles would leave the members' loops to one thread. A member
+  // weighs 1 plus its fluid neighbours; past half as much again as an even share on one thread,
+  // the members are cut by their own work instead, and their lines cross the cores.
+  const int threads = omp_get_max_threads();
+  if (threads > 1 && n > 0) {
+    auto weight = [this](std::size_t k) { return 1 + offsets_[k + 1] - offsets_[k]; };
+    double total = 0, heaviest = 0;
+    for (std::size_t k = 0; k < n; ++k) total += double(weight(k));
+#pragma omp parallel reduction(max : heaviest)
+    {
+      double w = 0;
+      for (auto [k, end] = split_.range(n); k < end; ++k) w += double(weight(k));
+      heaviest = w;
+    }
+    if (heaviest > 1.5 * total / threads) split_.balance(n, threads, weight);
+  }
 }
 
 template class FluidNeighbours<2>;

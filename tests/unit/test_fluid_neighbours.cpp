@@ -81,6 +81,31 @@ TEST_CASE("fluid neighbours: each member's fluid neighbours in the list's order"
       CHECK(members[last[0] - 1] < hi[0]);
       CHECK(members[last[0]] >= hi[0]);
     }
+    if (threads == 2) {
+      // Members that all lie in the first thread's particles (walls laid before the fluid and
+      // never reordered by cell): following the particles would leave their loops to one
+      // thread, so they are cut by their own work, each range within one member of half.
+      std::vector<std::uint32_t> low;
+      for (const auto m : members)
+        if (m < hi[0]) low.push_back(m);
+      REQUIRE(low.size() > 100);
+      FluidNeighbours<2> one_side;
+      one_side.build(low, grid, kind, particles);
+      std::size_t cut = 0;
+#pragma omp parallel num_threads(2)
+      if (omp_get_thread_num() == 1) cut = one_side.split().range(low.size()).first;
+      std::size_t w0 = 0, total = 0, heaviest = 0;
+      for (std::size_t k = 0; k < low.size(); ++k) {
+        const std::size_t w = 1 + one_side.of(k).size();
+        total += w;
+        if (k < cut) w0 += w;
+        heaviest = std::max(heaviest, w);
+      }
+      CHECK(cut > 0);
+      CHECK(cut < low.size());
+      CHECK(2 * w0 + 2 * heaviest >= total);
+      CHECK(2 * w0 <= total + 2 * heaviest);
+    }
   }
   omp_set_num_threads(1);
 }

@@ -16,7 +16,10 @@
 /// fields that the member loops write, and the fluid's they read, would then pass between the
 /// cores at every step, and each thread's next loop over its own particles would wait for them.
 /// The ranges are not balanced by the members' work; the threads wait at this loop's end instead
-/// (measured in docs/benchmark.md, session 34).
+/// (measured in docs/benchmark.md, session 34). Only where that wait would be large (one
+/// thread's members holding more than one and a half even shares of their work, as when the
+/// particles were never reordered by cell and all the walls lie in one thread's range) are the
+/// members cut by their own work, 1 plus their fluid neighbours each.
 #include <sph/neighbour_grid.hpp>
 #include <sph/particles.hpp>
 #include <sph/work_split.hpp>
@@ -32,7 +35,8 @@ template <int D>
 class FluidNeighbours {
  public:
   /// From the list of `grid`: member k's neighbours j with kind[j] == Kind::fluid. The members
-  /// ascend; their split follows `particles` (the step's split of the particles).
+  /// ascend; their split follows `particles` (the step's split of the particles) unless that
+  /// leaves one thread more than one and a half even shares of the members' work.
   void build(std::span<const std::uint32_t> members, const NeighbourGrid<D>& grid, const std::vector<Kind>& kind,
              const WorkSplit& particles);
 
