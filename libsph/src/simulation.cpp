@@ -224,8 +224,8 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   const bool keep = keeps_neighbour_list();
   // The passes over every particle are shared among the threads by the step's split, each over
   // the particles its kicks write: read by one thread for all, the other's positions would have
-  // to be taken back from its cache by its next kick (the second thread's kicks were 40% slower
-  // than the first's).
+  // to be taken back from its cache by its next kick (the second thread's kick after a build
+  // took 67 us against the first's 20 us; docs/benchmark.md, session 34).
   const std::size_t n = particles_.size();
   if (permute) {
     grid_.bin(particles_.x, radius, &split_);
