@@ -15,10 +15,10 @@ std::vector<Real> probe_pressures(const ParticleSet<D>& particles, const Kernel<
   // points. Each thread reads only the particles of its range of the step's split: a thread that
   // read the others' positions would leave their lines shared in its core, and each core's next
   // kick, writing the positions it owns, would first have to take them back (in the dam break
-  // the kick after a sample took twice as long on both threads). Each thread keeps its terms,
-  // particle by particle in its range's order; each point then adds every thread's terms in
-  // thread order, which is the particles' order: the same sums, the same bits as probe_pressure's
-  // on any number of threads.
+  // the kick after a sample took 68-71 us on both threads against 20 us; docs/benchmark.md,
+  // session 34). Each thread keeps its terms, particle by particle in its range's order; each
+  // point then adds every thread's terms in thread order, which is the particles' order: the
+  // same sums, the same bits as probe_pressure's on any number of threads.
   const Real r2max = kernel.support_radius() * kernel.support_radius();
   const std::size_t np = points.size(), n = particles.size();
   std::vector<Real> out(np, 0);
