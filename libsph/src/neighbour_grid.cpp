@@ -11,7 +11,7 @@
 namespace sph {
 
 template <int D>
-void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const WorkSplit* owners) {
+void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const WorkSplit& owners) {
   if (!(radius > 0)) throw std::invalid_argument("neighbour search radius must be positive");
   radius_ = radius;
   const std::size_t n = x.size();
@@ -19,18 +19,19 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const Work
   box_slots_.resize(static_cast<std::size_t>(nthreads));
   cell_of_.resize(n);
   bool finite = true, too_many = false;
-  std::size_t team = 1;  // the threads the region got
+  std::size_t team = 1;     // the threads the region got
+  std::int64_t total = 1;  // cells
   // The two passes over the positions (their box, then each one's cell) are shared among the
   // threads, each over the range it owns in the caller's other loops (owners): a position read
-  // here by another core would have to be taken back from it by the owner's next kick, the
-  // cost that made the second thread's kicks 40% slower than the first's while one thread
-  // binned for both. The box is a min and a max, exact in any order: the cells are those of a
+  // here by another core would have to be taken back from it by the owner's next kick (while
+  // one thread binned for both, the other's kick after a build took 67 us against 20 us;
+  // docs/benchmark.md, session 34). The box is a min and a max, exact in any order: the cells are those of a
   // one-thread bin.
 #pragma omp parallel num_threads(nthreads)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
     const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-    const auto [first, end] = owners ? owners->range(n) : std::pair{n * t / nt, n * (t + 1) / nt};
+    const auto [first, end] = owners.range(n);
     BoxSlot& mine = box_slots_[t];
     mine.lo = Vec<D>::Constant(std::numeric_limits<Real>::infinity());
     mine.hi = Vec<D>::Constant(-std::numeric_limits<Real>::infinity());
@@ -54,10 +55,10 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const Work
     }
     // Every thread makes the same cells from the same box.
     Eigen::Matrix<std::int64_t, D, 1> ncell = Eigen::Matrix<std::int64_t, D, 1>::Ones();
-    std::int64_t total = 1;
+    std::int64_t cells = 1;
     for (int d = 0; all_finite && d < D; ++d) {
       ncell[d] = static_cast<std::int64_t>(std::floor((hi[d] - lo[d]) / radius)) + 1;
-      total *= ncell[d];
+      cells *= ncell[d];
     }
     // The cells are numbered along the axis with the fewest cells first and the one with the
     // most last. A thread's share of the particles (a contiguous range of this order) is then a
@@ -67,7 +68,7 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const Work
     std::array<int, D> axes;
     for (int d = 0; d < D; ++d) axes[d] = d;
     std::stable_sort(axes.begin(), axes.end(), [&ncell](int a, int b) { return ncell[a] < ncell[b]; });
-    const bool fits = all_finite && total <= std::int64_t(1) << 31;
+    const bool fits = all_finite && cells <= std::int64_t(1) << 31;
     auto cell = [&](const Vec<D>& p) {
       std::int64_t c = 0;
       for (int r = D - 1; r >= 0; --r) {
@@ -93,6 +94,7 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const Work
       team = nt;
       finite = all_finite;
       too_many = !fits;
+      total = cells;
       lo_ = lo;
       ncell_ = ncell;
       axes_ = axes;
@@ -100,8 +102,6 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const Work
   }
   if (!finite) throw std::runtime_error("neighbour search: a particle position is not finite");
   if (too_many) throw std::runtime_error("neighbour search: domain spans too many cells (a particle flew away?)");
-  std::int64_t total = 1;
-  for (int d = 0; d < D; ++d) total *= ncell_[d];
   out_of_order_ = 0;
   for (std::size_t s = 0; s < team; ++s) out_of_order_ += box_slots_[s].out_of_order;
   // The counting sort, by one thread: it reads only the cells.

@@ -228,7 +228,7 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   // took 67 us against the first's 20 us; docs/benchmark.md, session 34).
   const std::size_t n = particles_.size();
   if (permute) {
-    grid_.bin(particles_.x, radius, &split_);
+    grid_.bin(particles_.x, radius, split_);
     binned = true;
     // A kept list is built every few steps, and each time only a few particles (0.6-0.8% in the
     // dam break) have changed cell: reordering then costs more than the pair loops lose to
@@ -272,7 +272,7 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     x_ref_.clear();
     binned = false;  // nothing to tell whether the hook moved a particle
   }
-  if (!binned) grid_.bin(particles_.x, radius, &split_);
+  if (!binned) grid_.bin(particles_.x, radius, split_);
   grid_.build_list(particles_.x);
   // The work of a fluid particle in the pair sums grows with its neighbours; a wall particle's
   // is a few array updates.

@@ -11,8 +11,8 @@
 ///
 /// It also carries the split of the members for the treatments' parallel loops: each thread
 /// takes the members that lie in its range of the particles (WorkSplit::follow). A split of its
-/// own, balanced by the members' fluid neighbours, would cut elsewhere (in the dam break it gave
-/// one thread the wall particles of the other's particles over 40% of that range): the wall's
+/// own, balanced by the members' fluid neighbours, would cut elsewhere (in the dam break 300-2700
+/// particles past the particles' cut): the wall's
 /// fields that the member loops write, and the fluid's they read, would then pass between the
 /// cores at every step, and each thread's next loop over its own particles would wait for them.
 /// The ranges are not balanced by the members' work; the threads wait at this loop's end instead

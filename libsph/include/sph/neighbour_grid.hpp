@@ -29,8 +29,8 @@ class NeighbourGrid {
   /// The two halves of build, for a caller that reorders the particles in between.
   /// bin: each particle's cell and the particles ordered by cell (a stable counting sort).
   /// owners: the threads' ranges of the particles in the caller's other loops; each thread reads
-  /// the positions of its own (an even split by index without it).
-  void bin(const std::vector<Vec<D>>& x, Real radius, const WorkSplit* owners = nullptr);
+  /// the positions of its own (an even split by index without it, WorkSplit's fall-back).
+  void bin(const std::vector<Vec<D>>& x, Real radius, const WorkSplit& owners = WorkSplit{});
   /// The order of the last bin by cell (new index k takes old index order[k]).
   const std::vector<std::uint32_t>& binned_order() const { return sorted_; }
   /// How far the binned particles are from that order: the number of i > 0 whose cell comes
