@@ -233,8 +233,12 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     // A kept list is built every few steps, and each time only a few particles (0.6-0.8% in the
     // dam break) have changed cell: reordering then costs more than the pair loops lose to
     // the disorder. The reorder waits until 1/32 of the particles are out of cell order. The
-    // test reads only the positions and the order, so a restart decides as the run did.
-    if (keep && grid_.out_of_cell_order() * 32 <= particles_.size()) permute = false;
+    // test reads only the positions, the order and the step, so a restart decides as the run did.
+    // The first build of a run always reorders: a case's lay order (walls and bodies first, then
+    // the fluid row by row) may never reach 1/32 out of order (the water entry's never did), and
+    // it would leave every wall and body particle in the first thread's range and cut the
+    // threads' particles where the lay order falls rather than across the cells' shortest side.
+    if (keep && step_ > 0 && grid_.out_of_cell_order() * 32 <= particles_.size()) permute = false;
   }
   if (permute) {
     const auto& order = grid_.binned_order();

@@ -593,3 +593,50 @@ TEST_CASE("simulation: settle damps the fluid and starts the clock again at zero
   CHECK_FALSE(settled->failure().has_value());
   CHECK(settled->time() > 0);
 }
+
+TEST_CASE("simulation: the first build puts the laid particles in cell order, however little they are out of it",
+          "[simulation][neighbours]") {
+  // A kept list's builds reorder only once 1/32 of the particles are out of cell order. A case's
+  // lay order (the water entry's: walls and body first, then the fluid row by row) may stay under
+  // that for the whole run, and then every wall particle sits in the first thread's range. The
+  // first build reorders anyway.
+  auto s = base_settings<2>();
+  s.neighbour_skin = Real(0.1);  // a kept list: the 1/32 rule applies
+  const auto c = small_2d();
+  const Real radius = make_tank<2>(s, c)->neighbours().radius();
+  Simulation<2> sim(s);
+  const Real layers = std::ceil(2 * s.h() / s.dx);
+  const auto tank = sph::box_tank<2>(Vec<2>::Zero(), c.tank_hi, layers * s.dx);
+  sim.add_boundary("tank", sph::make_boundary_treatment<2>("dynamic", {}), tank);
+  sph::fill_box<2>(sim.particles(), s, Vec<2>::Zero(), c.water_hi, {&tank});
+  sph::set_hydrostatic<2>(sim.particles(), s, c.water_hi[1]);
+  auto& P = sim.particles();
+  const std::size_t n = P.size();
+  const std::vector<Vec<2>> laid = P.x;  // by id: ids are the lay order
+  // Laid in cell order but for one wall particle and one fluid particle swapped.
+  sph::NeighbourGrid<2> grid;
+  std::vector<std::uint32_t> order = grid.cell_order(P.x, radius);
+  std::size_t wall = n, fluid = n;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (P.kind[order[k]] == sph::Kind::fluid) fluid = std::min(fluid, k);
+    else wall = std::min(wall, k);
+  }
+  REQUIRE(wall < n);
+  REQUIRE(fluid < n);
+  std::swap(order[wall], order[fluid + (n - fluid) / 2]);  // a wall particle among the fluid's
+  sph::PermuteScratch<2> scratch;
+  P.permute(order, scratch);
+  sph::NeighbourGrid<2> before;
+  before.bin(P.x, radius);
+  INFO(n << " particles, " << before.out_of_cell_order() << " out of cell order before the first build");
+  REQUIRE(before.out_of_cell_order() > 0);        // not in cell order ...
+  REQUIRE(before.out_of_cell_order() * 32 <= n);  // ... but too close to it for the 1/32 rule
+  sim.initialize();
+  sph::NeighbourGrid<2> after;
+  after.bin(P.x, radius);
+  CHECK(after.out_of_cell_order() == 0);
+  // The same particles, permuted: the particle with id k is where it was laid.
+  std::size_t moved = 0;
+  for (std::size_t i = 0; i < n; ++i) moved += P.x[i] != laid[P.id[i]];
+  CHECK(moved == 0);
+}

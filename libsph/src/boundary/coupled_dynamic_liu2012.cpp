@@ -22,8 +22,11 @@ void CoupledDynamicBoundary<D>::interpolate_kind(StageContext<D>& ctx, Kind kind
   const Real rho0 = ctx.settings.eos.rho0;
   const bool ghost = kind == Kind::ghost;
   const std::size_t n = members.size();
-#pragma omp parallel for schedule(dynamic, 64)  // members near the fluid cost more; any split gives the same bits
-  for (std::size_t k = 0; k < n; ++k) {
+  // Each thread over the members among its own particles (FluidNeighbours' split, or one by the
+  // members' own work where they do not lie among every thread's particles); each member is
+  // written by one thread, so any split gives the same bits.
+#pragma omp parallel
+  for (auto [k, end] = ctx.fluid_neighbours.split().range(n); k < end; ++k) {
     const std::uint32_t i = members[k];
     if (P.kind[i] != kind) continue;
     // Repulsive particles read the fluid only; ghosts also this body's repulsive particles,
