@@ -36,7 +36,14 @@ void DynamicBoundary<D>::initialize(StageContext<D>& ctx) {
 template <int D>
 void DynamicBoundary<D>::update_virtual(StageContext<D>& ctx) {
   auto& P = ctx.particles;
-  for (std::uint32_t b : ctx.members) {
+  const auto& members = ctx.members;
+  // Each thread over the members among its own particles (FluidNeighbours' split): written by
+  // one thread for all, the walls' p and v would leave their lines, which they share with the
+  // other thread's fluid, in the wrong core for its next kick (that thread's kicks took 44 us
+  // against 20 us; docs/benchmark.md, session 35). Each member is written by one thread.
+#pragma omp parallel
+  for (auto [k, end] = ctx.fluid_neighbours.split().range(members.size()); k < end; ++k) {
+    const std::uint32_t b = members[k];
     P.p[b] = ctx.settings.eos.pressure(P.rho[b]);
     P.v[b] = P.v_wall[b];
   }
@@ -80,8 +87,11 @@ template <int D>
 void DynamicBoundary<D>::after_density_update(StageContext<D>& ctx) {
   auto& P = ctx.particles;
   const Real rho0 = ctx.settings.eos.rho0;
-  for (std::uint32_t b : ctx.members)
-    if (P.rho[b] < rho0) P.rho[b] = rho0;
+  const auto& members = ctx.members;
+  // On the members' split, as update_virtual.
+#pragma omp parallel
+  for (auto [k, end] = ctx.fluid_neighbours.split().range(members.size()); k < end; ++k)
+    if (P.rho[members[k]] < rho0) P.rho[members[k]] = rho0;
 }
 
 template <int D>
