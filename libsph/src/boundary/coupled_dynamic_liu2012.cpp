@@ -1,4 +1,5 @@
 #include <sph/boundary/coupled_dynamic_liu2012.hpp>
+#include <sph/boundary/detail/member_forces.hpp>
 #include <sph/boundary/detail/repulsive_force_liu2012.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
@@ -86,29 +87,25 @@ void CoupledDynamicBoundary<D>::update_virtual(StageContext<D>& ctx) {
 
 template <int D>
 void CoupledDynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
-  // Scattered from the few repulsive particles to their fluid neighbours in member order, one
-  // thread: cheap, and the same sum in the same order whatever the thread count.
-  auto& P = ctx.particles;
+  // The soft repulsive force (eq 15) from the repulsive particles on their fluid neighbours, in
+  // member order whatever the thread count (detail::add_member_forces).
+  const auto& P = ctx.particles;
   if (options_.repulsion_scale == 0) return;
   const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
   const Real scale = options_.repulsion_scale;
   const Repulsion mode = options_.repulsion;
-  for (std::size_t k = 0; k < ctx.members.size(); ++k) {
-    const std::uint32_t j = ctx.members[k];
-    if (P.kind[j] != Kind::repulsive) continue;
-    for (std::uint32_t i : ctx.fluid_neighbours.of(k)) {
-      const Vec<D> xij = P.x[i] - P.x[j];
-      const bool approaching = (P.v[i] - P.v_wall[j]).dot(xij) < 0;
-      if (mode == Repulsion::approaching && !approaching) continue;
-      const Real r = xij.norm();
-      const bool contact = mode == Repulsion::contact || (mode == Repulsion::approaching_contact && !approaching);
-      const Real factor = contact ? liu2012::contact_factor(r, c0, dd, h) : liu2012::repulsion_factor(r, c0, dd, h);
-      if (factor == 0) continue;
-      const Vec<D> a = scale * factor * xij;
-      ctx.acceleration[i] += a;
-      ctx.wall_force[j] -= P.m[i] * a;  // the reaction on the body
-    }
-  }
+  detail::add_member_forces(ctx, [&](std::uint32_t j, std::uint32_t i, Vec<D>& a) {
+    if (P.kind[j] != Kind::repulsive) return false;
+    const Vec<D> xij = P.x[i] - P.x[j];
+    const bool approaching = (P.v[i] - P.v_wall[j]).dot(xij) < 0;
+    if (mode == Repulsion::approaching && !approaching) return false;
+    const Real r = xij.norm();
+    const bool contact = mode == Repulsion::contact || (mode == Repulsion::approaching_contact && !approaching);
+    const Real factor = contact ? liu2012::contact_factor(r, c0, dd, h) : liu2012::repulsion_factor(r, c0, dd, h);
+    if (factor == 0) return false;
+    a = scale * factor * xij;
+    return true;
+  });
 }
 
 template class CoupledDynamicBoundary<2>;

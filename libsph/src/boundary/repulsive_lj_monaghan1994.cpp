@@ -1,4 +1,5 @@
 #include <sph/boundary/repulsive_lj_monaghan1994.hpp>
+#include <sph/boundary/detail/member_forces.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
 #include <cmath>
@@ -13,24 +14,20 @@ void RepulsiveLJBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const 
 
 template <int D>
 void RepulsiveLJBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
-  // Scattered from the boundary line to its fluid neighbours, in member order on one thread:
-  // the same sum whatever the thread count.
-  auto& P = ctx.particles;
+  // From the boundary line to its fluid neighbours, in member order whatever the thread count
+  // (detail::add_member_forces).
+  const auto& P = ctx.particles;
   const Real r0 = ctx.settings.dx;
-  for (std::size_t k = 0; k < ctx.members.size(); ++k) {
-    const std::uint32_t j = ctx.members[k];
-    for (std::uint32_t i : ctx.fluid_neighbours.of(k)) {
-      const Vec<D> xij = P.x[i] - P.x[j];
-      const Real r2 = xij.squaredNorm();
-      if (r2 >= r0 * r0 || r2 <= 0) continue;
-      const Real s2 = r0 * r0 / r2;  // (r0/r)^2
-      const Real s4 = s2 * s2;
-      const Real s12 = s4 * s4 * s4;
-      const Vec<D> a = strength_ * (s12 - s4) / r2 * xij;  // eq (10)
-      ctx.acceleration[i] += a;
-      ctx.wall_force[j] -= P.m[i] * a;  // the reaction on the body
-    }
-  }
+  detail::add_member_forces(ctx, [&](std::uint32_t j, std::uint32_t i, Vec<D>& a) {
+    const Vec<D> xij = P.x[i] - P.x[j];
+    const Real r2 = xij.squaredNorm();
+    if (r2 >= r0 * r0 || r2 <= 0) return false;
+    const Real s2 = r0 * r0 / r2;  // (r0/r)^2
+    const Real s4 = s2 * s2;
+    const Real s12 = s4 * s4 * s4;
+    a = strength_ * (s12 - s4) / r2 * xij;  // eq (10)
+    return true;
+  });
 }
 
 template class RepulsiveLJBoundary<2>;

@@ -16,8 +16,8 @@
 namespace sph {
 
 /// Adds the spring's acceleration to ctx.acceleration of the fluid and its reaction to
-/// ctx.wall_force of the boundary's members, scattered from the members in their order on one
-/// thread (the same sum whatever the thread count).
+/// ctx.wall_force of the boundary's members, in the members' order whatever the thread count
+/// (detail::add_member_forces).
 template <int D>
 void add_contact_spring(StageContext<D>& ctx);
 
