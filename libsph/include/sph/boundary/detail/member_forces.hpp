@@ -36,6 +36,18 @@ void add_member_forces(StageContext<D>& ctx, Pair&& pair) {
   auto& P = ctx.particles;
   const auto& fluid = ctx.fluid_neighbours;
   const std::size_t members = ctx.members.size(), n = P.size();
+  if (omp_get_max_threads() == 1) {  // the same sums in the same order, without the lists
+    Vec<D> a;
+    for (std::size_t k = 0; k < members; ++k) {
+      const std::uint32_t w = ctx.members[k];
+      for (std::uint32_t i : fluid.of(k))
+        if (pair(w, i, a)) {
+          ctx.acceleration[i] += a;
+          ctx.wall_force[w] -= P.m[i] * a;
+        }
+    }
+    return;
+  }
   // One list of terms per thread, kept between calls (each thread clears its own).
   static thread_local std::vector<Term> mine;
   std::vector<const std::vector<Term>*> lists(static_cast<std::size_t>(omp_get_max_threads()), nullptr);
