@@ -81,8 +81,9 @@ struct Settings {
   Real cfl_force = Real(0.25);      ///< dt <= cfl_force sqrt(h / |a|max)
   Real cfl_viscous = Real(0.125);   ///< dt <= cfl_viscous h^2 / nu
   int reorder_interval = 1;         ///< reorder particles by cell every n steps; a list kept over
-                                    ///< steps (neighbour_skin) at those of its builds where 1/32
-                                    ///< of the particles are out of cell order; 0 = never
+                                    ///< steps (neighbour_skin) at its first build and at those of
+                                    ///< its builds where 1/32 of the particles are out of cell
+                                    ///< order; 0 = never
   /// Verlet skin of the neighbour list, as a fraction of the kernel's support radius 2h: the list
   /// holds the pairs closer than 2h (1 + skin) and is kept over the steps until a particle may
   /// have moved half the skin (Simulation::rebuild_neighbours). 0 rebuilds it every step.
