@@ -26,9 +26,10 @@ void FluidNeighbours<D>::build(std::span<const std::uint32_t> members, const Nei
     for (std::uint32_t j : grid.neighbours(members[k]))
       if (kind[j] == Kind::fluid) *out++ = j;
   }
-  // Where the members do not lie among every thread's particles (particles never reordered by
-  // cell, a case that lays its walls before its fluid: all the members in the first thread's
-  // range), following the particles would leave the members' loops to one thread. A member
+  // Where the members do not lie among every thread's particles (particles kept in their lay
+  // order, reorder_interval = 0, by a case that lays its walls before its fluid: all the members
+  // in the first thread's range; since session 35 every other run reorders at its first build),
+  // following the particles would leave the members' loops to one thread. A member
   // weighs 1 plus its fluid neighbours; past half as much again as an even share on one thread,
   // the members are cut by their own work instead, and their lines cross the cores.
   const int threads = omp_get_max_threads();

@@ -18,7 +18,7 @@
 /// The ranges are not balanced by the members' work; the threads wait at this loop's end instead
 /// (measured in docs/benchmark.md, session 34). Only where that wait would be large (one
 /// thread's members holding more than one and a half even shares of their work, as when the
-/// particles were never reordered by cell and all the walls lie in one thread's range) are the
+/// particles stay in a lay order with every wall first, reorder_interval = 0) are the
 /// members cut by their own work, 1 plus their fluid neighbours each.
 #include <sph/neighbour_grid.hpp>
 #include <sph/particles.hpp>

@@ -48,9 +48,12 @@ void add_member_forces(StageContext<D>& ctx, Pair&& pair) {
     }
     return;
   }
-  // One list of terms per thread, kept between calls (each thread clears its own).
+  // One list of terms per thread, and the calling thread's table of them, both kept between
+  // calls (no allocation per step once they have grown; each thread clears its own list).
   static thread_local std::vector<Term> mine;
-  std::vector<const std::vector<Term>*> lists(static_cast<std::size_t>(omp_get_max_threads()), nullptr);
+  static thread_local std::vector<const std::vector<Term>*> tables;
+  auto& lists = tables;  // the calling thread's table, shared with the region's threads
+  lists.assign(static_cast<std::size_t>(omp_get_max_threads()), nullptr);
 #pragma omp parallel
   {
     mine.clear();
