@@ -52,6 +52,7 @@ TEST_CASE("bad case files: exit 2, one message naming the file, key and value, n
       {water_entry, "body_through_floor.toml", {"body.gap = -0.7", "through the floor", "line 2"}},
       {water_entry, "body_through_wall.toml", {"body.x = 1.96", "outside the tank", "line 2"}},
       {dam_break_3d, "box_outside_tank_3d.toml", {"box.lo = [3.1, 0.3, 0]", "leaves the tank", "line 2"}},
+      {dam_break_3d, "ghost_mirror_3d.toml", {"'boundary'", "ghost_mirror", "coupled_dynamic", "line 2"}},
   };
   for (const auto& c : cases) {
     const fs::path file = corpus / c.file;

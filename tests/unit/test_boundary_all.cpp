@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 
 #include "boundary_test_support.hpp"
+#include <algorithm>
 
 namespace {
 
@@ -426,7 +427,20 @@ TEST_CASE("boundary: every treatment checks each option it declares and takes it
         CHECK_THROWS_WITH(sph::make_boundary_treatment<2>(t, nan), Contains(o.key) && Contains("outside"));
       }
       CHECK_NOTHROW(sph::make_boundary_treatment<2>(t, good));
-      CHECK_NOTHROW(sph::make_boundary_treatment<3>(t, good));
+      const auto in_3d = sph::boundary_treatment_names(3);
+      if (std::find(in_3d.begin(), in_3d.end(), t) != in_3d.end()) {
+        CHECK_NOTHROW(sph::make_boundary_treatment<3>(t, good));
+      } else {
+        // A 2D-only treatment is refused in 3D when it is made, before any particle is laid.
+        CHECK_THROWS_WITH(sph::make_boundary_treatment<3>(t, good), Contains(t) && Contains("2D only"));
+      }
     }
   }
+}
+
+TEST_CASE("boundary: a 3D case offers only the treatments that exist in 3D", "[boundary]") {
+  const auto all = sph::boundary_treatment_names(), in_3d = sph::boundary_treatment_names(3);
+  CHECK(sph::boundary_treatment_names(2) == all);
+  CHECK(std::find(in_3d.begin(), in_3d.end(), "ghost_mirror") == in_3d.end());
+  CHECK(in_3d.size() + 1 == all.size());
 }

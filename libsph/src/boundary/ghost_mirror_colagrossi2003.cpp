@@ -1,4 +1,5 @@
 #include <sph/boundary/ghost_mirror_colagrossi2003.hpp>
+#include <sph/boundary/detail/repulsive_force_liu2012.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
 #include <algorithm>
@@ -193,6 +194,28 @@ void GhostMirrorBoundary<D>::update_virtual(StageContext<D>& ctx) {
     P.rho[j] = ctx.settings.eos.density(P.p[j]);
     P.m[j] = P.m[i];
     P.normal[j] = nrm;
+  }
+}
+
+template <int D>
+void GhostMirrorBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
+  if (!image_contact_) return;
+  auto& P = ctx.particles;
+  const Real c0 = ctx.settings.eos.c0, dd = ctx.settings.dx, h = ctx.kernel.h();
+  const auto& members = ctx.members;
+  const std::size_t n = std::min(images_.size(), members.size());
+  // In slot order on one thread: a fluid particle may have two or three images (a corner), and
+  // the sum over them is then the same for any thread count. The images near enough are few.
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t j = members[k];
+    const std::uint32_t i = images_[k].fluid;
+    if (images_[k].second >= 0) continue;  // a corner's double image lies along the diagonal
+    const Vec<D> xij = P.x[i] - P.x[j];
+    const Real factor = liu2012::contact_factor(xij.norm(), c0, dd, h);
+    if (factor == 0) continue;
+    const Vec<D> a = factor * xij;
+    ctx.acceleration[i] += a;
+    ctx.wall_force[j] -= P.m[i] * a;
   }
 }
 

@@ -94,6 +94,8 @@ struct Registration {
   std::string name;
   std::vector<TreatmentOption> options;
   std::function<std::unique_ptr<BoundaryTreatment<D>>(const Values&)> make;
+  /// Whether the treatment exists in 2D only (ghost_mirror mirrors across 2D outlines' edges).
+  bool planar_only = false;
 };
 
 template <int D>
@@ -154,19 +156,24 @@ const std::vector<Registration<D>>& registry() {
                                                               v.word("continuity_velocity") == "wall");
        }},
       {"ghost_mirror",
-       {slip_option},
+       {slip_option,
+        word_option("image_contact", {"off", "on"}, "on",
+                    "each fluid particle closer to a wall than dx/2 is also pushed off it by the contact form of the "
+                    "soft repulsive force from its own image (eq 15 less its value at dx; zero for fluid at rest)")},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
-         return std::make_unique<GhostMirrorBoundary<D>>(v.word("slip") == "no_slip");
-       }},
+         return std::make_unique<GhostMirrorBoundary<D>>(v.word("slip") == "no_slip", v.word("image_contact") == "on");
+       },
+       true},
   };
   return r;
 }
 
 }  // namespace
 
-std::vector<std::string> boundary_treatment_names() {
+std::vector<std::string> boundary_treatment_names(int dimension) {
   std::vector<std::string> names;
-  for (const auto& r : registry<2>()) names.push_back(r.name);
+  for (const auto& r : registry<2>())
+    if (dimension != 3 || !r.planar_only) names.push_back(r.name);
   return names;
 }
 
@@ -196,10 +203,14 @@ const std::vector<TreatmentOption>& boundary_treatment_options() {
 template <int D>
 std::unique_ptr<BoundaryTreatment<D>> make_boundary_treatment(const std::string& name,
                                                               const TreatmentOptions& options) {
-  for (const auto& r : registry<D>())
-    if (r.name == name) return r.make(Values(name, r.options, options));
   std::string known;
-  for (const auto& n : boundary_treatment_names()) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& n : boundary_treatment_names(D)) known += (known.empty() ? "" : ", ") + n;
+  for (const auto& r : registry<D>()) {
+    if (r.name != name) continue;
+    if (D == 3 && r.planar_only)
+      throw std::invalid_argument("boundary treatment '" + name + "' exists in 2D only (in 3D: " + known + ")");
+    return r.make(Values(name, r.options, options));
+  }
   throw std::invalid_argument("unknown boundary treatment '" + name + "' (known: " + known + ")");
 }
 

@@ -31,7 +31,13 @@ namespace sph {
 template <int D>
 class GhostMirrorBoundary final : public BoundaryTreatment<D> {
  public:
-  explicit GhostMirrorBoundary(bool no_slip) : no_slip_(no_slip) {}
+  /// image_contact: each fluid particle closer to a wall than dx/2 is also pushed off it by the
+  /// contact form of the soft repulsive force (eq 15 less its value at dx) from its own image,
+  /// which is then closer than dx: the pair's pressure force vanishes as the two meet at the wall
+  /// (grad W -> 0 as r -> 0), and this spring is what is left to stop a particle pushed there.
+  /// Zero for fluid at rest, whose first row is dx/2 from the wall (its image dx away).
+  explicit GhostMirrorBoundary(bool no_slip, bool image_contact = true)
+      : no_slip_(no_slip), image_contact_(image_contact) {}
   std::string_view name() const override { return "ghost_mirror"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
@@ -46,6 +52,7 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   bool searches_every_step() const override { return true; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
+  void add_fluid_forces(StageContext<D>& ctx) override;
 
   /// One straight wall: a point on it, its unit tangent and length, and its unit normal into the
   /// fluid (as laid: the body at its initial pose).
@@ -68,6 +75,7 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   bool inside_solid(const StageContext<D>& ctx, const Vec<D>& x) const;
 
   bool no_slip_;
+  bool image_contact_;
   SolidGeometry<D> solid_;
   std::vector<Wall> walls_;
   std::vector<std::pair<int, int>> corners_;  ///< pairs of walls meeting at a right angle

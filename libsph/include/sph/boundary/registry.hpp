@@ -34,13 +34,14 @@ struct TreatmentOption {
   bool is_word() const { return !choices.empty(); }
 };
 
-/// Names of the registered treatments, in registration order.
-std::vector<std::string> boundary_treatment_names();
+/// Names of the registered treatments that exist in `dimension` (2 or 3; 0: all of them), in
+/// registration order.
+std::vector<std::string> boundary_treatment_names(int dimension = 0);
 /// Every option of every treatment, once per key (an option shared by several treatments, e.g.
 /// slip, is one entry listing them), in order of first declaration.
 const std::vector<TreatmentOption>& boundary_treatment_options();
 /// Creates the named treatment. Throws std::invalid_argument naming the known treatments for an
-/// unknown name, and naming the key, the value and the choices (or range) for a bad option value.
+/// unknown name or one that does not exist in D dimensions, and naming the key, the value and the choices (or range) for a bad option value.
 template <int D>
 std::unique_ptr<BoundaryTreatment<D>> make_boundary_treatment(const std::string& name,
                                                               const TreatmentOptions& options = {});
