@@ -1,6 +1,7 @@
 #include "framework/solver_keys.hpp"
 
 #include <sph/boundary/registry.hpp>
+#include <sph/time_scheme.hpp>
 
 namespace sph::app {
 
@@ -32,9 +33,11 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                    "density diffusion in the continuity equation (delta-SPH; fourtakas removes the hydrostatic part)");
   p.declare_real("delta", 0.1, "", "density diffusion coefficient", 0, 1);
   p.declare_integer("shepard_interval", 0, "steps", "Shepard density filter every n steps (0 = off)", 0, 1000000);
-  p.declare_choice("time_scheme", d.time_scheme, {"predictor_corrector", "velocity_verlet"},
-                   "time integration: predictor_corrector (two evaluations of the rates per step, the paper's) or "
-                   "velocity_verlet (one per step, positions by velocity Verlet, velocity and density by the trapezoidal rule)");
+  std::string schemes = "time integration:";
+  for (const auto& t : time_schemes()) schemes += " " + t.name + " (" + t.description + ");";
+  schemes.back() = ' ';
+  schemes += "(docs/time_schemes.md)";
+  p.declare_choice("time_scheme", d.time_scheme, time_scheme_names(), schemes);
   p.declare_bool("adaptive_dt", true, "adaptive time step (CFL, force and viscous limits) instead of dt");
   p.declare_real("dt", 1e-5, "s", "fixed time step when adaptive_dt = false (the paper: 1e-5 s)", 1e-9, 1);
   p.declare_real("cfl_sound", 0.2, "", "dt <= cfl_sound h / (c0 + |v|max)", 1e-3, 1);
@@ -44,7 +47,7 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                  "Verlet skin of the neighbour list, a fraction of the support radius 2h: the list is kept over steps "
                  "until a particle may have moved half of it (0 = rebuilt every step)", 0, 1);
   p.declare_real("end_time", d.end_time, "s", "simulated time at which the run stops", 0, 1e6);
-  p.declare_choice("boundary", d.boundary, boundary_treatment_names(), "solid boundary treatment of the walls");
+  p.declare_choice("boundary", d.boundary, boundary_treatment_names(dimension), "solid boundary treatment of the walls");
   // The treatments' options, as each treatment declares them (sph/boundary/registry.hpp), with
   // the case's own defaults where it sets one (SolverDefaults::treatment).
   for (const auto& o : boundary_treatment_options()) {
@@ -97,7 +100,7 @@ Settings<D> settings_from(const ParameterSet& p) {
   s.diffusion = parse_diffusion(p.string("density_diffusion"));
   s.delta = Real(p.real("delta"));
   s.shepard_interval = static_cast<int>(p.integer("shepard_interval"));
-  s.time_scheme = parse_time_scheme(p.string("time_scheme"));
+  s.time_scheme = p.string("time_scheme");
   s.adaptive_dt = p.boolean("adaptive_dt");
   s.dt = p.real("dt");
   s.cfl_sound = Real(p.real("cfl_sound"));

@@ -41,16 +41,6 @@ DensityDiffusion parse_diffusion(std::string_view name) {
                               "' (known: none, molteni, fourtakas)");
 }
 
-std::string_view time_scheme_name(TimeScheme s) {
-  return s == TimeScheme::velocity_verlet ? "velocity_verlet" : "predictor_corrector";
-}
-TimeScheme parse_time_scheme(std::string_view name) {
-  if (name == "predictor_corrector") return TimeScheme::predictor_corrector;
-  if (name == "velocity_verlet") return TimeScheme::velocity_verlet;
-  throw std::invalid_argument("unknown time scheme '" + std::string(name) +
-                              "' (known: predictor_corrector, velocity_verlet)");
-}
-
 std::string_view interpolation_name(Interpolation m) { return m == Interpolation::shepard ? "shepard" : "mls"; }
 Interpolation parse_interpolation(std::string_view name) {
   if (name == "shepard") return Interpolation::shepard;

@@ -14,7 +14,7 @@ namespace sph {
 
 template <int D>
 Simulation<D>::Simulation(const Settings<D>& settings)
-    : settings_(settings), kernel_(settings.kernel, settings.h()) {
+    : settings_(settings), kernel_(settings.kernel, settings.h()), scheme_(make_time_scheme<D>(settings.time_scheme)) {
   if (!(settings.dx > 0)) throw std::invalid_argument("dx must be positive");
   if (!(settings.h_over_dx > 0)) throw std::invalid_argument("h_over_dx must be positive");
 }
@@ -180,14 +180,16 @@ template <int D>
 bool Simulation<D>::neighbour_list_holds(std::optional<Real> d2max_known) const {
   // A list built from x_ref with radius 2h + s holds every pair closer than 2h as long as no
   // particle is more than s/2 from where it was: |x_i - x_j|_ref <= |x_i - x_j| + d_i + d_j.
-  // The predictor-corrector evaluates rates at t^n and at t^n + dt/2, so the test is made for
-  // the midpoint: d_i now, plus |v_i| dt/2 with dt bounded by the sound CFL limit of the fluid's
-  // speed (the one stable_dt takes), |v_i| the fastest of all particles. Velocity Verlet tests
-  // just before its one evaluation, where the particles are: d_i now. Everything in the test is
-  // a function of the state (no last dt), so a restart decides as the uninterrupted run does.
+  // The scheme evaluates rates up to list_lookahead() dt past the state tested here (the
+  // predictor-corrector's midpoint: 1/2), so the test is made for that: d_i now, plus |v_i| times
+  // that time with dt bounded by the sound CFL limit of the fluid's speed (the one stable_dt
+  // takes), |v_i| the fastest of all particles. A scheme that tests just before each evaluation
+  // (look-ahead 0) needs d_i now only. Everything in the test is a function of the state (no
+  // last dt), so a restart decides as the uninterrupted run does.
   if (!keeps_neighbour_list() || x_ref_.size() != particles_.size()) return false;
   const Real half_skin = Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
-  if (d2max_known && settings_.time_scheme == TimeScheme::velocity_verlet) return std::sqrt(*d2max_known) <= half_skin;
+  const double lookahead = scheme_->list_lookahead();
+  if (d2max_known && lookahead == 0) return std::sqrt(*d2max_known) <= half_skin;
   const auto& P = particles_;
   const std::size_t n = P.size();
   Real d2max = 0, v2max = 0, v2fluid = 0;
@@ -200,10 +202,10 @@ bool Simulation<D>::neighbour_list_holds(std::optional<Real> d2max_known) const 
     v2max = std::max(v2max, v2);
     if (fluid) v2fluid = std::max(v2fluid, v2);
   }
-  if (settings_.time_scheme == TimeScheme::velocity_verlet) return std::sqrt(d2max) <= half_skin;
+  if (lookahead == 0) return std::sqrt(d2max) <= half_skin;
   const Real vmax = std::sqrt(v2max);
   const double dt = settings_.adaptive_dt ? sound_dt(std::sqrt(double(v2fluid))) : settings_.dt;
-  return std::sqrt(d2max) + Real(0.5 * dt) * vmax <= half_skin;
+  return std::sqrt(d2max) + Real(lookahead * dt) * vmax <= half_skin;
 }
 
 template <int D>
@@ -243,10 +245,9 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   if (permute) {
     const auto& order = grid_.binned_order();
     particles_.permute(order, permute_scratch_);
-    // Velocity Verlet builds between its half kick and its evaluation: the half-kicked state
-    // follows the particles.
-    if (v_half_.size() == order.size()) reorder(v_half_, order, permute_scratch_.vec);
-    if (rho_half_.size() == order.size()) reorder(rho_half_, order, permute_scratch_.real);
+    // A scheme may build between two stages of a step: its own per-particle state follows the
+    // particles.
+    scheme_->reorder(order, permute_scratch_);
     grid_.follow_binned_order();
   }
   // A kept list needs the positions it is built from (x_ref_); copied before the treatments'
@@ -355,6 +356,7 @@ void Simulation<D>::initialize(bool restarted) {
       evaluate_rates(time_);
       rates_ready_ = true;
     }
+    fingerprint_ = state_fingerprint();
     return;
   }
   rebuild_neighbours();
@@ -368,6 +370,7 @@ void Simulation<D>::initialize(bool restarted) {
     evaluate_rates(time_);
     rates_ready_ = true;
   }
+  fingerprint_ = state_fingerprint();
 }
 
 template <int D>

@@ -1,11 +1,14 @@
-// Simulation: the time step. The stable dt, the two-stage predictor-corrector and the
-// one-evaluation velocity Verlet with the bodies' drivers, the Shepard density filter and the
-// check that every particle is finite and inside (with the wall-crossing flags in its pass).
+// Simulation: the time step. The stable dt, the step (the time scheme's, sph/time_scheme.hpp)
+// with the rates it carries refreshed where the particles changed between steps, the Shepard
+// density filter and the check that every particle is finite and inside (with the wall-crossing
+// flags in its pass).
 #include <sph/simulation.hpp>
 
 #include "wall_crossings.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -61,177 +64,59 @@ double Simulation<D>::dt_from_maxima(Real vmax2, Real amax2) const {
 template <int D>
 void Simulation<D>::step() {
   if (!initialized_) throw std::logic_error("Simulation::step before initialize");
-  if (settings_.time_scheme == TimeScheme::velocity_verlet) step_velocity_verlet();
-  else step_predictor_corrector();
+  refresh_carried_rates();
+  scheme_->step(*this);
   PhaseTimer timer(phase_times_, Phase::crossings);
   check_state();
+  if (carries_rates()) fingerprint_ = state_fingerprint();
 }
 
 template <int D>
-void Simulation<D>::step_predictor_corrector() {
-  auto& P = particles_;
-  {
-    PhaseTimer timer(phase_times_, Phase::neighbours);
-    rebuild_neighbours();
-  }
-  const std::size_t n = P.size();
+void Simulation<D>::refresh_carried_rates() {
+  if (!carries_rates()) return;
+  // The rates the last step left are those of the particles it left. Particles added or removed
+  // since, or a state changed between steps (settle's damping, a body placed by hand, a user's
+  // edit), make them another state's: they are evaluated again at the state as it is, and the
+  // scheme's history is dropped. The test is exact (a hash of every position, velocity and
+  // density), so an untouched run takes no extra evaluation and stays bit for bit.
+  const std::size_t n = particles_.size();
+  const bool resized = accel_.size() != n || drho_.size() != n || evolves_rho_.size() != n;
+  if (!resized && state_fingerprint() == fingerprint_) return;
+  std::optional<PhaseTimer> timer(std::in_place, phase_times_, Phase::neighbours);
+  if (resized) build_neighbour_list(false);
+  else rebuild_neighbours();
+  timer.reset();
   accel_.resize(n);
   drho_.resize(n);
   p_rho2_.resize(n);
   volume_.resize(n);
   wall_force_.resize(n);
-
-  // Stage 1: rates at t^n, then the half step to t^n + dt/2.
   evaluate_rates(time_);
-  std::optional<PhaseTimer> timer(std::in_place, phase_times_, Phase::integration);
-  const double dt = stable_dt();
-  dt_ = dt;
-  const Real half = Real(0.5 * dt);
-  x0_.resize(n);
-  v0_.resize(n);
-  rho0_.resize(n);
-#pragma omp parallel
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
-    x0_[i] = P.x[i];
-    v0_[i] = P.v[i];
-    rho0_[i] = P.rho[i];
-    if (evolves_rho_[i]) P.rho[i] = rho0_[i] + half * drho_[i];
-    if (P.kind[i] != Kind::fluid) continue;
-    P.x[i] = x0_[i] + half * v0_[i];
-    P.v[i] = v0_[i] + half * accel_[i];
-    P.p[i] = settings_.eos.pressure(P.rho[i]);  // evaluate_rates' first pass, in this one
-  }
-  timer.reset();
-  timer.emplace(phase_times_, Phase::bodies);
-  advance_drivers(time_, dt, false);
-  timer.reset();
-  timer.emplace(phase_times_, Phase::integration);
-  after_density_update(time_ + 0.5 * dt);
-  timer.reset();
-
-  // Stage 2: rates at the midpoint, then the full step from t^n (the fluid's pressures made in the
-  // half step's pass; a treatment's hooks since changed only its own particles, but a driver may
-  // have changed anything).
-  evaluate_rates(time_ + 0.5 * dt, drivers_.empty());
-  timer.emplace(phase_times_, Phase::integration);
-  const Real full = Real(dt);
-  const auto& eos = settings_.eos;
-#pragma omp parallel
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
-    if (evolves_rho_[i]) P.rho[i] = rho0_[i] + full * drho_[i];
-    if (P.kind[i] != Kind::fluid) continue;
-    P.v[i] = v0_[i] + full * accel_[i];
-    P.x[i] = x0_[i] + half * (v0_[i] + P.v[i]);
-    P.p[i] = eos.pressure(P.rho[i]);  // finish_step's, in the same pass
-  }
-  timer.reset();
-  timer.emplace(phase_times_, Phase::bodies);
-  advance_drivers(time_, dt, true);
-  timer.reset();
-  time_ += dt;
-  ++step_;
-  finish_step();
+  scheme_->forget();
 }
 
 template <int D>
-void Simulation<D>::step_velocity_verlet() {
-  // The rates at t^n are those of the last step's evaluation (or initialize's): a^n, drho^n and
-  // the bodies' loads, taken at x^n with the velocity and density Euler predicted them to be.
-  auto& P = particles_;
+std::uint64_t Simulation<D>::state_fingerprint() const {
+  const auto& P = particles_;
   const std::size_t n = P.size();
-  std::optional<PhaseTimer> timer(std::in_place, phase_times_, Phase::integration);
-  v_half_.resize(n);
-  rho_half_.resize(n);
-  thread_maxima_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  const auto& eos = settings_.eos;
-  const bool adaptive = settings_.adaptive_dt;
-  // With no driver to move a body after the kick, the particles are where the list is tested
-  // once the kick is done: the kick also takes their largest distance from the list's positions.
-  const bool track = drivers_.empty() && keeps_neighbour_list() && x_ref_.size() == n;
-  double dt = 0;
-  std::size_t team = 1;
-  // stable_dt and the half kick in one region, joined by a barrier rather than a region's end and
-  // a new one's start (a fork and a join cost 3 us on this project's two-core machines, a barrier
-  // half that, every step): each thread's maxima of the fluid's |v|^2 and |a|^2 over its range,
-  // then every thread takes the same dt from all of them (a max is exact in any order, so the dt
-  // is stable_dt's for any number of threads).
-#pragma omp parallel
-  {
-    const auto t = static_cast<std::size_t>(omp_get_thread_num());
-    const auto nt = static_cast<std::size_t>(omp_get_num_threads());
-    if (t == 0) team = nt;
-    const auto [first, end] = split_.range(n);
-    auto [vmax2, amax2] = adaptive ? fluid_maxima(first, end) : std::pair<Real, Real>{0, 0};
-    thread_maxima_[t] = {vmax2, amax2, 0};
-#pragma omp barrier
-    for (std::size_t s = 0; s < nt; ++s) {
-      vmax2 = std::max(vmax2, thread_maxima_[s].v2);
-      amax2 = std::max(amax2, thread_maxima_[s].a2);
-    }
-    const double step_dt = dt_from_maxima(vmax2, amax2);
-    if (t == 0) dt = step_dt;
-    const Real half = Real(0.5 * step_dt), full = Real(step_dt);
-    // Half kick, drift, and the Euler prediction of v and rho at t^n+1 for the evaluation there:
-    // x^{n+1} = x^n + dt v^{n+1/2} = x^n + dt v^n + dt^2/2 a^n, v* = v^{n+1/2} + dt/2 a^n. The
-    // fluid's pressures of the predicted densities in the same pass (evaluate_rates' first).
-    Real d2max = 0;
-    for (std::size_t i = first; i < end; ++i) {
-      if (evolves_rho_[i]) {
-        rho_half_[i] = P.rho[i] + half * drho_[i];
-        P.rho[i] = rho_half_[i] + half * drho_[i];
-      }
-      if (P.kind[i] == Kind::fluid) {
-        v_half_[i] = P.v[i] + half * accel_[i];
-        P.x[i] += full * v_half_[i];
-        P.v[i] = v_half_[i] + half * accel_[i];
-        P.p[i] = eos.pressure(P.rho[i]);
-      }
-      if (track) d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
-    }
-    thread_maxima_[t].d2 = d2max;
-  }
-  dt_ = dt;
-  std::optional<Real> d2max;  // neighbour_list_holds' max, exact in any order
-  if (track) {
-    d2max = 0;
-    for (std::size_t s = 0; s < team; ++s) d2max = std::max(*d2max, thread_maxima_[s].d2);
-  }
-  const Real half = Real(0.5 * dt);
-  timer.reset();
-  // The bodies to t^n+1 under the loads at t^n (the same kick and drift for a second-order driver).
-  timer.emplace(phase_times_, Phase::bodies);
-  advance_drivers(time_, dt, true);
-  timer.reset();
-  // The list must hold where the rates are evaluated: at x^{n+1}, tested there.
-  timer.emplace(phase_times_, Phase::neighbours);
-  rebuild_neighbours(d2max);
-  timer.reset();
-  timer.emplace(phase_times_, Phase::integration);
-  after_density_update(time_ + dt);
-  timer.reset();
-
-  // The half kick made the fluid's pressures; a treatment's hooks since changed only its own
-  // particles, but a driver may have changed anything.
-  evaluate_rates(time_ + dt, drivers_.empty());
-
-  // Second half kick with the new rates: the trapezoidal rule over the step.
-  timer.emplace(phase_times_, Phase::integration);
-  // The fluid's pressures at the step's end in the same pass (finish_step's, unless a Shepard
-  // filter changes the densities after it).
-#pragma omp parallel
+  // Each particle's numbers mixed by multiplication, the particles summed modulo 2^64: a sum of
+  // integers is exact in any order, so the same for any thread count and split.
+  auto bits = [](auto v) {
+    if constexpr (sizeof(v) == 8) return std::bit_cast<std::uint64_t>(v);
+    else return std::uint64_t(std::bit_cast<std::uint32_t>(v));
+  };
+  std::uint64_t sum = 0;
+#pragma omp parallel reduction(+ : sum)
   for (auto [i, end] = split_.range(n); i < end; ++i) {
-    if (evolves_rho_[i]) P.rho[i] = rho_half_[i] + half * drho_[i];
-    if (P.kind[i] != Kind::fluid) continue;
-    P.v[i] = v_half_[i] + half * accel_[i];
-    P.p[i] = eos.pressure(P.rho[i]);
+    std::uint64_t w = 0x9E3779B97F4A7C15ull * (2 * std::uint64_t(i) + 1);
+    for (int d = 0; d < D; ++d) {
+      w = (w ^ bits(P.x[i][d])) * 0x100000001B3ull;
+      w = (w ^ bits(P.v[i][d])) * 0x100000001B3ull;
+    }
+    w = (w ^ bits(P.rho[i])) * 0x100000001B3ull;
+    sum += w ^ (w >> 29);
   }
-  timer.reset();
-  timer.emplace(phase_times_, Phase::bodies);
-  for (auto& d : drivers_) d->corrected(*this, time_, dt);
-  timer.reset();
-  time_ += dt;
-  ++step_;
-  finish_step();
+  return sum;
 }
 
 template <int D>
@@ -359,8 +244,8 @@ void Simulation<D>::check_state() {
   template double Simulation<D>::dt_from_maxima(Real, Real) const; \
   template std::pair<Real, Real> Simulation<D>::fluid_maxima(std::size_t, std::size_t) const; \
   template void Simulation<D>::step();              \
-  template void Simulation<D>::step_predictor_corrector(); \
-  template void Simulation<D>::step_velocity_verlet(); \
+  template void Simulation<D>::refresh_carried_rates(); \
+  template std::uint64_t Simulation<D>::state_fingerprint() const; \
   template void Simulation<D>::finish_step();       \
   template void Simulation<D>::after_density_update(double); \
   template void Simulation<D>::shepard_filter();    \

@@ -45,7 +45,7 @@ inline sph::Settings<2> pool_settings(double dt) {
   s.eos.c0 = 20;
   s.adaptive_dt = false;
   s.dt = dt;
-  s.time_scheme = sph::TimeScheme::predictor_corrector;
+  s.time_scheme = "predictor_corrector";
   return s;
 }
 
@@ -64,6 +64,7 @@ struct CompressAtMidpoint final : sph::BodyDriver<2> {
     x = P.x;
     rho = P.rho;
   }
+  void corrected(sph::Simulation<2>&, double, double) override {}  // the predictor-corrector's only
 };
 
 /// The fluid's midpoint densities rho^n + dt/2 drho^n (the first stage's continuity sum alone) of

@@ -79,18 +79,31 @@ void fuzz(const std::string& file, const Def& def, int mutations) {
       params.load_string(text, "fuzz_" + file);
       if (def.derive) def.derive(params);
       ++valid;
+      // What was accepted is what the run keeps: case.toml (to_toml) read back gives the same
+      // case, key for key, so a restart continues the case that was checked.
+      auto again = app::case_parameters(def);
+      again.load_string(params.to_toml(), "case.toml of fuzz_" + file);
+      if (def.derive) def.derive(again);
+      if (again.to_toml() != params.to_toml()) {
+        INFO("mutation " << k << ":\n" << text << "\nwritten:\n" << params.to_toml() << "\nread back:\n"
+                          << again.to_toml());
+        FAIL_CHECK("the accepted case does not read back as itself");
+      }
     } catch (const app::CaseError& e) {
       ++refused;
+      // A refusal names the file, and where in it: the key, or the line of a syntax error.
       const std::string what = e.what();
-      if (what.find("fuzz_" + file) == std::string::npos) {
+      const bool names_file = what.find("fuzz_" + file) != std::string::npos;
+      const bool names_place = what.find("key '") != std::string::npos || what.find("line ") != std::string::npos;
+      if (!names_file || !names_place) {
         INFO("mutation " << k << ":\n" << text << "\nmessage: " << what);
-        FAIL_CHECK("the message does not name the file");
+        FAIL_CHECK("the message does not name the file and the key or line");
       }
     }
     // Anything else escaping (std::exception or worse) fails the test case by itself.
   }
   INFO(file << ": " << valid << " valid, " << refused << " refused");
-  CHECK(valid + refused == mutations);
+  CHECK(valid > 0);    // the mutations also reach cases that are accepted
   CHECK(refused > 0);  // the mutations do reach the checks
 }
 

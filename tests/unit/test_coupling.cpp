@@ -54,8 +54,8 @@ TEST_CASE("a coupled body alone falls as g t^2 / 2 and carries its particles", "
   auto s = settings_fixed_dt();
   // Both time schemes: velocity Verlet calls the driver once per step and then corrected(),
   // which must leave a body under gravity alone on the same exact parabola.
-  s.time_scheme = GENERATE(sph::TimeScheme::predictor_corrector, sph::TimeScheme::velocity_verlet);
-  INFO("time scheme " << sph::time_scheme_name(s.time_scheme));
+  s.time_scheme = GENERATE(as<std::string>{}, "predictor_corrector", "velocity_verlet");
+  INFO("time scheme " << s.time_scheme);
   Simulation<2> sim(s);
   auto world = std::make_shared<coupling::RigidWorld>(0, -9.81, 0, 2);
   const double r = 0.05;

@@ -206,7 +206,7 @@ namespace {
 // Velocity Verlet with the Wendland kernel and Fourtakas' density diffusion (the issue's dam break's).
 sph::Settings<2> verlet_settings_2d() {
   auto s = base_settings<2>();
-  s.time_scheme = sph::TimeScheme::velocity_verlet;
+  s.time_scheme = "velocity_verlet";
   s.kernel = sph::KernelType::wendland_c2;
   s.diffusion = sph::DensityDiffusion::fourtakas;
   return s;
@@ -220,7 +220,7 @@ TEST_CASE("simulation: velocity Verlet, 1 and 2 threads give bit-identical resul
   s.shepard_interval = 10;
   check_thread_independence<2>(s, small_2d(), 50);
   auto s3 = base_settings<3>();
-  s3.time_scheme = sph::TimeScheme::velocity_verlet;
+  s3.time_scheme = "velocity_verlet";
   check_thread_independence<3>(s3, tiny_3d(), 50);
 }
 
@@ -246,14 +246,14 @@ TEST_CASE("simulation: velocity Verlet evaluates the rates once per step, the pr
           "[simulation]") {
   // What the scheme is for: the fluid's sums run once per step (the phase counter of
   // fluid_sums counts its calls), from the rates the previous step left.
-  for (const auto scheme : {sph::TimeScheme::predictor_corrector, sph::TimeScheme::velocity_verlet}) {
+  for (const std::string scheme : {"predictor_corrector", "velocity_verlet"}) {
     auto s = base_settings<2>();
     s.time_scheme = scheme;
     auto sim = make_tank<2>(s, small_2d());
     sim->reset_phase_times();
     for (int k = 0; k < 10; ++k) sim->step();
     const long long evaluations = sim->phase_times().calls(sph::Phase::fluid_sums);
-    CHECK(evaluations == (scheme == sph::TimeScheme::velocity_verlet ? 10 : 20));
+    CHECK(evaluations == (scheme == "velocity_verlet" ? 10 : 20));
   }
 }
 
@@ -262,7 +262,7 @@ TEST_CASE("simulation: velocity Verlet moves a particle in free fall on the exac
   // v^n + dt g are exact for a constant acceleration, so after 200 steps it is at y0 - g t^2 / 2
   // to round-off (a first-order scheme would be g t dt / 2 = 9.8e-6 m off here).
   auto s = base_settings<2>();
-  s.time_scheme = sph::TimeScheme::velocity_verlet;
+  s.time_scheme = "velocity_verlet";
   s.adaptive_dt = false;
   s.dt = 1e-4;
   Simulation<2> sim(s);
@@ -415,8 +415,8 @@ TEST_CASE("simulation: a library user restarts from write_simulation_checkpoint 
   // way continues exactly as the uninterrupted run (io/simulation_checkpoint.hpp). With velocity
   // Verlet the checkpoint also carries the last rates (Simulation::carries_rates).
   auto s = base_settings<2>();
-  s.time_scheme = GENERATE(sph::TimeScheme::predictor_corrector, sph::TimeScheme::velocity_verlet);
-  INFO("time scheme " << sph::time_scheme_name(s.time_scheme));
+  s.time_scheme = GENERATE(as<std::string>{}, "predictor_corrector", "velocity_verlet");
+  INFO("time scheme " << s.time_scheme);
   const auto file = std::filesystem::temp_directory_path() / "sph_test_simulation_checkpoint.h5";
   auto straight = make_tank<2>(s, small_2d());
   for (int k = 0; k < 20; ++k) straight->step();
@@ -522,7 +522,7 @@ TEST_CASE("simulation: velocity Verlet's neighbour list holds every pair where i
   // it leaves.
   auto s = base_settings<2>();
   s.neighbour_skin = Real(0.1);
-  s.time_scheme = sph::TimeScheme::velocity_verlet;
+  s.time_scheme = "velocity_verlet";
   auto sim = make_tank<2>(s, collapsing_2d());
   const Real support = sim->kernel().support_radius();
   std::size_t missing = 0, kept = 0;

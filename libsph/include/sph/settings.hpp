@@ -5,6 +5,7 @@
 #include <sph/kernel.hpp>
 #include <sph/real.hpp>
 
+#include <string>
 #include <string_view>
 
 namespace sph {
@@ -20,21 +21,6 @@ enum class DensityDiffusion {
 std::string_view diffusion_name(DensityDiffusion d);
 DensityDiffusion parse_diffusion(std::string_view name);
 
-/// How a step advances the particles (Simulation::step).
-enum class TimeScheme {
-  /// Two evaluations of the rates per step: at t^n, a half step to the midpoint, the rates there,
-  /// the full step from t^n with them (second order; the paper's scheme).
-  predictor_corrector,
-  /// One evaluation per step: velocity Verlet for the positions, x^{n+1} = x^n + dt v^n +
-  /// dt^2/2 a^n, and the trapezoidal rule for velocity and density, v^{n+1} = v^n + dt/2 (a^n +
-  /// a^{n+1}), the rates at t^{n+1} taken at x^{n+1} with v and rho predicted by Euler (second
-  /// order; exact velocity Verlet where the rates depend on the positions alone). Half the pair
-  /// sums of predictor_corrector at the same dt.
-  velocity_verlet,
-};
-
-std::string_view time_scheme_name(TimeScheme s);
-TimeScheme parse_time_scheme(std::string_view name);
 
 template <int D>
 struct Settings {
@@ -74,7 +60,9 @@ struct Settings {
   DensityDiffusion diffusion = DensityDiffusion::none;
   Real delta = Real(0.1);           ///< density diffusion coefficient
   int shepard_interval = 0;         ///< re-initialise fluid density by Shepard every n steps (0 = off)
-  TimeScheme time_scheme = TimeScheme::velocity_verlet;
+  /// How a step advances the particles: a registered scheme's name (sph/time_scheme.hpp,
+  /// time_scheme_names()).
+  std::string time_scheme = "velocity_verlet";
   bool adaptive_dt = true;
   double dt = 1.0e-5;               ///< fixed time step [s] when adaptive_dt is false
   Real cfl_sound = Real(0.2);       ///< dt <= cfl_sound h / (c0 + |v|max)

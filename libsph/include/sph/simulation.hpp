@@ -1,7 +1,7 @@
 #pragma once
 /// A weakly compressible SPH simulation: fluid particles plus any number of solid boundaries
-/// (walls or bodies), each with its own boundary treatment, advanced by a two-stage
-/// predictor-corrector scheme with fixed or adaptive time step.
+/// (walls or bodies), each with its own boundary treatment, advanced by a time scheme
+/// (sph/time_scheme.hpp, Settings::time_scheme) with fixed or adaptive time step.
 #include <sph/boundary/boundary_treatment.hpp>
 #include <sph/geometry.hpp>
 #include <sph/kernel.hpp>
@@ -10,6 +10,7 @@
 #include <sph/phase_times.hpp>
 #include <sph/rigid_motion.hpp>
 #include <sph/settings.hpp>
+#include <sph/time_scheme.hpp>
 #include <sph/work_split.hpp>
 
 #include <memory>
@@ -23,14 +24,17 @@ namespace sph {
 template <int D>
 class Simulation;
 
+namespace detail {
+template <int D>
+struct StepAccess;
+}
+
 /// Moves rigid bodies between the stages of a step: a rigid-body solver (coupling::CoupledBodies)
-/// or a prescribed motion. With the predictor-corrector (Settings::time_scheme), Simulation::step
-/// calls advance() after each stage's positions were updated: with final = false once the
-/// particles are at t0 + dt/2 (the loads are those of the stage at t0), with final = true once
-/// they are at t0 + dt (the loads are those of the midpoint stage). With velocity Verlet it calls
-/// advance() once, final = true, with the loads of the last evaluation (at t0), once the fluid is
-/// at t0 + dt, and corrected() after the rates at t0 + dt were evaluated. The driver places its
-/// bodies (Simulation::place_body) at that time.
+/// or a prescribed motion. The time scheme calls advance() after the fluid's positions of a stage
+/// were updated (final = true once they are at t0 + dt, final = false at an intermediate stage),
+/// with the loads of the last evaluation, and corrected() where it evaluates the rates at t0 + dt
+/// after that (each scheme's header says which: time_schemes/*.hpp, docs/time_schemes.md). The
+/// driver places its bodies (Simulation::place_body) at that time.
 template <int D>
 class BodyDriver {
  public:
@@ -38,9 +42,10 @@ class BodyDriver {
   virtual void advance(Simulation<D>& sim, double t0, double dt, bool final) = 0;
   /// Velocity Verlet only: the loads are now those at t0 + dt (Simulation::load); a second-order
   /// driver corrects its bodies' velocities by dt/2 times the change of the load's acceleration
-  /// since advance() (the trapezoidal rule) and places them again. The default does nothing,
-  /// which leaves the bodies' velocities first order in dt.
-  virtual void corrected(Simulation<D>& /*sim*/, double /*t0*/, double /*dt*/) {}
+  /// since advance() (the trapezoidal rule) and places them again. Required: a driver that did
+  /// nothing here would leave its bodies' velocities first order in dt without a word. A driver
+  /// whose motion does not depend on the loads (a prescribed motion) says so with an empty body.
+  virtual void corrected(Simulation<D>& sim, double t0, double dt) = 0;
   /// Called by initialize(true) after a restart restored the bodies' poses (restore_body).
   virtual void restored(Simulation<D>& /*sim*/) {}
   /// What a restart needs beyond the bodies' poses to continue bit for bit (a rigid-body solver's
@@ -148,15 +153,21 @@ class Simulation {
   /// Neighbour lists built since the start (the skin's effect: fewer than steps).
   long long neighbour_builds() const { return builds_; }
 
-  /// Advances one time step (Settings::time_scheme).
+  /// Advances one time step (Settings::time_scheme). Particles may be changed between steps (a
+  /// velocity damped, a body placed, particles added or removed): a scheme that carries the last
+  /// step's rates then has them evaluated afresh at the state as it is, so the change is seen by
+  /// the whole step.
   void step();
 
   /// The density rates of the last evaluation, indexed like the particles.
   const std::vector<Real>& density_rate() const { return drho_; }
-  /// Whether a step starts from the rates of the previous one (velocity Verlet): a checkpoint
-  /// then keeps them (acceleration(), density_rate(), every boundary's load) and a restart gives
-  /// them back with restore_rates() before initialize(true), to continue bit for bit.
-  bool carries_rates() const { return settings_.time_scheme == TimeScheme::velocity_verlet; }
+  /// The time scheme (Settings::time_scheme) that step() takes.
+  const TimeIntegrator<D>& time_scheme() const { return *scheme_; }
+  TimeIntegrator<D>& time_scheme() { return *scheme_; }
+  /// Whether a step starts from the rates of the previous one (the scheme's carries_rates()): a
+  /// checkpoint then keeps them (acceleration(), density_rate(), every boundary's load) and a
+  /// restart gives them back with restore_rates() before initialize(true), to continue bit for bit.
+  bool carries_rates() const { return scheme_->carries_rates(); }
   void restore_rates(std::vector<Vec<D>> accel, std::vector<Real> drho, const std::vector<RigidLoad<D>>& loads);
 
   double time() const { return time_; }
@@ -200,8 +211,6 @@ class Simulation {
   void check_body_overlap(std::int32_t body) const;  // add_body's check against the earlier boundaries
   bool keeps_neighbour_list() const;  // a skin, and no treatment that searches every step
   bool neighbour_list_holds(std::optional<Real> d2max) const;
-  void step_predictor_corrector();
-  void step_velocity_verlet();
   void finish_step();  // after time_ += dt: treatments, Shepard, pressures, checks
   void after_density_update(double t);  // every treatment's hook once the densities moved
   void build_neighbour_list(bool permute);
@@ -216,6 +225,12 @@ class Simulation {
   double sound_dt(double vmax) const;  // dt <= cfl_sound h / (c0 + vmax)
   void shepard_filter();
   void check_state();  // after each step: every particle finite, the fluid in the domain, the crossing flags
+  /// A hash of every particle's position, velocity and density (exact, in any order and for any
+  /// number of threads): the state a step left, to tell whether it was changed before the next.
+  std::uint64_t state_fingerprint() const;
+  /// Rates carried from the last step that no longer describe the particles are evaluated again.
+  void refresh_carried_rates();
+  friend struct detail::StepAccess<D>;
   StageContext<D> context(Boundary<D>& b, double t);
   void body_reactions(Boundary<D>& b);
   void advance_drivers(double t0, double dt, bool final);
@@ -234,21 +249,12 @@ class Simulation {
   std::vector<std::uint8_t> evolves_rho_;   // density integrated in time
   std::vector<Real> p_rho2_;                // p / rho^2
   std::vector<Real> volume_;                // m / rho
-  struct alignas(64) ThreadMaxima {          // one cache line per thread: all write theirs at once
-    Real v2 = 0, a2 = 0, d2 = 0;
-  };
-  // Velocity Verlet's kick: each thread's fluid max |v|^2 and |a|^2 (for dt), and its particles'
-  // max |x - x_ref|^2 (for the kept list's test).
-  std::vector<ThreadMaxima> thread_maxima_;
   std::vector<Mat<D>> kgc_;                 // kernel gradient correction matrices L_i
   std::vector<Vec<D>> wall_force_;          // fluid's force on each virtual particle of a body
   std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
-  std::vector<Vec<D>> x0_, v0_;
-  std::vector<Real> rho0_;
-  // Velocity Verlet: v^n + dt/2 a^n and rho^n + dt/2 drho^n, while the rates at t^n+1 are made.
-  std::vector<Vec<D>> v_half_;
-  std::vector<Real> rho_half_;
+  std::unique_ptr<TimeIntegrator<D>> scheme_;
   bool rates_ready_ = false;  // accel_, drho_ and the loads hold the last evaluation's rates
+  std::uint64_t fingerprint_ = 0;  // state_fingerprint() of the state the last step (or initialize) left
   std::vector<Vec<D>> x_ref_;               // positions the list was built from (with a skin)
   PermuteScratch<D> permute_scratch_;       // the reorders' gather buffers, kept between builds
   long long builds_ = 0;

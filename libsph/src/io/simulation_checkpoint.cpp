@@ -82,6 +82,7 @@ void write_simulation_checkpoint(const std::filesystem::path& file, const Simula
     meta.arrays["rates_density"] = std::move(r);
     meta.arrays["rates_loads"] = std::move(loads);
   }
+  sim.time_scheme().save(meta.arrays);
   const auto flags = sim.crossing_flags();
   meta.arrays["crossing_flags"] = std::vector<double>(flags.begin(), flags.end());
   // What the drivers keep beyond the poses (Bullet's contact points, whose cached impulses warm
@@ -162,6 +163,7 @@ CheckpointMeta read_simulation_checkpoint(const std::filesystem::path& file, Sim
     }
     sim.restore_rates(std::move(accel), std::move(drho), loads);
   }
+  sim.time_scheme().restore(meta.arrays, n);
   if (const auto it = meta.arrays.find("crossing_flags"); it != meta.arrays.end())
     sim.set_crossing_flags(std::vector<std::int32_t>(it->second.begin(), it->second.end()));
   // A checkpoint written before drivers kept a state has none: they start from the poses alone.
