@@ -122,6 +122,7 @@ CaseDefinition<3> floating_box_3d_case() {
   def.defaults.dx = 0.02;
   def.defaults.c0 = 20;  // about 10 sqrt(g depth), as the example
   def.defaults.end_time = 1.0;
+  def.defaults.time_scheme = "velocity_verlet";  // as the 3D dam break, the 3D case the apps ship
   def.declare = [](ParameterSet& p) {
     p.declare_real("tank.length", 0.6, "m", "tank length along x (inner)", 0.01, 1e3);
     p.declare_real("tank.width", 0.6, "m", "tank width along y (inner)", 0.01, 1e3);
@@ -265,6 +266,8 @@ int main(int argc, char** argv) {
       params.set_override("density_diffusion=fourtakas");
       params.set_override("boundary=dynamic");
       params.set_override("kgc=false");
+      // DualSPHysics' Verlet scheme evaluates the rates once per step, as velocity Verlet does.
+      params.set_override("time_scheme=velocity_verlet");
     }
     return bench<2>(def, params, cli, argc, argv, steps, dx, to_end, from);
   });

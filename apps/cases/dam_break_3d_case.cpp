@@ -61,6 +61,10 @@ CaseDefinition<3> dam_break_3d_case() {
   // The dynamic walls (Crespo et al. 2007), the library's default treatment, whose 3D form the
   // hydrostatic test checks; coupled_dynamic runs too (--set boundary=coupled_dynamic).
   def.defaults.boundary = "dynamic";
+  // One evaluation per step: every treatment's row of the sweep clean and the validation tests
+  // within their bounds with it, at half the pair sums (docs/time_schemes.md, *Which scheme each
+  // case ships with*).
+  def.defaults.time_scheme = "velocity_verlet";
   // Without the kernel gradient correction, as the 2D dam break: the probes P1 and P5 read within
   // 2 dx of the floor or the box's edge, where the correction read the wall pressure far below the
   // converged solution in 2D (docs/boundary_treatments.md, "Why these defaults"); and in 3D it is

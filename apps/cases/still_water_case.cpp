@@ -16,6 +16,10 @@ CaseDefinition<2> still_water_case() {
       "Still water in a closed tank (the dam break's column at rest): bottom pressure, wall crossings and "
       "near-wall pressure noise of a boundary treatment.";
   def.defaults.dx = 0.01;
+  // One evaluation per step: every treatment's row of the sweep clean and the validation tests
+  // within their bounds with it, at half the pair sums (docs/time_schemes.md, *Which scheme each
+  // case ships with*).
+  def.defaults.time_scheme = "velocity_verlet";
   def.defaults.c0 = 40;
   def.defaults.end_time = 2.0;
   def.defaults.snapshot_interval = 0.5;

@@ -38,6 +38,10 @@ CaseDefinition<2> water_entry_case() {
   def.defaults.snapshot_times = {0.006, 0.02, 0.03, 0.035, 0.2, 0.26};
   def.defaults.probe_interval = 5e-4;
   def.defaults.boundary = "coupled_dynamic";
+  // One evaluation per step: every treatment's row of the sweep clean and the validation tests
+  // within their bounds with it, at half the pair sums (docs/time_schemes.md, *Which scheme each
+  // case ships with*).
+  def.defaults.time_scheme = "velocity_verlet";
   // Free slip: at Re = V0 D / nu = 3e5 the boundary layer (about D / sqrt(Re) = 0.2 mm) is far
   // below dx, and a no-slip wall with the artificial viscosity acts as a friction of kinematic
   // viscosity alpha c0 h / 8 (5e-3 m^2/s at dx = 1 cm, 5000 times water's) that brakes the

@@ -19,7 +19,7 @@ struct SolverDefaults {
   std::string boundary = "dynamic";
   bool kgc = true;        ///< kernel gradient correction
   bool kgc_walls = true;  ///< KGC also in fluid-wall pairs
-  std::string time_scheme = "velocity_verlet";  ///< sph::TimeScheme by name
+  std::string time_scheme = "predictor_corrector";  ///< by name (sph/time_scheme.hpp); docs/time_schemes.md
   /// The case's defaults of the treatments' options (sph::boundary_treatment_options()), where
   /// they differ from the treatments' own: e.g. the water entry's body preset.
   TreatmentOptions treatment;

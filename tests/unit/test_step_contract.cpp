@@ -5,6 +5,7 @@
 
 #include <sph/geometry.hpp>
 #include <sph/simulation.hpp>
+#include <sph/time_scheme.hpp>
 
 #include <omp.h>
 
@@ -65,7 +66,7 @@ TEST_CASE("step contract: a body driver must implement corrected()", "[step][dri
 TEST_CASE("step contract: a state edited between steps is stepped as the state it now is", "[step][edit]") {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
-  const auto scheme = GENERATE(as<std::string>{}, "predictor_corrector", "velocity_verlet");
+  const auto scheme = GENERATE(from_range(sph::time_scheme_names()));
   INFO("time scheme " << scheme);
   const auto s = free_settings(scheme);
   sph::Simulation<2> edited(s);
@@ -101,7 +102,7 @@ TEST_CASE("step contract: a state edited between steps is stepped as the state i
 TEST_CASE("step contract: particles added between steps are stepped with rates of their own", "[step][resize]") {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
-  const auto scheme = GENERATE(as<std::string>{}, "predictor_corrector", "velocity_verlet");
+  const auto scheme = GENERATE(from_range(sph::time_scheme_names()));
   INFO("time scheme " << scheme);
   auto s = free_settings(scheme);
   s.gravity = Vec<2>(0, Real(-9.81));

@@ -8,6 +8,7 @@
 
 #include <sph/geometry.hpp>
 #include <sph/simulation.hpp>
+#include <sph/time_scheme.hpp>
 
 #include <omp.h>
 
@@ -73,10 +74,10 @@ double error(const State& a, const State& b) {
 
 }  // namespace
 
-TEST_CASE("time schemes: second order in dt on a smooth flow (a rotating free patch)", "[time_scheme][order]") {
+TEST_CASE("time schemes: every registered one is second order in dt on a smooth flow (a rotating free patch)", "[time_scheme][order]") {
   const int saved = omp_get_max_threads();
   omp_set_num_threads(1);
-  const auto scheme = GENERATE(as<std::string>{}, "predictor_corrector", "velocity_verlet");
+  const auto scheme = GENERATE(from_range(sph::time_scheme_names()));
   INFO("time scheme " << scheme);
   // dt0 is 0.3 of the sound limit h / c0 (the shipped cfl_sound is 0.2): the coarsest run is in
   // the range the schemes are used in.

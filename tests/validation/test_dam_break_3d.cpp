@@ -31,7 +31,7 @@ using test::mean_peak;
 
 }  // namespace
 
-TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls, P1 impact at dx = 0.05 m",
+TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls; P1 impact regression at dx = 0.05 m",
           "[validation][dam_break_3d]") {
   const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
   const fs::path out = fs::temp_directory_path() / ("sph_dam_break_3d_" + stamp);
@@ -70,16 +70,15 @@ TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls
   // column's depth (the page has the numbers); the bound leaves room for a better run to come earlier.
   CHECK(when > 0.40);
   CHECK(when < 0.56);
-  // How high: at least 0.8 of the experiment's 10.2 kPa (a run that reads less has lost the impact,
-  // not merely smoothed it); at most 45 kPa, just above the dx = 0.06 m run's 41.9 kPa. Both coarse
-  // runs read 2.6-4 times the experiment: the front meets the face as a blunt block of weakly
-  // compressible water, a water hammer of order rho c0 U = 1000 x 40 x 3 = 120 kPa raw (46.6 kPa
-  // raw peak at dx = 0.05 m), not the experiment's rho U^2 ~ 10 kPa; and at this dx the four face
-  // probes, 0.04 m apart, read nearly the same particles (support 2h = 0.13 m), so P1-P4 peak alike.
-  // The band is wide because the run disagrees with the experiment; it guards against the impact
-  // vanishing or the hammer growing, not against the disagreement the page reports.
-  // The bounds are for dx = 0.05 m: dx = 0.04 m read 50.3 kPa at 0.465 s (the hammer does not
-  // settle with dx at these resolutions).
+  // How high: this is a regression bound, not validation. At this dx the run reads 2.6-4 times the
+  // experiment's 10.2 kPa (docs/dam_break_3d.md): the front meets the face as a blunt block of
+  // weakly compressible water, a water hammer of order rho c0 U = 1000 x 40 x 3 = 120 kPa raw, not
+  // the experiment's rho U^2 ~ 10 kPa, and the four face probes, 0.04 m apart, read nearly the same
+  // particles (support 2h = 0.13 m). Nothing here resolves the experiment's impact, so the bounds
+  // are drawn around this method's own coarse runs (26.9 kPa at dx = 0.05 m, 41.9 kPa at 0.06 m):
+  // at least 0.8 of the experiment's value (a run that reads less has lost the impact), at most
+  // 45 kPa (the hammer has grown past the coarser run's). They guard against a change of the
+  // method, not against the disagreement with the experiment, which the page reports.
   CHECK(peak > 0.8 * 10.2e3);
   CHECK(peak < 45e3);
 }

@@ -11,7 +11,9 @@
 // (raw peaks 265, 216, 397, 455 kPa at dx = 0.04, 0.02, 0.01, 0.005 m). The 10 ms mean reads
 // 139.1, 133.0, 138.0 kPa at dx = 0.04, 0.02, 0.01 m and then 93.6 kPa at 0.005 m: it is not
 // settled (at c0 = 50 m/s: 84.1, 119.5, 127.7, 77.1 kPa), so the test is a guard of the method at
-// the CI resolutions, not a convergence check.
+// the CI resolutions, not a convergence check. There is no measured P1 for this case (the paper
+// shows its own runs only): the peak's bounds are a regression test drawn from this code's own
+// runs, and say so; the crossings are the test's validation (none is allowed).
 #include <catch2/catch.hpp>
 
 #include "cases/dam_break_obstacle_case.hpp"
@@ -69,7 +71,7 @@ ObstacleRun run_obstacle(double dx) {
 
 }  // namespace
 
-TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obstacle, P1 peak at dx = 0.04 and 0.02 m",
+TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obstacle; P1 peak regression at dx = 0.04, 0.02 m",
           "[validation][obstacle]") {
   const ObstacleRun coarse = run_obstacle(0.04);
   const ObstacleRun fine = run_obstacle(0.02);

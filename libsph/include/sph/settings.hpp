@@ -61,8 +61,10 @@ struct Settings {
   Real delta = Real(0.1);           ///< density diffusion coefficient
   int shepard_interval = 0;         ///< re-initialise fluid density by Shepard every n steps (0 = off)
   /// How a step advances the particles: a registered scheme's name (sph/time_scheme.hpp,
-  /// time_scheme_names()).
-  std::string time_scheme = "velocity_verlet";
+  /// time_scheme_names()). The paper's two-stage scheme by default: the one the cases were
+  /// validated with, and the one that lets no particle through a wall in the dam break where the
+  /// one-evaluation velocity Verlet does (docs/time_schemes.md).
+  std::string time_scheme = "predictor_corrector";
   bool adaptive_dt = true;
   double dt = 1.0e-5;               ///< fixed time step [s] when adaptive_dt is false
   Real cfl_sound = Real(0.2);       ///< dt <= cfl_sound h / (c0 + |v|max)

@@ -22,8 +22,10 @@ const std::vector<Registration<D>>& registry() {
        [] { return std::make_unique<PredictorCorrector<D>>(); }},
       {{"velocity_verlet",
         "one evaluation per step: positions by velocity Verlet, velocity and density by the trapezoidal rule, "
-        "the evaluation's state predicted by the Adams-Bashforth slope"},
-       [] { return std::make_unique<VelocityVerlet<D>>(); }},
+        "the evaluation's state predicted by Euler"},
+       [] { return std::make_unique<VelocityVerlet<D>>(VelocityVerlet<D>::Predictor::euler); }},
+      {{"velocity_verlet_ab2", "velocity_verlet with the evaluation's state predicted by the Adams-Bashforth slope"},
+       [] { return std::make_unique<VelocityVerlet<D>>(VelocityVerlet<D>::Predictor::adams_bashforth); }},
   };
   return r;
 }

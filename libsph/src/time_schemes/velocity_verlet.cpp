@@ -28,10 +28,11 @@ void VelocityVerlet<D>::step(Simulation<D>& sim) {
   v_half_.resize(n);
   rho_half_.resize(n);
   thread_maxima_.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  // The rates one step before these, for the predictor's slope; at the first step, or once the
-  // history was dropped, the predictor is Euler's.
-  const bool history = dt_prev_ > 0 && accel_prev_.size() == n && drho_prev_.size() == n;
-  if (!history) {
+  // The rates one step before these, for the Adams-Bashforth slope; with the Euler predictor, at
+  // the first step, or once the history was dropped, the slope is 0 (Euler's).
+  const bool history = predictor_ == Predictor::adams_bashforth && dt_prev_ > 0 && accel_prev_.size() == n &&
+                       drho_prev_.size() == n;
+  if (!history && predictor_ == Predictor::adams_bashforth) {
     accel_prev_ = accel;
     drho_prev_ = drho;
   }
@@ -72,12 +73,14 @@ void VelocityVerlet<D>::step(Simulation<D>& sim) {
     for (std::size_t i = first; i < end; ++i) {
       if (evolves[i]) {
         rho_half_[i] = P.rho[i] + half * drho[i];
-        P.rho[i] = rho_half_[i] + half * (drho[i] + slope * (drho[i] - drho_prev_[i]));
+        const Real rate = history ? drho[i] + slope * (drho[i] - drho_prev_[i]) : drho[i];
+        P.rho[i] = rho_half_[i] + half * rate;
       }
       if (P.kind[i] == Kind::fluid) {
         v_half_[i] = P.v[i] + half * accel[i];
         P.x[i] += full * v_half_[i];
-        P.v[i] = v_half_[i] + half * (accel[i] + slope * (accel[i] - accel_prev_[i]));
+        const Vec<D> rate = history ? Vec<D>(accel[i] + slope * (accel[i] - accel_prev_[i])) : accel[i];
+        P.v[i] = v_half_[i] + half * rate;
         P.p[i] = eos.pressure(P.rho[i]);
       }
       if (track) d2max = std::max(d2max, (P.x[i] - x_ref[i]).squaredNorm());
@@ -87,8 +90,10 @@ void VelocityVerlet<D>::step(Simulation<D>& sim) {
   s.set_dt(dt);
   // These rates become the previous ones; the evaluation overwrites every entry of the rates
   // (the other buffers, swapped in).
-  accel_prev_.swap(accel);
-  drho_prev_.swap(drho);
+  if (predictor_ == Predictor::adams_bashforth) {
+    accel_prev_.swap(accel);
+    drho_prev_.swap(drho);
+  }
   std::optional<Real> d2max;  // the list test's max, exact in any order
   if (track) {
     d2max = 0;
