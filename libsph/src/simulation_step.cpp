@@ -67,8 +67,7 @@ void Simulation<D>::step() {
   refresh_carried_rates();
   scheme_->step(*this);
   PhaseTimer timer(phase_times_, Phase::crossings);
-  check_state();
-  if (carries_rates()) fingerprint_ = state_fingerprint();
+  check_state();  // also the fingerprint of the state the step left, where the scheme carries rates
 }
 
 template <int D>
@@ -95,27 +94,35 @@ void Simulation<D>::refresh_carried_rates() {
   scheme_->forget();
 }
 
+namespace {
+
+/// Particle i's share of Simulation::state_fingerprint: its position, velocity and density mixed
+/// by multiplication with its index.
 template <int D>
-std::uint64_t Simulation<D>::state_fingerprint() const {
-  const auto& P = particles_;
-  const std::size_t n = P.size();
-  // Each particle's numbers mixed by multiplication, the particles summed modulo 2^64: a sum of
-  // integers is exact in any order, so the same for any thread count and split.
+std::uint64_t particle_hash(const ParticleSet<D>& P, std::size_t i) {
   auto bits = [](auto v) {
     if constexpr (sizeof(v) == 8) return std::bit_cast<std::uint64_t>(v);
     else return std::uint64_t(std::bit_cast<std::uint32_t>(v));
   };
+  std::uint64_t w = 0x9E3779B97F4A7C15ull * (2 * std::uint64_t(i) + 1);
+  for (int d = 0; d < D; ++d) {
+    w = (w ^ bits(P.x[i][d])) * 0x100000001B3ull;
+    w = (w ^ bits(P.v[i][d])) * 0x100000001B3ull;
+  }
+  w = (w ^ bits(P.rho[i])) * 0x100000001B3ull;
+  return w ^ (w >> 29);
+}
+
+}  // namespace
+
+template <int D>
+std::uint64_t Simulation<D>::state_fingerprint() const {
+  // The particles' hashes summed modulo 2^64: a sum of integers is exact in any order, so the
+  // same for any thread count and split.
+  const std::size_t n = particles_.size();
   std::uint64_t sum = 0;
 #pragma omp parallel reduction(+ : sum)
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
-    std::uint64_t w = 0x9E3779B97F4A7C15ull * (2 * std::uint64_t(i) + 1);
-    for (int d = 0; d < D; ++d) {
-      w = (w ^ bits(P.x[i][d])) * 0x100000001B3ull;
-      w = (w ^ bits(P.v[i][d])) * 0x100000001B3ull;
-    }
-    w = (w ^ bits(P.rho[i])) * 0x100000001B3ull;
-    sum += w ^ (w >> 29);
-  }
+  for (auto [i, end] = split_.range(n); i < end; ++i) sum += particle_hash(particles_, i);
   return sum;
 }
 
@@ -185,11 +192,16 @@ void Simulation<D>::check_state() {
   const Vec<D> lo = settings_.domain_lo, hi = settings_.domain_hi;
   Real nonfinite = 0;
   bool outside = false;
-#pragma omp parallel reduction(+ : nonfinite) reduction(|| : outside)
+  // The fingerprint of the state the step left (state_fingerprint's sum, in this pass), for a
+  // scheme that carries the step's rates into the next (refresh_carried_rates).
+  const bool fingerprint = carries_rates();
+  std::uint64_t print = 0;
+#pragma omp parallel reduction(+ : nonfinite, print) reduction(|| : outside)
   {
     Real z = 0;
     Vec<D> below = Vec<D>::Zero(), above = Vec<D>::Zero();  // how far fluid lies past lo and hi
     for (auto [i, end] = split_.range(n); i < end; ++i) {
+      if (fingerprint) print += particle_hash(P, i);
       z += (P.x[i].sum() + P.v[i].sum() + P.rho[i] + P.p[i]) * Real(0);
       const Real fluid = P.kind[i] == Kind::fluid ? Real(1) : Real(0);
       below = below.cwiseMax(fluid * (lo - P.x[i]));
@@ -208,6 +220,7 @@ void Simulation<D>::check_state() {
       inside_recent_[P.id[i]] = 1;
     }
   }
+  if (fingerprint) fingerprint_ = print;
   if (nonfinite == 0 && !outside) return;
   std::size_t bad = n;
   for (std::size_t i = 0; i < n && bad == n; ++i) {
