@@ -31,7 +31,7 @@ using test::mean_peak;
 
 }  // namespace
 
-TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls; P1 impact regression at dx = 0.05 m",
+TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls, P1 impact regression at dx = 0.05 m",
           "[validation][dam_break_3d]") {
   const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
   const fs::path out = fs::temp_directory_path() / ("sph_dam_break_3d_" + stamp);

@@ -71,7 +71,7 @@ ObstacleRun run_obstacle(double dx) {
 
 }  // namespace
 
-TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obstacle; P1 peak regression at dx = 0.04, 0.02 m",
+TEST_CASE("dam break against a sharp-edged obstacle: no particle enters the obstacle, P1 peak regression at dx = 0.04 and 0.02 m",
           "[validation][obstacle]") {
   const ObstacleRun coarse = run_obstacle(0.04);
   const ObstacleRun fine = run_obstacle(0.02);
