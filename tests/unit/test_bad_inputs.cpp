@@ -68,7 +68,7 @@ TEST_CASE("bad case files: exit 2, one message naming the file, key and value, n
   }
 }
 
-TEST_CASE("bad checkpoints given to --restart: exit 2 naming the file; the run's folder is left as it was",
+TEST_CASE("bad checkpoints given to --restart: exit 2 naming the file, the run's folder left as it was",
           "[bad_inputs]") {
   const std::string dam_break = SPH_DAM_BREAK_APP, water_entry = SPH_WATER_ENTRY_APP, dam_break_3d = SPH_DAM_BREAK_3D_APP;
   const std::vector<std::string> coarse = {"--set", "dx=0.05", "--set", "end_time=0.02", "--set",

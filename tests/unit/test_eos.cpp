@@ -105,7 +105,7 @@ TEST_CASE("eos: sound_speed_morris takes the largest of its three terms", "[eos]
   }
 }
 
-TEST_CASE("eos: eos_name and parse_eos round trip; unknown names throw", "[eos]") {
+TEST_CASE("eos: eos_name and parse_eos round trip, unknown names throw", "[eos]") {
   for (const auto t : {EosType::linear, EosType::tait}) CHECK(sph::parse_eos(sph::eos_name(t)) == t);
   CHECK(sph::eos_name(EosType::linear) == "linear");
   CHECK(sph::eos_name(EosType::tait) == "tait");

@@ -238,7 +238,7 @@ TEST_CASE("kernel: lattice sums of grad W vanish and the second moment approxima
   }
 }
 
-TEST_CASE("kernel: kernel_name and parse_kernel round trip; unknown names throw", "[kernel]") {
+TEST_CASE("kernel: kernel_name and parse_kernel round trip, unknown names throw", "[kernel]") {
   for (const auto t : all_kernels) CHECK(sph::parse_kernel(sph::kernel_name(t)) == t);
   CHECK(sph::kernel_name(KernelType::cubic_spline) == "cubic_spline");
   CHECK(sph::kernel_name(KernelType::wendland_c2) == "wendland_c2");

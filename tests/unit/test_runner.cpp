@@ -256,7 +256,7 @@ TEST_CASE("runner: an output folder that cannot be created is exit code 2, befor
   CHECK_FALSE(fs::exists(out));
 }
 
-TEST_CASE("runner: a full disk stops the run with exit 1 naming the file; the last checkpoint stays readable",
+TEST_CASE("runner: a full disk stops the run with exit 1 naming the file, the last checkpoint stays readable",
           "[runner]") {
   // A full disk, file by file: the temporary file the next write would create is a link to
   // /dev/full, where every write fails with ENOSPC. For a snapshot that is the first one the
