@@ -79,9 +79,9 @@ TEST_CASE("a cube of density 500 settles at its Archimedes draught in 3D", "[val
   const double draught = surface + a / 2 - sum / n, archimedes = submerged / (a * a);
   INFO("draught " << draught << " m, Archimedes " << archimedes << " m: error " << (draught - archimedes) / a
                   << " a = " << (draught - archimedes) / dx << " dx; tilt at the end " << tilt << " rad");
-  // The issue's bound, 0.05 a = 7.5 mm = 0.4 dx here. Measured -0.015 a (the cube floats 0.12 dx
-  // high; 51 s on two loaded cores) with velocity Verlet, +0.022 a (0.18 dx deep) with the
-  // predictor-corrector (167 s on one). The mean over the last second removes the remaining heave
+  // The bound, 0.05 a = 7.5 mm = 0.4 dx here. The test runs the library's default scheme, the
+  // predictor-corrector: measured +0.022 a (0.18 dx deep); velocity Verlet read -0.015 a (the cube
+  // 0.12 dx high). The mean over the last second removes the remaining heave
   // oscillation (period about 0.6 s). The bias is a fraction of dx, so at coarse dx it is a large
   // part of the bound: at a/dx = 6 (dx = 0.025 m, where this test ran before) velocity Verlet read
   // -0.053 a, its cube at rest from 1.5 s, and the predictor-corrector -0.032 a, its cube still
