@@ -25,6 +25,10 @@ CaseDefinition<2> dam_break_obstacle_case() {
       "Dam break against a sharp-edged obstacle (Liu, Shao & Chang 2012, sec. 5.2): pressure at P1, P2 on the "
       "obstacle's 45-degree face; lengths in units of obstacle.height (Ho).";
   def.defaults.dx = 0.01;
+  // One evaluation per step, as before the schemes were chosen case by case: its validation test
+  // passes with it; the sweep of its five treatments with either scheme is still to be run
+  // (docs/time_schemes.md, *Which scheme each case ships with*).
+  def.defaults.time_scheme = "velocity_verlet";
   // Twice the paper's 50 m/s (section 5.2): the jet off the apex reaches 10-15 m/s, a Mach number of
   // 0.2-0.3 at c0 = 50, and a particle striking a wall at U runs about U h / c0 into it before the
   // wall's pressure stops it; at 50 m/s both treatments let a particle in at dx = 0.01 m, at 100 m/s

@@ -157,7 +157,7 @@ const std::vector<Registration<D>>& registry() {
        }},
       {"ghost_mirror",
        {slip_option,
-        word_option("image_contact", {"off", "on"}, "on",
+        word_option("image_contact", {"off", "on"}, "off",
                     "each fluid particle closer to a wall than dx/2 is also pushed off it by the contact form of the "
                     "soft repulsive force from its own image (eq 15 less its value at dx; zero for fluid at rest)")},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {

@@ -36,7 +36,7 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   /// which is then closer than dx: the pair's pressure force vanishes as the two meet at the wall
   /// (grad W -> 0 as r -> 0), and this spring is what is left to stop a particle pushed there.
   /// Zero for fluid at rest, whose first row is dx/2 from the wall (its image dx away).
-  explicit GhostMirrorBoundary(bool no_slip, bool image_contact = true)
+  explicit GhostMirrorBoundary(bool no_slip, bool image_contact = false)
       : no_slip_(no_slip), image_contact_(image_contact) {}
   std::string_view name() const override { return "ghost_mirror"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
