@@ -6,8 +6,8 @@ and the phase error of the physical mode.
 predictor_corrector (midpoint): y1 = y + z (y + z/2 y), g = 1 + z + z^2/2.
 velocity_verlet evaluates once per step, at the predicted state, and reuses that rate at the next
 step's start: f_n = i w y*_n, y_{n+1} = y_n + dt/2 (f_n + f_{n+1}), y*_{n+1} from a predictor:
-  Euler:            y*_{n+1} = y_n + dt f_n                (2 x 2 recurrence)
-  Adams-Bashforth:  y*_{n+1} = y_n + dt (3/2 f_n - 1/2 f_{n-1})  (3 x 3; the library's)
+  Euler:            y*_{n+1} = y_n + dt f_n                (2 x 2; velocity_verlet)
+  Adams-Bashforth:  y*_{n+1} = y_n + dt (3/2 f_n - 1/2 f_{n-1})  (3 x 3; velocity_verlet_ab2)
 """
 import cmath
 
