@@ -33,3 +33,8 @@ add_test(NAME bench_water_entry
   COMMAND $<TARGET_FILE:bench> --case water_entry --steps 3 --threads 1 --set dx=0.02 --set body.diameter=0.11)
 set_tests_properties(bench_water_entry PROPERTIES LABELS unit
   PASS_REGULAR_EXPRESSION "fluid_sums +[0-9.]+.*particle_steps_per_second=[0-9]+")
+
+# docs/cases.md is generated from the apps' --help (scripts/cases_doc.sh); it must match them.
+add_test(NAME cases_doc
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cases_doc.sh ${PROJECT_BINARY_DIR} --check ${PROJECT_SOURCE_DIR}/docs/cases.md)
+set_tests_properties(cases_doc PROPERTIES LABELS docs)
