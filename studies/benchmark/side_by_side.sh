@@ -14,7 +14,7 @@ RUNS=${RUNS:-3}
 OUT=${OUT:-/tmp/side_by_side}
 mkdir -p "$OUT"
 uptime
-DB="--threads 2 --set end_time=1.0 --set kernel=wendland_c2 --set h_over_dx=1.414 --set kgc=false --set alpha=0.01 --set output.figures=false --overwrite"
+DB="--threads 2 --set end_time=1.0 --set kernel=wendland_c2 --set h_over_dx=1.414 --set kgc=false --set alpha=0.01 --set time_scheme=velocity_verlet --set output.figures=false --overwrite"
 for r in $(seq "$RUNS"); do
   for nb in "$@"; do
     name=${nb%%=*}; dir=${nb#*=}

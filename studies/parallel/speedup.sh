@@ -6,7 +6,9 @@
 #   studies/parallel/speedup.sh OLD_BUILD NEW_BUILD [RUNS]      (outputs in out/sp_*)
 set -e
 OLD=$1; NEW=$2; RUNS=${3:-5}
-DAM="--set end_time=1.0 --set kernel=wendland_c2 --set h_over_dx=1.414 --set kgc=false --set alpha=0.01 --set output.figures=false"
+# time_scheme=velocity_verlet: DualSPHysics' Verlet scheme evaluates the rates once per step, as
+# velocity Verlet does (the dam break app ships with the predictor-corrector).
+DAM="--set end_time=1.0 --set kernel=wendland_c2 --set h_over_dx=1.414 --set kgc=false --set alpha=0.01 --set time_scheme=velocity_verlet --set output.figures=false"
 uptime
 for r in $(seq 1 "$RUNS"); do
   for v in old_2 new_2 new_1 old_1; do
