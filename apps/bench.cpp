@@ -3,7 +3,7 @@
 //         [--steps N | --to-end] [--from T] [--threads T] [--dx DX] [--set key=value]...
 // Without --case it times the dam break in the configuration closest to DualSPHysics 5.4's
 // (Wendland C2, h = 1.414 dx, artificial viscosity, density diffusion, dynamic walls, no KGC),
-// the figure docs/benchmark.md has tracked from the start; with --case, the case as its app runs
+// the configuration docs/performance.md compares builds in; with --case, the case as its app runs
 // it (its embedded default, or CASE.toml, plus the --set overrides), bodies and Bullet included.
 // Without --threads it runs once on 1 thread and once on 2. With --from T the case first runs
 // untimed to t = T, so the timing sees a developed flow (from the initial lattice the neighbour

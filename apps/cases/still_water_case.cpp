@@ -95,7 +95,7 @@ CaseDefinition<2> still_water_case() {
                                                          n ? std::sqrt(sum / double(n)) : 0.0, floor / (0.5 * L)};
                             }};
     // The fluid's kinetic energy per metre of depth, sum m v^2 / 2: still water that stays still
-    // lets it decay after the start-up (the reliability issue's 20 s run).
+    // lets it decay after the start-up (docs/reliability.md: 20 s of settled still water).
     TimeSeriesSpec<2> energy{"energy.csv", {"kinetic_energy"}, [](const Simulation<2>& sim) {
                                const auto& P = sim.particles();
                                double e = 0;

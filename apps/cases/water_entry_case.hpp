@@ -33,8 +33,8 @@ PenetrationCurve sun2018_sph_curve(const std::filesystem::path& data_dir);
 double contact_time(const std::vector<double>& t, const std::vector<double>& depth);
 
 /// RMS over the samples with t* = (t - contact_time) sqrt(g/D) in [0, t_star_max] of
-/// (depth/D - Sun's depth/D), divided by Sun's depth/D at t_star_max: the figure of merit of the
-/// issue and of the data README's table. Sun et al.'s curve starts at contact, so a body released
+/// (depth/D - Sun's depth/D), divided by Sun's depth/D at t_star_max: the figure of merit of
+/// docs/water_entry.md and of the data README's table. Sun et al.'s curve starts at contact, so a body released
 /// above the water (body.gap > 0) is compared from its contact on; with body.gap = 0 the contact
 /// time is 0 and t* = t sqrt(g/D).
 double penetration_rms_error(const std::vector<double>& t, const std::vector<double>& depth, double diameter,

@@ -13,8 +13,7 @@
 // beside Archimedes' (mass / (rho0 edge^2)).
 //
 // The default dx = 0.02 m puts 7.5 particles across the cube, 3.75 in its draught and 15 in the
-// water depth: 29,136 particles, 2.5 s of flow in about 9,400 steps; not yet run to its end at
-// this dx (at --dx 0.025, 18,016 particles, it took 3 min 25 s on one loaded core). The cube
+// water depth. The cube
 // floats a fraction of dx too high: at dx = 0.025 m (6 across) this drop gives a draught 0.08 a
 // short of Archimedes' (--tilt 0; --repulsion contact the same), while released at rest near its
 // equilibrium in a smaller tank (tests/validation/test_floating_body_3d.cpp) it comes within
@@ -77,7 +76,7 @@ int main(int argc, char** argv) {
   using sph::Real;
   using sph::Vec;
   // 0.55 m high: tilted by 0.2 rad and released dx above the water the cube's top edge is at
-  // 0.50 m (at 0.45 m, the height until 2026-12-17, it reached into the lid, which add_body now refuses).
+  // 0.50 m, clear of the lid (add_body refuses a body that reaches into a wall).
   const double length = 0.6, width = 0.6, height = 0.55, depth = 0.3, edge = 0.15;
 
   // 1. The SPH side: settings (gravity along -z in 3D), the tank as a fixed boundary.

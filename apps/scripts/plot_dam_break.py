@@ -16,7 +16,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 from sph_data import DATA, G, RHO, read_csv  # noqa: E402
 
 
-# The references each probe is compared with, and where the convention comes from (issue 16):
+# The references each probe is compared with, and where the convention comes from
+# (studies/resolution/results.md):
 # at 0.16 m (P1) the converged 2D solution, De Courcy et al. 2024 (delta-SPH, H/dx = 400, 8.4 mm
 # face) and TrixiParticles' WCSPH run at the same height; Buchner's P1 curve (as digitised from
 # Marrone et al. 2011) at 0.12 m = 0.2 H (P1_buchner), where PySPH and SPHinXsys read it; the low

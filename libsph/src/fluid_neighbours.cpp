@@ -28,7 +28,7 @@ void FluidNeighbours<D>::build(std::span<const std::uint32_t> members, const Nei
   }
   // Where the members do not lie among every thread's particles (particles kept in their lay
   // order, reorder_interval = 0, by a case that lays its walls before its fluid: all the members
-  // in the first thread's range; since session 35 every other run reorders at its first build),
+  // in the first thread's range; every other run reorders at its first build),
   // following the particles would leave the members' loops to one thread. A member
   // weighs 1 plus its fluid neighbours; past half as much again as an even share on one thread,
   // the members are cut by their own work instead, and their lines cross the cores.

@@ -23,10 +23,9 @@ void NeighbourGrid<D>::bin(const std::vector<Vec<D>>& x, Real radius, const Work
   std::int64_t total = 1;  // cells
   // The two passes over the positions (their box, then each one's cell) are shared among the
   // threads, each over the range it owns in the caller's other loops (owners): a position read
-  // here by another core would have to be taken back from it by the owner's next kick (while
-  // one thread binned for both, the other's kick after a build took 67 us against 20 us;
-  // docs/benchmark.md, session 34). The box is a min and a max, exact in any order: the cells are those of a
-  // one-thread bin.
+  // here by another core would have to be taken back from it by the owner's next kick, which
+  // would wait for those lines. The box is a min and a max, exact in any order: the cells are
+  // those of a one-thread bin.
 #pragma omp parallel num_threads(nthreads)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num());
@@ -151,8 +150,8 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
   offsets_.resize(n + 1);
   int team = 1;  // the threads the region got
   // The threads' ranges hold as many particles as their speeds in the last builds allow: on a
-  // virtual machine one core can run a third slower than the other for minutes, and an even
-  // split then leaves the faster one waiting for a third of the build. Each block is joined in
+  // virtual machine one core can run slower than the other for minutes (the host's other work),
+  // and an even split then leaves the faster one waiting for the difference. Each block is joined in
   // particle order below, so the cut changes no entry of the list.
   split_.balance_count(n, nthreads);
 
@@ -212,7 +211,7 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
         std::uint32_t* out = idx.data();
         // About a third of the candidates are kept, in no predictable pattern: every candidate is
         // written and the fill advances only if it is a neighbour, so the loop has no branch to
-        // mispredict (it was 28% of the dam break's time with the branch).
+        // mispredict (a branch kept one time in three at random mispredicts on most candidates).
         for (std::uint32_t s = jb; s < je; ++s) {
           const std::uint32_t j = sorted_[s];
           out[used] = j;

@@ -14,9 +14,8 @@ std::vector<Real> probe_pressures(const ParticleSet<D>& particles, const Kernel<
   // A linear scan (probes are sampled at output intervals, not every pair loop), one for all the
   // points. Each thread reads only the particles of its range of the step's split: a thread that
   // read the others' positions would leave their lines shared in its core, and each core's next
-  // kick, writing the positions it owns, would first have to take them back (in the dam break
-  // the kick after a sample took 68-71 us on both threads against 20 us; docs/benchmark.md,
-  // session 34). Each thread keeps its terms, particle by particle in its range's order; each
+  // kick, writing the positions it owns, would first have to take them back and wait for them.
+  // Each thread keeps its terms, particle by particle in its range's order; each
   // point then adds every thread's terms in thread order, which is the particles' order: the
   // same sums, the same bits as probe_pressure's on any number of threads.
   const Real r2max = kernel.support_radius() * kernel.support_radius();

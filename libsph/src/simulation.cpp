@@ -226,15 +226,14 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   const bool keep = keeps_neighbour_list();
   // The passes over every particle are shared among the threads by the step's split, each over
   // the particles its kicks write: read by one thread for all, the other's positions would have
-  // to be taken back from its cache by its next kick (the second thread's kick after a build
-  // took 67 us against the first's 20 us; docs/benchmark.md, session 34).
+  // to be taken back from its cache by its next kick, which would wait for those lines.
   const std::size_t n = particles_.size();
   if (permute) {
     grid_.bin(particles_.x, radius, split_);
     binned = true;
-    // A kept list is built every few steps, and each time only a few particles (0.6-0.8% in the
-    // dam break) have changed cell: reordering then costs more than the pair loops lose to
-    // the disorder. The reorder waits until 1/32 of the particles are out of cell order. The
+    // A kept list is built every few steps, and each time only a few particles have changed
+    // cell (the skin bounds how far any has moved): reordering then costs more than the pair
+    // loops lose to the disorder. The reorder waits until 1/32 of the particles are out of cell order. The
     // test reads only the positions, the order and the step, so a restart decides as the run did.
     // The first build of a run always reorders: a case's lay order (walls and bodies first, then
     // the fluid row by row) may never reach 1/32 out of order (the water entry's never did), and

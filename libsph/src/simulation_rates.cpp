@@ -191,8 +191,8 @@ void Simulation<D>::evaluate_rates(double t, bool fluid_pressures_set) {
   // coupled_dynamic's hydrostatic virtual pressure) must read p = EOS(rho) of this stage's
   // densities, not those of the step's start, or the wall lags the fluid by half a step. A kick
   // that has just moved the densities makes them in its own pass (fluid_pressures_set), which
-  // spares the threads a region of their own (a fork and a join, 3 us on this project's
-  // two-core machines, every step).
+  // spares the threads a parallel region of their own every step (a fork and a join, costly
+  // beside a loop this short).
   {
     PhaseTimer timer(phase_times_, Phase::virtual_update);
     if (!fluid_pressures_set) {

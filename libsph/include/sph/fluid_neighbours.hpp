@@ -11,12 +11,12 @@
 ///
 /// It also carries the split of the members for the treatments' parallel loops: each thread
 /// takes the members that lie in its range of the particles (WorkSplit::follow). A split of its
-/// own, balanced by the members' fluid neighbours, would cut elsewhere (in the dam break 300-2700
-/// particles past the particles' cut): the wall's
+/// own, balanced by the members' fluid neighbours, would cut elsewhere (the members' work is not
+/// spread like the particles'): the wall's
 /// fields that the member loops write, and the fluid's they read, would then pass between the
 /// cores at every step, and each thread's next loop over its own particles would wait for them.
-/// The ranges are not balanced by the members' work; the threads wait at this loop's end instead
-/// (measured in docs/benchmark.md, session 34). Only where that wait would be large (one
+/// The ranges are not balanced by the members' work; the threads wait at this loop's end instead,
+/// which costs less than lines passing between the cores in every loop. Only where that wait would be large (one
 /// thread's members holding more than one and a half even shares of their work, as when the
 /// particles stay in a lay order with every wall first, reorder_interval = 0) are the
 /// members cut by their own work, 1 plus their fluid neighbours each.

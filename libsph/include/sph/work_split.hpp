@@ -10,8 +10,8 @@
 /// other core's. Each i is still computed by one thread from the same inputs, so the split changes
 /// no bit of the results.
 ///
-/// The ranges also follow the threads' measured speeds. On a virtual machine one core may run a
-/// quarter slower than the other for hundreds of steps (the host's other work), and a split by
+/// The ranges also follow the threads' measured speeds. On a virtual machine one core may run
+/// slower than the other for hundreds of steps (the host's other work), and a split by
 /// work alone then leaves the faster thread waiting at every loop's end. The pair loop records
 /// each thread's time for its range (record); at the next balance each thread's share of the
 /// work is set in proportion to its speed (work per second, smoothed over the balances). Which

@@ -39,8 +39,8 @@ void DynamicBoundary<D>::update_virtual(StageContext<D>& ctx) {
   const auto& members = ctx.members;
   // Each thread over the members among its own particles (FluidNeighbours' split): written by
   // one thread for all, the walls' p and v would leave their lines, which they share with the
-  // other thread's fluid, in the wrong core for its next kick (that thread's kicks took 44 us
-  // against 20 us; docs/benchmark.md, session 35). Each member is written by one thread.
+  // other thread's fluid, in the wrong core, and that thread's next kick would wait to take them
+  // back. Each member is written by one thread.
 #pragma omp parallel
   for (auto [k, end] = ctx.fluid_neighbours.split().range(members.size()); k < end; ++k) {
     const std::uint32_t b = members[k];

@@ -10,7 +10,7 @@
 ///
 /// Why not that loop on one thread: it writes the acceleration of every fluid particle near the
 /// walls, and in cell order half of them belong to the other thread. Its next kick would then
-/// wait for those lines (docs/benchmark.md, session 35). Here each thread takes its range of the
+/// wait for those lines to come back from the core that wrote them. Here each thread takes its range of the
 /// members (the members' split), adds their reactions and keeps its pairs, in member order. Then
 /// each thread adds, from every thread's pairs in thread order (that is, member order), those whose
 /// fluid particle lies in its own range of the step's split: each fluid entry is written by the
