@@ -5,7 +5,7 @@ references, at each dx, for every treatment, and the observed order of convergen
 usage: table.py [--out out] [--H 0.6] [--write]
 --write puts the tables into the docs between their markers instead of printing them: the full
 tables into studies/resolution/results.md, the summary (RMS per treatment and dx) into
-docs/validation.md and README.md.
+docs/validation.md.
 Reads out/res_<treatment>_<dx>/probes.csv (studies/resolution/run.sh). For each run:
 - P1 (y = 0.16 m, 8.4 mm face): mean p* over t* 2.6-2.8, 2.8-3.0, 3.0-3.5, 3.5-4.5, 4.5-5.5 and
   the RMS of their difference from the same windows of De Courcy et al. 2024 (delta-SPH,
@@ -171,8 +171,7 @@ def main():
         return
     root = os.path.join(here, "..", "..")
     write_between(os.path.join(here, "results.md"), full)
-    for doc in ("docs/validation.md", "README.md"):
-        write_between(os.path.join(root, doc), summary)
+    write_between(os.path.join(root, "docs", "validation.md"), summary)
 
 
 BEGIN = "<!-- resolution tables: studies/resolution/table.py --write -->"
