@@ -11,7 +11,7 @@ if [[ "${2:-}" == "--check" ]]; then
   page=${3:?usage: scripts/cases_doc.sh BUILD_DIR --check docs/cases.md}
   generated=$(mktemp)
   trap 'rm -f "$generated"' EXIT
-  "$0" "$build" > "$generated"
+  bash "$0" "$build" > "$generated"
   if ! diff -u "$page" "$generated"; then
     echo "$page differs from the apps' --help: run scripts/cases_doc.sh $build > $page" >&2
     exit 1
