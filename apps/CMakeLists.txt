@@ -10,7 +10,7 @@ add_library(sph_case STATIC ${FRAMEWORK_SOURCES} ${CASE_SOURCES})
 target_include_directories(sph_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(sph_case PUBLIC sph coupling PkgConfig::TOMLPP CLI11::CLI11 PRIVATE sph_warnings)
 target_compile_definitions(sph_case PUBLIC
-  SPH_PYTHON="${SPH_PYTHON}"
+  SPH_PYTHON="${SPH_PYTHON_EXECUTABLE}"
   SPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(app dam_break dam_break_obstacle dam_break_3d still_water water_entry)

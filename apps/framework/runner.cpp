@@ -111,9 +111,11 @@ struct Schedule {
 template <int D>
 class Run {
  public:
-  Run(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt)
-      : def_(def), params_(std::move(params)), opt_(opt), dir_(opt.restart ? *opt.restart : opt.out_dir),
-        xdmf_(dir_ / "particles.xdmf", D), probes_({"t"}) {}
+  Run(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt, RunControl* control)
+      : def_(def), params_(std::move(params)), opt_(opt), control_(control),
+        dir_(opt.restart ? *opt.restart : opt.out_dir), xdmf_(dir_ / "particles.xdmf", D), probes_({"t"}) {
+    if (control_) control_->dir = dir_;
+  }
 
   int execute() {
     // Everything that can be wrong with the input is found before the output folder is touched.
@@ -171,6 +173,7 @@ class Run {
         flush();
         std::cerr << "\nerror: simulation stopped: " << *sim_->failure() << "\n"
                   << "the last state is in " << (dir_ / "particles.xdmf").string() << "\n";
+        if (control_) control_->failure = *sim_->failure();
         return 3;
       }
       const auto output0 = std::chrono::steady_clock::now();
@@ -197,10 +200,20 @@ class Run {
         const double wall = std::chrono::duration<double>(now - wall0).count();
         const double rate = double(sim_->step_count() - step0) / wall;
         const double eta = (end_time - t) / ((t - t0) / wall);
-        std::fprintf(stderr, "[%s] t = %.4f / %.4f s  step %lld  dt %.2e s  %.0f steps/s  %zu particles  ETA %s%s",
+        if (control_ && control_->progress)
+          control_->progress(RunProgress{t, end_time, sim_->step_count(), sim_->last_dt(), rate,
+                                         sim_->particles().size(), eta});
+        else std::fprintf(stderr, "[%s] t = %.4f / %.4f s  step %lld  dt %.2e s  %.0f steps/s  %zu particles  ETA %s%s",
                      def_.name.c_str(), t, end_time, sim_->step_count(), sim_->last_dt(), rate,
                      sim_->particles().size(), clock_text(eta).c_str(), isatty(2) ? "   \r" : "\n");
         std::fflush(stderr);
+      }
+      if (control_ && control_->stop && control_->stop()) {
+        if (last_snapshot_step_ != sim_->step_count()) snapshot();
+        checkpoint();
+        std::fprintf(stderr, "\n[%s] stopped at t = %.4f s (step %lld); --restart %s continues it\n",
+                     def_.name.c_str(), sim_->time(), sim_->step_count(), dir_.string().c_str());
+        return 130;
       }
     }
     if (last_snapshot_step_ != sim_->step_count()) snapshot();
@@ -350,6 +363,7 @@ class Run {
   const CaseDefinition<D>& def_;
   ParameterSet params_;
   RunOptions opt_;
+  RunControl* control_ = nullptr;
   fs::path dir_;
   std::unique_ptr<Simulation<D>> sim_;
   io::XdmfSeries xdmf_;
@@ -372,36 +386,41 @@ int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
     CommandLine cli(def.name, def.description);
     cli.options.out_dir = fs::path("out") / def.name;
     if (auto rc = cli.parse(argc, argv, params)) return *rc;
-    if (cli.options.restart) {
-      // A restart continues the run's own case; --set may still change e.g. end_time.
-      if (cli.options.case_file)
-        throw CaseError("--restart continues the case stored in '" + (*cli.options.restart / "case.toml").string() +
-                        "'; do not give a case file as well");
-      const fs::path dir = *cli.options.restart;
-      if (!fs::exists(dir / "checkpoint.h5") || !fs::exists(dir / "case.toml"))
-        throw CaseError("--restart '" + dir.string() +
-                        "': not the output folder of a run (it needs checkpoint.h5 and case.toml)");
-      params = case_parameters(def);
-      params.load_file(dir / "case.toml");
-      // A run stored before time_scheme existed ran the predictor-corrector: it continues with it
-      // (the default is now velocity Verlet), unless --set says otherwise.
-      // (Every key a run had is written to its case.toml, so one not set there is one the code
-      // did not have then.)
-      if (!params.is_set("time_scheme")) params.set_override("time_scheme=predictor_corrector");
-      for (const auto& s : cli.options.sets) params.set_override(s);
-    }
-    // The case's own checks (a column longer than its tank, a body through a wall) name keys
-    // and values; with_origins adds the file and line or the --set each came from.
-    const ParameterSet given = params;
-    try {
-      if (def.derive) def.derive(params);
-      if (cli.options.threads > 0) omp_set_num_threads(cli.options.threads);
-      Run<D> run(def, std::move(params), cli.options);
-      return run.execute();
-    } catch (const CaseError& e) {
-      throw CaseError(given.with_origins(e.what()));
-    }
+    return run_case(def, std::move(params), cli.options);
   });
+}
+
+template <int D>
+int run_case(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt, RunControl* control) {
+  if (opt.restart) {
+    // A restart continues the run's own case; --set may still change e.g. end_time.
+    if (opt.case_file)
+      throw CaseError("--restart continues the case stored in '" + (*opt.restart / "case.toml").string() +
+                      "'; do not give a case file as well");
+    const fs::path dir = *opt.restart;
+    if (!fs::exists(dir / "checkpoint.h5") || !fs::exists(dir / "case.toml"))
+      throw CaseError("--restart '" + dir.string() +
+                      "': not the output folder of a run (it needs checkpoint.h5 and case.toml)");
+    params = case_parameters(def);
+    params.load_file(dir / "case.toml");
+    // A run stored before time_scheme existed ran the predictor-corrector: it continues with it
+    // (the default is now velocity Verlet), unless --set says otherwise.
+    // (Every key a run had is written to its case.toml, so one not set there is one the code
+    // did not have then.)
+    if (!params.is_set("time_scheme")) params.set_override("time_scheme=predictor_corrector");
+    for (const auto& s : opt.sets) params.set_override(s);
+  }
+  // The case's own checks (a column longer than its tank, a body through a wall) name keys
+  // and values; with_origins adds the file and line or the --set each came from.
+  const ParameterSet given = params;
+  try {
+    if (def.derive) def.derive(params);
+    if (opt.threads > 0) omp_set_num_threads(opt.threads);
+    Run<D> run(def, std::move(params), opt, control);
+    return run.execute();
+  } catch (const CaseError& e) {
+    throw CaseError(given.with_origins(e.what()));
+  }
 }
 
 template ParameterSet case_parameters<2>(const CaseDefinition<2>&);
@@ -410,5 +429,7 @@ template std::vector<ProbePoint<2>> probe_points<2>(const ParameterSet&);
 template std::vector<ProbePoint<3>> probe_points<3>(const ParameterSet&);
 template int run_case<2>(const CaseDefinition<2>&, int, char**);
 template int run_case<3>(const CaseDefinition<3>&, int, char**);
+template int run_case<2>(const CaseDefinition<2>&, ParameterSet, const RunOptions&, RunControl*);
+template int run_case<3>(const CaseDefinition<3>&, ParameterSet, const RunOptions&, RunControl*);
 
 }  // namespace sph::app

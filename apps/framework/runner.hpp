@@ -85,6 +85,38 @@ std::vector<ProbePoint<D>> probe_points(const ParameterSet& params);
 template <int D>
 int run_case(const CaseDefinition<D>& def, int argc, char** argv);
 
+/// A run's progress, as the progress line shows it.
+struct RunProgress {
+  double time = 0, end_time = 0;
+  long long step = 0;
+  double dt = 0;
+  double steps_per_second = 0;
+  std::size_t particles = 0;
+  double eta_seconds = 0;  ///< wall seconds left at the rate so far
+};
+
+/// What a caller that drives a run itself (the Python module) hooks into it; every member is
+/// optional.
+struct RunControl {
+  /// Called instead of printing the progress line, every output.progress_interval wall seconds.
+  std::function<void(const RunProgress&)> progress;
+  /// Polled after every step (once its output is written): true stops the run there, with the
+  /// time series and a checkpoint written (so that --restart continues it); run_case then
+  /// returns 130.
+  std::function<bool()> stop;
+  /// Set by the run: the output folder, and the message when the simulation stopped (exit 3).
+  std::filesystem::path dir;
+  std::string failure;
+};
+
+/// The run behind run_case(def, argc, argv) once the command line is read: `params` holds the
+/// case's keys (case_parameters) with opt.case_file and every assignment of opt.sets applied; a
+/// restart reads the stored case again and applies opt.sets over it. Throws CaseError for bad
+/// input, before anything is written; returns 0 (done), 3 (the simulation stopped) or 130
+/// (control->stop).
+template <int D>
+int run_case(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt, RunControl* control = nullptr);
+
 /// Runs the python plot script apps/<script> with the given arguments (the interpreter found at
 /// configure time); prints a warning and returns false when it fails.
 bool run_plot_script(const std::string& script, const std::vector<std::string>& args);
