@@ -6,6 +6,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev libbullet-dev libhdf5-dev catch2 libtomlplusplus-dev libcli11-dev
   python3-matplotlib python3-h5py python3-numpy
+  python3-dev python3-pybind11 python3-pytest
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -38,3 +38,25 @@ set_tests_properties(bench_water_entry PROPERTIES LABELS unit
 add_test(NAME cases_doc
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/cases_doc.sh ${PROJECT_BINARY_DIR} --check ${PROJECT_SOURCE_DIR}/docs/cases.md)
 set_tests_properties(cases_doc PROPERTIES LABELS docs)
+
+# The Python module's tests (tests/python, pytest), one ctest entry per file, label python: the
+# module from the build tree, and the apps they compare with. Registered when the module is built
+# and its interpreter has pytest (Debian: python3-pytest).
+if(TARGET sph_python)
+  execute_process(COMMAND ${SPH_PYTHON_INTERPRETER} -c "import pytest" RESULT_VARIABLE SPH_PYTEST_RC
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(SPH_PYTEST_RC EQUAL 0)
+    file(GLOB PYTHON_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+    foreach(test ${PYTHON_TESTS})
+      get_filename_component(name ${test} NAME_WE)
+      add_test(NAME "python: ${name}"
+        COMMAND ${SPH_PYTHON_INTERPRETER} -m pytest -q -p no:cacheprovider ${test}
+        WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+      set_tests_properties("python: ${name}" PROPERTIES LABELS python ENVIRONMENT
+        "PYTHONPATH=${SPH_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=1;SPH_WATER_ENTRY_APP=$<TARGET_FILE:water_entry>;SPH_FLOATING_BOX_APP=$<TARGET_FILE:floating_box>")
+    endforeach()
+  else()
+    message(STATUS "SPH_PYTHON: ${SPH_PYTHON_INTERPRETER} has no pytest: the Python tests are not registered "
+                   "(Debian: apt-get install python3-pytest)")
+  endif()
+endif()

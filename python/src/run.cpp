@@ -98,7 +98,8 @@ py::list case_keys(const std::string& name) {
   return std::visit(
       [](const auto& def) {
         py::list out;
-        for (const auto& s : app::case_parameters(def).specs()) {
+        const app::ParameterSet params = app::case_parameters(def);
+        for (const auto& s : params.specs()) {
           py::dict d;
           d["key"] = s.key;
           d["type"] = type_name(s.type);

@@ -295,6 +295,9 @@ class PySimulation {
       index = bodies_->attach(*sim_, rb, name, std::move(tr), solid, motion);
     } catch (const std::invalid_argument& e) {
       throw app::CaseError(e.what());
+    } catch (const std::exception&) {
+      error_->rethrow();  // a Python error in pose(t)
+      throw;
     }
     solids_.push_back(solid);
     Body<D> b{index, name, &rb, kinematic};
@@ -413,8 +416,10 @@ class PySimulation {
 
   py::dict body_state(const Body<D>& b) const {
     const auto& boundary = sim_->boundaries().at(std::size_t(b.index));
-    // The Bullet body's centre-of-mass transform and velocities (what coupling::pose_of reads).
-    const RigidPose<D> q = b.rigid ? coupling::pose_of<D>(*b.rigid) : boundary.pose;
+    // A dynamic body: the Bullet body's centre-of-mass transform and velocities (what
+    // coupling::pose_of reads); a kinematic one: the pose its function gave (Bullet's velocity of
+    // a kinematic body is the mean over the step).
+    const RigidPose<D> q = b.rigid && !b.kinematic ? coupling::pose_of<D>(*b.rigid) : boundary.pose;
     const auto& load = boundary.load;
     py::dict d;
     d["centre"] = list<D>(q.centre);

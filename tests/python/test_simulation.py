@@ -1,0 +1,163 @@
+"""The library from Python: Simulation2D/3D, walls, fluid, bodies, the particle fields."""
+import math
+import pathlib
+import sys
+
+import numpy as np
+import pytest
+
+import sph
+from conftest import REPO, run_app
+
+sys.path.insert(0, str(REPO / "examples" / "python"))
+import floating_box  # noqa: E402  (the example a user copies)
+
+
+def still_water(dx=0.05, **keys):
+    sim = sph.Simulation2D(domain=((-0.5, -0.5), (1.5, 1.5)), dx=dx, **keys)
+    tank = sph.box_tank((0, 0), (1.0, 1.0), 3 * sim.h)
+    sim.add_wall("tank", tank, "dynamic")
+    n = sim.fill_box((0, 0), (1.0, 0.5))
+    sim.set_hydrostatic(0.5)
+    return sim, n
+
+
+def test_fields_shapes_dtypes_and_views():
+    sim, n = still_water()
+    assert n == 20 * 10 and sim.fluid_count == n
+    N = sim.size
+    assert sim.x.shape == (N, 2) and sim.x.dtype == np.float64
+    assert sim.v.shape == (N, 2) and sim.v.dtype == np.float64
+    for name in ("rho", "p", "m"):
+        assert getattr(sim, name).shape == (N,) and getattr(sim, name).dtype == np.float64
+    assert sim.kind.dtype == np.uint8 and sim.body.dtype == np.int32 and sim.id.dtype == np.uint32
+    assert sorted(sim.id.tolist()) == list(range(N))
+    fluid = sim.kind == 0
+    assert np.all(sim.body[fluid] == -1) and np.all(sim.body[~fluid] == 0)
+    # Hydrostatic: p = rho0 g (H - y) in the fluid.
+    np.testing.assert_allclose(sim.p[fluid], 1000 * 9.81 * (0.5 - sim.x[fluid, 1]), rtol=1e-12)
+    # A view, not a copy: what is written shows in the simulation.
+    v = sim.v
+    v[fluid, 0] = 0.25
+    assert np.all(sim.v[fluid, 0] == 0.25)
+    assert np.shares_memory(sim.x, sim.x)
+    copies = sim.fields()
+    assert not np.shares_memory(copies["x"], sim.x)
+    sim.step(3)
+    assert sim.step_count == 3 and sim.time > 0
+    # The ids follow the particles through the reorders.
+    assert sorted(sim.id.tolist()) == list(range(N))
+
+
+def test_run_until_and_probe():
+    sim, _ = still_water()
+    steps = sim.run_until(0.01)
+    assert steps == sim.step_count > 0 and sim.time >= 0.01 - 1e-12
+    p = sim.probe([[0.5, 0.1], [0.5, 0.9]])
+    assert p.shape == (2,)
+    assert p[0] == pytest.approx(1000 * 9.81 * 0.4, rel=0.1)
+    assert p[1] == 0  # above the surface: no fluid within 2h
+
+
+def test_bad_keys_and_treatments_raise():
+    with pytest.raises(sph.CaseError, match="did you mean 'kernel'"):
+        sph.Simulation2D(kernal="wendland_c2")
+    with pytest.raises(sph.CaseError, match="dx"):
+        sph.Simulation2D(dx=-1)
+    sim = sph.Simulation2D(dx=0.05)
+    tank = sph.box_tank((0, 0), (1.0, 1.0), 3 * sim.h)
+    with pytest.raises(sph.CaseError, match="dynamic"):
+        sim.add_wall("tank", tank, "no_such_treatment")
+    with pytest.raises(sph.CaseError, match="unknown treatment option 'slipp'"):
+        sim.add_wall("tank", tank, "generalized_wall", slipp="free_slip")
+    with pytest.raises(sph.CaseError):
+        sim.add_wall("tank", tank, "generalized_wall", slip="sticky")
+    assert "dynamic" in sph.treatment_names(2)
+    assert sph.body_treatment_options()["slip"] == "free_slip"
+
+
+def test_floating_box_from_python_matches_the_cpp_example(tmp_path, floating_box_app):
+    # The same box, tank and water as apps/examples/floating_box.cpp, at its coarsest dx and over
+    # its first 0.3 s (the release and the first bounce): the same numbers, as printed.
+    p = run_app("floating_box", "--dx", "0.02", "--end", "0.3", "--out", str(tmp_path / "cpp.csv"))
+    assert p.returncode == 0, p.stderr
+    sim, box = floating_box.build(density=500, dx=0.02)
+    rows = floating_box.run(sim, box, end=0.3, csv=tmp_path / "py.csv")
+    assert len(rows) > 20
+    assert (tmp_path / "py.csv").read_text() == (tmp_path / "cpp.csv").read_text()
+    # It fell into the water and was pushed back: a load on it, and it sank below its start.
+    assert max(r[5] for r in rows) > 10 and rows[-1][2] < rows[0][2]
+
+
+def test_kinematic_body_follows_its_function():
+    sim = sph.Simulation2D(domain=((-0.5, -0.5), (1.5, 1.5)), dx=0.02, c0=20)
+    tank = sph.box_tank((0, 0), (1.0, 0.6), 3 * sim.h)
+    sim.add_wall("tank", tank, "dynamic")
+
+    def pose(t):
+        return (0.5 + 0.05 * math.sin(4 * t), 0.3), 0.5 * t
+
+    paddle = sim.add_body("paddle", "box", size=(0.1, 0.2), pose=pose)
+    assert paddle.kinematic
+    sim.fill_box((0, 0), (1.0, 0.3))
+    sim.set_hydrostatic(0.3)
+    members = sim.body == paddle.index
+    x0 = sim.x[members].copy()
+    ids0 = sim.id[members].copy()
+    sim.run_until(0.05)
+    (cx, cy), angle = pose(sim.time)
+    s = paddle.state()
+    assert s["centre"] == pytest.approx([cx, cy], abs=1e-12)
+    assert s["angle"] == pytest.approx(angle, abs=1e-12)
+    # Velocities from the pose's central differences.
+    assert s["velocity"][0] == pytest.approx(0.05 * 4 * math.cos(4 * sim.time), rel=1e-5)
+    assert s["omega"] == pytest.approx(0.5, rel=1e-5)
+    # Its particles moved rigidly with it: x = c + R(angle) (x0 - c0).
+    order = np.argsort(ids0)
+    now = sim.body == paddle.index
+    x_now = sim.x[now][np.argsort(sim.id[now])]
+    c, sn = math.cos(angle), math.sin(angle)
+    R = np.array([[c, -sn], [sn, c]])
+    expected = np.array([cx, cy]) + (x0[order] - np.array([0.5, 0.3])) @ R.T
+    np.testing.assert_allclose(x_now, expected, atol=1e-9)
+    # And the fluid pushes back on it.
+    assert np.linalg.norm(paddle.force) > 0
+
+
+def test_a_python_error_in_pose_reaches_the_caller():
+    sim = sph.Simulation2D(dx=0.05)
+    sim.add_wall("tank", sph.box_tank((0, 0), (1.0, 1.0), 3 * sim.h), "dynamic")
+    state = {"calls": 0}
+
+    def pose(t):
+        state["calls"] += 1
+        if t > 0.001:
+            raise ZeroDivisionError("my pose")
+        return (0.5, 0.7), 0.0
+
+    sim.add_body("b", "circle", radius=0.1, pose=pose)
+    sim.fill_box((0, 0), (1.0, 0.4))
+    with pytest.raises(ZeroDivisionError, match="my pose"):
+        sim.run_until(0.01)
+    assert state["calls"] > 1
+
+
+def test_dynamic_circle_and_3d_box():
+    sim = sph.Simulation2D(domain=((-0.5, -0.5), (1.5, 1.5)), dx=0.02, c0=20)
+    sim.add_wall("tank", sph.box_tank((0, 0), (1.0, 0.6), 3 * sim.h), "dynamic")
+    ball = sim.add_body("ball", "circle", radius=0.05, density=500, centre=(0.5, 0.45))
+    assert not ball.kinematic and ball.index == 1
+    sim.fill_box((0, 0), (1.0, 0.3))
+    sim.set_hydrostatic(0.3)
+    sim.run_until(0.02)
+    assert ball.velocity[1] < 0  # falling
+
+    s3 = sph.Simulation3D(domain=((-0.5,) * 3, (1.5,) * 3), dx=0.05, c0=20)
+    s3.add_wall("tank", sph.box_tank((0, 0, 0), (0.6, 0.6, 0.6), 3 * s3.h), "dynamic")
+    cube = s3.add_body("cube", "box", size=(0.15, 0.15, 0.15), density=500, centre=(0.3, 0.3, 0.45))
+    s3.fill_box((0, 0, 0), (0.6, 0.6, 0.3))
+    s3.set_hydrostatic(0.3)
+    assert s3.x.shape == (s3.size, 3)
+    s3.step(2)
+    st = cube.state()
+    assert len(st["rotation"]) == 4 and len(st["omega"]) == 3 and len(st["force"]) == 3
