@@ -12,8 +12,9 @@ struct Resources {
   std::filesystem::path data;     ///< data/: experiments/, cases/
 };
 
-/// The resources of the running program: BIN/../share/sph when that holds the scripts (an
-/// installed app), else the source tree's apps/scripts and data.
+/// The resources of the running program: $SPH_SHARE_DIR when set and holding the scripts (the
+/// installed Python module sets it to its PREFIX/share/sph), else BIN/../share/sph when that holds
+/// the scripts (an installed app), else the source tree's apps/scripts and data.
 const Resources& resources();
 
 }  // namespace sph::app

@@ -21,7 +21,14 @@ from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence
 
 import numpy as np
 
-from . import _core
+# Installed (PREFIX/lib/python3.X/site-packages/sph), the cases' figure scripts and reference data
+# are in PREFIX/share/sph, which the runner looks for beside the program (here the interpreter):
+# name it. In a build tree they are read from the source tree.
+_up = pathlib.Path(__file__).resolve().parents
+if len(_up) > 4 and "SPH_SHARE_DIR" not in os.environ and (_up[4] / "share/sph/scripts/sph_data.py").is_file():
+    os.environ["SPH_SHARE_DIR"] = str(_up[4] / "share" / "sph")
+
+from . import _core  # noqa: E402
 
 __all__ = [
     "CaseError", "SimulationError", "run", "Result", "Series", "cases", "case_keys", "case_help",

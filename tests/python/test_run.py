@@ -124,3 +124,38 @@ def test_cases_and_their_keys():
     assert keys["body.density"]["default"] == 1000 and keys["body.density"]["unit"] == "kg/m^3"
     assert keys["dx"]["default"] == 0.005 and keys["dx"]["min"] == 1e-4
     assert "body.density" in sph.case_help("water_entry")
+
+
+CHILD = r"""
+import sys, sph
+def progress(p):
+    print("running", flush=True)
+try:
+    sph.run("water_entry", out=sys.argv[1], threads=1, progress=progress, dx=0.02,
+            **{"output.figures": False, "output.progress_interval": 0.1})
+    print("finished")
+except KeyboardInterrupt:
+    print("interrupted")
+"""
+
+
+def test_ctrl_c_stops_the_run_with_a_checkpoint(tmp_path):
+    # Ctrl-C (SIGINT) once the run has started stepping: KeyboardInterrupt in the caller, and a
+    # checkpoint that restart= continues to the case's end time.
+    import os
+    import signal
+    import subprocess
+    import sys
+
+    out = tmp_path / "we"
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(out)], stdout=subprocess.PIPE, text=True,
+                             env=dict(os.environ, OMP_NUM_THREADS="1"))
+    assert child.stdout.readline().strip() == "running"
+    child.send_signal(signal.SIGINT)
+    rest, _ = child.communicate(timeout=120)
+    assert child.returncode == 0
+    assert rest.split()[-1] == "interrupted"
+    assert (out / "checkpoint.h5").exists() and not (out / "summary.toml").exists()
+    r = sph.run("water_entry", restart=out, threads=1)
+    assert r.summary["restarted"] is True
+    assert r.penetration["t"][-1] == pytest.approx(0.26, abs=1e-3)

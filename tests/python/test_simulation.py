@@ -161,3 +161,57 @@ def test_dynamic_circle_and_3d_box():
     s3.step(2)
     st = cube.state()
     assert len(st["rotation"]) == 4 and len(st["omega"]) == 3 and len(st["force"]) == 3
+
+
+def by_id(sim, field):
+    return sim.field(field)[np.argsort(sim.id)].copy()
+
+
+def test_checkpoint_continues_bit_for_bit(tmp_path):
+    a, _ = still_water()
+    a.step(5)
+    a.write_checkpoint(tmp_path / "c.h5")
+    a.step(5)
+    b, _ = still_water()
+    b.read_checkpoint(tmp_path / "c.h5")
+    assert b.step_count == 5
+    b.step(5)
+    assert b.time == a.time
+    np.testing.assert_array_equal(by_id(b, "x"), by_id(a, "x"))
+    np.testing.assert_array_equal(by_id(b, "rho"), by_id(a, "rho"))
+    a.write_snapshot(tmp_path / "s.h5")
+    assert (tmp_path / "s.h5").stat().st_size > 0
+
+
+def test_the_gil_is_released_while_stepping():
+    # Another Python thread runs while run_until steps: it waits for the main thread to be inside
+    # the steps (the first progress call, after every step here), then marks a flag, which the
+    # following progress calls see. With the GIL held through the steps (and no forced switch)
+    # it could not run before run_until returned.
+    import threading
+
+    sim, _ = still_water(dx=0.02)
+    started, ran = threading.Event(), threading.Event()
+
+    def other():
+        started.wait()
+        ran.set()
+
+    seen = []
+
+    def progress(t, step):
+        started.set()
+        seen.append(ran.is_set())
+
+    # No forced switches: the other thread gets the GIL only when the main thread lets it go.
+    interval = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    try:
+        thread = threading.Thread(target=other)
+        thread.start()
+        sim.run_until(0.02, progress=progress, every=0.0)
+        started.set()
+        thread.join()
+    finally:
+        sys.setswitchinterval(interval)
+    assert len(seen) > 3 and any(seen)
