@@ -17,6 +17,7 @@ import math
 import numbers
 import os
 import pathlib
+import warnings
 from typing import Any, Callable, Dict, Iterable, List, Optional, Sequence
 
 import numpy as np
@@ -123,7 +124,9 @@ class Series:
         path = pathlib.Path(path)
         with open(path) as f:
             header = f.readline().strip().split(",")
-        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, dtype=np.float64)
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # a series with no rows yet: "empty input"
+            data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2, dtype=np.float64)
         if data.size == 0:
             data = np.zeros((0, len(header)))
         return cls(header, data, path)
