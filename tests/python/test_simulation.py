@@ -215,3 +215,19 @@ def test_the_gil_is_released_while_stepping():
     finally:
         sys.setswitchinterval(interval)
     assert len(seen) > 3 and any(seen)
+
+
+def test_the_water_entry_built_in_python_is_the_case(tmp_path, water_entry_app):
+    # examples/python/water_entry_library.py lays the case from the library; over the first
+    # 0.05 s at dx = 0.02 m (the entry's first 100 samples) its depths are the app's, bit for bit.
+    import water_entry_library as we
+
+    p = run_app("water_entry", "--out", str(tmp_path / "app"), "--set", "dx=0.02", "--set", "end_time=0.05",
+                "--set", "output.figures=false")
+    assert p.returncode == 0, p.stderr
+    app = sph.Series.load(tmp_path / "app" / "penetration.csv")
+    sim, cylinder, s2c = we.build(dx=0.02)
+    rows = np.array(we.run(sim, cylinder, s2c, end=0.05))
+    assert rows.shape == app.array.shape == (101, 2)
+    np.testing.assert_array_equal(rows, app.array)
+    assert rows[-1, 1] > 0.05
