@@ -1,0 +1,148 @@
+#!/usr/bin/env python3
+"""Writes docs/validation.md from the runs of studies/validate.sh (stdout).
+
+usage: validation_doc.py OUT SECONDS LOAD_BEFORE LOAD_AFTER THREADS
+OUT holds the runs and the tables the case scripts printed (OUT/<case>.md). The text around the
+tables says what each case is, what it is compared with and which test bounds it in CI; every
+number in this document is in a table or figure the command made.
+"""
+import glob
+import os
+import subprocess
+import sys
+import tomllib
+
+FIG = "figures/validation"
+
+
+def table(out, name):
+    path = os.path.join(out, name + ".md")
+    return open(path).read().strip() if os.path.exists(path) else "(not run)"
+
+
+def wall_seconds(paths):
+    total = 0.0
+    for p in paths:
+        for s in glob.glob(os.path.join(p, "summary*.toml")):
+            with open(s, "rb") as f:
+                total += tomllib.load(f).get("wall_seconds", 0.0)
+    return total
+
+
+def figure(name, alt):
+    return f"![{alt}]({FIG}/{name})" if os.path.exists(os.path.join("docs", FIG, name)) else ""
+
+
+def main():
+    out, seconds, before, after, threads = sys.argv[1:6]
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    cost = {
+        "water entry": wall_seconds(glob.glob(os.path.join(out, "water_entry", "*"))),
+        "dam break": wall_seconds(glob.glob(os.path.join(out, "res_*"))),
+        "still water": wall_seconds(glob.glob(os.path.join(out, "still_water_*"))),
+        "obstacle": wall_seconds(glob.glob(os.path.join(out, "obstacle_*"))),
+        "3D dam break": wall_seconds([os.path.join(out, "d3b_default")]),
+    }
+    w = sys.stdout.write
+    w(f"""# Validation
+
+This page is written by one command, from the repository root after building:
+
+```sh
+studies/validate.sh build            # the runs go to out/validate; a second call resumes
+```
+
+Every table and figure below comes from its runs, made with each case's shipped defaults: only
+`dx`, `end_time` and the keys a row names are set on the command line (each case's defaults and
+why: `<app> --help`, `docs/time_schemes.md` for the time scheme each case ships with). The tests
+that bound these numbers in CI run coarser versions of the same cases; each section names them.
+
+Written from commit `{commit}` with {threads} threads per run, one run at a time, on the project's
+two-core machine (load average {before} before, {after} after): {int(seconds)} s in all, of which
+the runs' time stepping took {cost['water entry']:.0f} s (water entry), {cost['dam break']:.0f} s
+(dam break), {cost['obstacle']:.0f} s (obstacle), {cost['3D dam break']:.0f} s (3D dam break) and
+{cost['still water']:.0f} s (still water).
+
+## Water entry of a cylinder (paper section 5.3)
+
+A cylinder, D = 0.11 m, neutrally buoyant, enters still water at 2.955 m/s (Greenhow & Lin 1983),
+two-way coupled with Bullet. The quantity is the depth of its lowest point below the undisturbed
+surface, over t* = t sqrt(g/D) from first contact. The references are digitised curves from Sun et
+al. 2018 (Appl. Ocean Res.): their delta+-SPH at D/dx = 200, their BEM solution, and Greenhow &
+Lin's points as they re-plot them (`data/experiments/`, sources in each file's first line). The
+digitisation's step is 1/192 D in depth and 1/312 in t*; two of the experiment's points lie beyond
+free flight and are not used.
+
+The study (`studies/water_entry/convergence.sh`, tables by `studies/water_entry/convergence.py`):
+the default case (water 2.0 m x 0.5 m) at D/dx = 11, 22 (the default dx) and 44; the tank of
+1.0 m x 0.3 m that other codes use at D/dx = 11, 22, 44 and, to t* = 1, 88; then one change at a
+time at D/dx = 22.
+
+{figure("water_entry_convergence.png", "depth/D against t* at each resolution, the extrapolation and the references")}
+
+{table(out, "water_entry")}
+
+{open(os.path.join(out, "water_entry_findings.md")).read().strip() if os.path.exists(os.path.join(out, "water_entry_findings.md")) else ""}
+
+In CI: `tests/validation/test_water_entry.cpp` runs D/dx = 11 and bounds its error against the
+reference this study supports (the bound and its reason are beside the assertion).
+
+## Dam break (Buchner 2002; paper section 5.1)
+
+A water column 0.6 m high and 1.2 m long collapses in a tank 3.22 m long. The wall pressure P1 at
+0.16 m on the right wall, as p* = p / (rho g H) over t* = t sqrt(g/H), is compared window by window
+with De Courcy et al. 2024's delta-SPH at H/dx = 400 read at the same height (the converged 2D
+answer there), and Buchner's experiment at its own probes. The default walls (`generalized_wall`)
+at dx = 0.02, 0.01 and 0.005 m to t* = 5.66.
+
+{table(out, "dam_break")}
+
+{figure("dam_break_P1.png", "P1 against t* at dx = 0.01 m")}
+{figure("dam_break_P2.png", "P2 against t* at dx = 0.01 m")}
+
+In CI: `tests/validation/test_dam_break.cpp` (P1 at dx = 0.02 m against De Courcy et al.'s windows)
+and `tests/validation/test_dam_break_near_wall.cpp`.
+
+## Dam break against a sharp-edged obstacle (paper section 5.2)
+
+No measured pressures exist for this case (`../shared/data/README.md`): the runs are compared with
+each other in dx, and for fluid inside the walls or the obstacle. The default walls at dx = 0.04,
+0.02 and 0.01 m (the default) to 1.7 s.
+
+{table(out, "obstacle")}
+
+{figure("dam_break_obstacle_P1.png", "P1 at each dx")}
+{figure("dam_break_obstacle_fields.png", "pressure fields at the paper's Figure 12 times, dx = 0.01 m")}
+
+In CI: `tests/validation/test_dam_break_obstacle.cpp` (a regression test at a coarse dx: its bounds
+are of this code's own runs, there being no data).
+
+## Still water
+
+The dam break's column at rest in a closed tank for 2 s with every treatment: the floor must carry
+the water's weight, the probe read the hydrostatic pressure at its depth, the acoustic ringing of
+the start decay, and no particle enter a wall.
+
+{table(out, "still_water")}
+
+In CI: `tests/validation/test_still_water_treatments.cpp` and `test_still_water_long.cpp`.
+
+## SPHERIC Test 2 in 3D (Kleefsman et al. 2005)
+
+The default case (dx = 0.04 m, `dynamic` walls) to the benchmark's 6 s, against the MARIN
+experiment's pressures on the box and water heights (peaks of the 10 ms running mean, means after
+the impact). At this resolution the first impact on the box is several times the experiment's;
+`docs/dam_break_3d.md` discusses why and what a finer dx does.
+
+{table(out, "dam_break_3d")}
+
+{figure("dam_break_3d_P1.png", "P1 on the box's face against the experiment")}
+{figure("dam_break_3d_H2.png", "water height H2 against the experiment")}
+
+In CI: `tests/validation/test_dam_break_3d.cpp` (a regression test at dx = 0.05 m, its bounds named
+as such).
+""")
+
+
+if __name__ == "__main__":
+    main()

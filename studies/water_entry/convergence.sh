@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Water entry convergence study: the shipped default at D/dx = 11, 22, 44 (to t sqrt(g/D) = 1.9),
+# the same in the 1.0 m x 0.3 m tank other codes use at D/dx = 22 and 44 and, to t sqrt(g/D) = 1.0,
+# at D/dx = 88; then one change at a time at D/dx = 22. Tables and figure:
+#   /usr/bin/python3 studies/water_entry/convergence.py OUT
+# usage: studies/water_entry/convergence.sh BUILD [OUT=out/wec] [GROUP...]
+# GROUP: base small fine changes (default: all, in that order). Each run is skipped when its
+# summary.toml exists, so an interrupted study resumes where it stopped.
+set -euo pipefail
+build=${1:?usage: convergence.sh BUILD [OUT] [GROUP...]}
+out=${2:-out/wec}
+shift $(( $# >= 2 ? 2 : 1 ))
+groups=${*:-base small fine changes}
+app="$build/apps/water_entry"
+threads=${THREADS:-2}
+T19=0.205   # t sqrt(g/D) = 1.93 for D = 0.11 m
+T10=0.11    # t sqrt(g/D) = 1.04
+small=(--set water.length=1.0 --set water.depth=0.3 --set tank.height=0.7)
+
+run() {  # name, then the app's arguments
+  local name=$1 lock="$out/$1.lock" rc=0; shift
+  if [[ -f "$out/$name/summary.toml" || -f "$out/$name/rc" ]]; then echo "skip $name (done)"; return; fi
+  # A run another invocation of this study is making (its process alive) is left to it.
+  mkdir -p "$out"
+  if ! mkdir "$lock" 2>/dev/null; then
+    if kill -0 "$(cat "$lock/pid" 2>/dev/null)" 2>/dev/null; then echo "skip $name (running elsewhere)"; return; fi
+  fi
+  echo $$ > "$lock/pid"
+  echo "== $name: $*"
+  "$app" --out "$out/$name" --overwrite --threads "$threads" --set output.figures=false \
+    --set output.snapshot_interval=0 --set 'output.snapshot_times=[]' "$@" || rc=$?
+  [[ $rc == 0 ]] || echo "$rc" > "$out/$name/rc"  # a run that stopped: the tables say where
+  rm -rf "$lock"
+}
+
+for g in $groups; do
+  case $g in
+    base)
+      run base_11 --set dx=0.01 --set end_time=$T19
+      run base_22 --set dx=0.005 --set end_time=$T19
+      run base_44 --set dx=0.0025 --set end_time=$T19 ;;
+    small)
+      run small_22 --set dx=0.005 --set end_time=$T19 "${small[@]}"
+      run small_44 --set dx=0.0025 --set end_time=$T10 "${small[@]}" ;;
+    fine)
+      run small_11 --set dx=0.01 --set end_time=$T10 "${small[@]}"
+      run small_88 --set dx=0.00125 --set end_time=$T10 "${small[@]}" ;;
+    changes)
+      run c0_80_22 --set dx=0.005 --set end_time=$T19 --set c0=80
+      run pc_22 --set dx=0.005 --set end_time=$T19 --set time_scheme=predictor_corrector
+      run strict_22 --set dx=0.005 --set end_time=$T19 --set repulsion=always --set virtual_pressure=interpolated
+      run gw_22 --set dx=0.005 --set end_time=$T19 --set boundary=generalized_wall
+      run deep_22 --set dx=0.005 --set end_time=$T19 --set water.depth=1.0 --set tank.height=1.5
+      run gap_22 --set dx=0.005 --set end_time=$T19 --set body.gap=0.0025
+      run alpha_0.04_22 --set dx=0.005 --set end_time=$T19 --set alpha=0.04
+      run alpha_0.02_22 --set dx=0.005 --set end_time=$T19 --set alpha=0.02
+      run density_1050_22 --set dx=0.005 --set end_time=$T19 --set body.density=1050
+      run rs_0.5_22 --set dx=0.005 --set end_time=$T19 --set repulsion_scale=0.5 ;;
+    *) echo "unknown group $g" >&2; exit 2 ;;
+  esac
+done
