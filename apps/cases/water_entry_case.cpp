@@ -61,6 +61,13 @@ CaseDefinition<2> water_entry_case() {
   // defaults of the case keys slip, repulsion and virtual_pressure.
   def.defaults.treatment = coupling::body_treatment_options();
   def.defaults.probes = {};
+  def.derive = [](ParameterSet& p) {
+    // generalized_wall's walls carry pressure only and push nothing at contact; as in the dam
+    // break they take their contact spring (zero for fluid at rest at the spacing dx): without it
+    // a fluid particle entered the cylinder at the default dx once it slowed late in the run
+    // (docs/boundary_treatments.md, *No particle inside a wall*).
+    if (p.string("boundary") == "generalized_wall") p.derive_default("wall_contact", std::string("on"));
+  };
   def.declare = [](ParameterSet& p) {
     p.declare_real("water.length", 2.0, "m", "length of the water (and of the tank)", 0.01, 1e3);
     p.declare_real("water.depth", 0.5, "m", "depth of the still water", 0.01, 1e3);
@@ -166,13 +173,21 @@ CaseDefinition<2> water_entry_case() {
       // without one).
       const double t_contact = contact_time(t, depth);
       const double t_end = (t.back() - t_contact) * std::sqrt(9.81 / D);
-      const double t_max = std::min(1.9, t_end);
-      const double rms = penetration_rms_error(t, depth, D, sun2018_sph_curve(data), t_max);
-      std::fprintf(stderr, "[water_entry] RMS of depth/D against Sun et al. 2018 SPH over t* in [0, %.2f]: %.4f of "
-                           "the depth there\n", t_max, rms);
+      // Two windows: to t* = 1.0, where Sun et al.'s SPH and their BEM solution agree to the
+      // digitisation, and to 1.9, past which they part (docs/validation.md, *Water entry*).
+      const auto sun = sun2018_sph_curve(data);
+      const double t_early = std::min(1.0, t_end), t_max = std::min(1.9, t_end);
+      const double rms_early = penetration_rms_error(t, depth, D, sun, t_early);
+      const double rms = penetration_rms_error(t, depth, D, sun, t_max);
+      std::fprintf(stderr,
+                   "[water_entry] RMS of depth/D against Sun et al. 2018 SPH over t* in [0, %.2f] (where their SPH and "
+                   "BEM agree): %.4f of the depth there; over [0, %.2f]: %.4f\n",
+                   t_early, rms_early, t_max, rms);
       io::write_text_atomically(dir / "validation.toml",
                                 "# water entry against Sun et al. (2018) delta+-SPH, D/dx = 200\n"
-                                "t_star_max = " + number_text(t_max) + "\nrms_depth_error_over_final_depth = " + number_text(rms) + "\n");
+                                "t_star_early = " + number_text(t_early) + "\nrms_depth_error_early = " +
+                                    number_text(rms_early) + "\nt_star_max = " + number_text(t_max) +
+                                    "\nrms_depth_error_over_final_depth = " + number_text(rms) + "\n");
     } catch (const std::exception& e) {
       std::fprintf(stderr, "warning: no comparison with Sun et al. 2018: %s\n", e.what());
     }
@@ -203,8 +218,9 @@ double PenetrationCurve::at(double ts) const {
   return (1 - w) * depth_star[k - 1] + w * depth_star[k];
 }
 
-PenetrationCurve sun2018_sph_curve(const std::filesystem::path& data_dir) {
-  auto pts = read_reference_columns(data_dir / "experiments" / "waterentry_sun2018_rho1000_SPH_adepu.csv");
+namespace {
+PenetrationCurve digitised_curve(const std::filesystem::path& file) {
+  auto pts = read_reference_columns(file);
   std::sort(pts.begin(), pts.end());
   PenetrationCurve c;
   for (const auto& [a, b] : pts) {
@@ -212,6 +228,15 @@ PenetrationCurve sun2018_sph_curve(const std::filesystem::path& data_dir) {
     c.depth_star.push_back(b);
   }
   return c;
+}
+}  // namespace
+
+PenetrationCurve sun2018_sph_curve(const std::filesystem::path& data_dir) {
+  return digitised_curve(data_dir / "experiments" / "waterentry_sun2018_rho1000_SPH_adepu.csv");
+}
+
+PenetrationCurve sun2018_bem_curve(const std::filesystem::path& data_dir) {
+  return digitised_curve(data_dir / "experiments" / "waterentry_sun2018_rho1000_BEM_adepu.csv");
 }
 
 double contact_time(const std::vector<double>& t, const std::vector<double>& depth) {

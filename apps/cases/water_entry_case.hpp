@@ -24,6 +24,8 @@ struct PenetrationCurve {
   double at(double t_star) const;  ///< linear interpolation (clamped at the ends)
 };
 PenetrationCurve sun2018_sph_curve(const std::filesystem::path& data_dir);
+/// The boundary element solution Sun et al. (2018) show beside it (to t* = 1.81).
+PenetrationCurve sun2018_bem_curve(const std::filesystem::path& data_dir);
 
 /// The time of first contact in a penetration.csv series: when the lowest point reaches the
 /// undisturbed surface (depth 0), linearly interpolated between the last sample above it and the

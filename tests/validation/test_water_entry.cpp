@@ -1,5 +1,6 @@
 // Water entry of a cylinder at a coarse resolution (D/dx = 11), the app's own case: the
-// penetration depth against Sun et al. (2018)'s delta+-SPH at D/dx = 200, and no fluid particle
+// penetration depth against Sun et al. (2018)'s delta+-SPH at D/dx = 200 where it agrees with
+// their BEM solution, within the two references' band where they part, and no fluid particle
 // inside the cylinder or the tank walls.
 #include <catch2/catch.hpp>
 
@@ -8,13 +9,14 @@
 #include <sph/io/time_series.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 
 namespace fs = std::filesystem;
 using namespace sph;
 
-TEST_CASE("water entry at D/dx = 11 follows Sun et al. 2018 to t sqrt(g/D) = 1.9", "[validation][coupling]") {
+TEST_CASE("water entry at D/dx = 11 against Sun et al. 2018 SPH and BEM to t sqrt(g/D) = 1.75", "[validation][coupling]") {
   const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
   const fs::path out = fs::temp_directory_path() / ("sph_water_entry_" + stamp);
   // t sqrt(g/D) = 1.9 is t = 0.2012 s.
@@ -31,14 +33,33 @@ TEST_CASE("water entry at D/dx = 11 follows Sun et al. 2018 to t sqrt(g/D) = 1.9
     depth.push_back(row[1]);
   }
   const auto sun = app::sun2018_sph_curve(SPH_TEST_DATA_DIR);
-  const double rms = app::penetration_rms_error(t, depth, 0.11, sun, 1.9);
-  INFO("RMS of depth/D against Sun et al. 2018 SPH over t* in [0, 1.9]: " << rms << " of their depth at 1.9");
-  // The issue's aim, 5% of the final depth (0.13 D, 1.4 dx here): the reference is a digitised
-  // curve (about 1% of the depth) from a run 18 times finer, and at D/dx = 11 the cylinder's
-  // outline and the free surface are resolved to about dx. Measured: 0.011 at this resolution
-  // with the case defaults (0.012 before bodies out of contact moved by the trapezoidal rule;
-  // 0.022 with the paper-strict repulsion and virtual pressure).
-  CHECK(rms < 0.05);
+  const auto bem = app::sun2018_bem_curve(SPH_TEST_DATA_DIR);
+  const double D = 0.11, dx = 0.01;
+  // The resolution's own scale: the free surface and the cylinder's outline are each placed to
+  // about half a particle spacing, dx/2 = 0.045 D at D/dx = 11.
+  const double half_dx = 0.5 * dx / D;
+  // To t* = 1.0 Sun et al.'s SPH (D/dx = 200) and their BEM solution agree to the digitisation
+  // (docs/validation.md, *Water entry*): the depth is known there, and ours must be within half a
+  // particle spacing of it in the RMS.
+  const double rms_early = app::penetration_rms_error(t, depth, D, sun, 1.0) * sun.at(1.0);
+  INFO("RMS of depth/D against Sun et al. 2018 SPH over t* in [0, 1.0]: " << rms_early << " D");
+  CHECK(rms_early < half_dx);
+  // Later the two references part (by up to 0.16 D at t* = 1.75) and the convergence study finds
+  // our depth moving from one toward the other as dx falls: there the test asks that the depth
+  // lie within the band the two references span, widened by dx/2 on each side. The BEM curve ends
+  // at t* = 1.81.
+  const double scale = std::sqrt(9.81 / D), t0 = app::contact_time(t, depth);
+  for (double ts : {1.25, 1.5, 1.75}) {
+    const double lo = std::min(sun.at(ts), bem.at(ts)) - half_dx, hi = std::max(sun.at(ts), bem.at(ts)) + half_dx;
+    std::size_t k = 0;
+    while (k + 1 < t.size() && (t[k + 1] - t0) * scale < ts) ++k;
+    REQUIRE(k + 1 < t.size());
+    const double w = (ts - (t[k] - t0) * scale) / ((t[k + 1] - t[k]) * scale);
+    const double ours = ((1 - w) * depth[k] + w * depth[k + 1]) / D;
+    INFO("t* = " << ts << ": depth/D " << ours << ", Sun et al. SPH " << sun.at(ts) << ", BEM " << bem.at(ts));
+    CHECK(ours > lo);
+    CHECK(ours < hi);
+  }
   const auto walls = io::TimeSeries::load(out / "walls.csv");
   double inside = 0;
   for (const auto& row : walls.rows()) inside = std::max(inside, row[1]);
