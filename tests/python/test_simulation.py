@@ -77,16 +77,28 @@ def test_bad_keys_and_treatments_raise():
 
 
 def test_floating_box_from_python_matches_the_cpp_example(tmp_path, floating_box_app):
-    # The same box, tank and water as apps/examples/floating_box.cpp, at its coarsest dx and over
-    # its first 0.3 s (the release and the first bounce): the same numbers, as printed.
-    p = run_app("floating_box", "--dx", "0.02", "--end", "0.3", "--out", str(tmp_path / "cpp.csv"))
+    # The same box, tank and water as apps/examples/floating_box.cpp, at its coarsest dx
+    # (0.02 m) to 5 s: the release, the bounces and the settled state (from about 3 s on), the
+    # same numbers as printed, all 500 rows (under 10 s of stepping each on one core).
+    p = run_app("floating_box", "--dx", "0.02", "--end", "5", "--out", str(tmp_path / "cpp.csv"))
     assert p.returncode == 0, p.stderr
     sim, box = floating_box.build(density=500, dx=0.02)
-    rows = floating_box.run(sim, box, end=0.3, csv=tmp_path / "py.csv")
-    assert len(rows) > 20
+    rows = floating_box.run(sim, box, end=5.0, csv=tmp_path / "py.csv")
+    assert len(rows) > 490
     assert (tmp_path / "py.csv").read_text() == (tmp_path / "cpp.csv").read_text()
     # It fell into the water and was pushed back: a load on it, and it sank below its start.
     assert max(r[5] for r in rows) > 10 and rows[-1][2] < rows[0][2]
+    # Settled over the last second: the centre height in a band of 0.25 dx (0.21 dx measured),
+    # its mean within 1 dx of Archimedes' (0.50 dx above it, as the C++ example prints), the box
+    # nearly flat (0.047 rad at most) and the fluid's mean vertical load the box's weight,
+    # 500 x 0.2 x 0.1 x 9.81 = 98.1 N/m (98.0 measured).
+    last = [r for r in rows if r[0] > 4.0]
+    y = np.array([r[2] for r in last])
+    assert y.max() - y.min() < 0.25 * 0.02
+    expected = floating_box.archimedes_centre(sim, 500)
+    assert abs(y.mean() - expected) < 0.02
+    assert max(abs(r[3]) for r in last) < 0.1
+    assert np.mean([r[5] for r in last]) == pytest.approx(500 * 0.2 * 0.1 * 9.81, rel=0.05)
 
 
 def test_kinematic_body_follows_its_function():
