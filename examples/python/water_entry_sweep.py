@@ -17,7 +17,8 @@ for density in (500, 750, 1000, 1500):
     r = sph.run("water_entry", out=f"out/sweep/rho{density}", overwrite=True, dx=dx,
                 **{"body.density": density, "output.figures": False})
     pen = r.penetration
-    ax.plot(pen["t"], pen["depth"] / 0.11, label=f"{density} kg/m$^3$ ({r.summary['wall_seconds']:.0f} s)")
+    ax.plot(pen["t"], pen["depth"] / 0.11, label=f"{density} kg/m$^3$")
+    print(f"{density} kg/m^3: depth {pen['depth'][-1]:.4f} m at t = {pen['t'][-1]:g} s, {r.summary['wall_seconds']:.1f} s")
 ax.set(xlabel="t [s]", ylabel="depth / D", title=f"water entry, dx = {dx:g} m")
 ax.legend()
 fig.savefig("out/sweep/penetration.png", dpi=120)
