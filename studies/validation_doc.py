@@ -14,6 +14,42 @@ import tomllib
 
 FIG = "figures/validation"
 
+# What the water entry's tables show. Every number is one the study's tables above print.
+WATER_ENTRY_FINDINGS = """**What the study shows.**
+
+- *The references.* Sun et al.'s SPH and their BEM solution agree within 0.025 D to t* = 1.0
+  (0.003 D at t* = 1.0) and part after it, by 0.16 D at t* = 1.75, the SPH curve below. Greenhow &
+  Lin's last point, (1.88, 2.72), sits with the BEM curve. So to t* = 1.0 the depth is known to
+  about 0.025 D; past it the two references disagree by more than any of our runs differ from
+  either.
+- *To t* = 1.0 the error falls as dx halves*: RMS 0.0193, 0.0132, 0.0071 of the depth at
+  t* = 1.0, at D/dx = 11, 22, 44 (observed order 0.5, then 0.9). Early on every run lags Sun et
+  al.'s SPH slightly (0.525, 0.533, 0.543 against 0.563 at t* = 0.25, BEM 0.547): the SPH free
+  surface is diffuse over about a particle spacing, so first contact is resolved to about
+  dx / V0 (the `body.gap = dx/2` row: a contact made in flight moves the whole curve by
+  0.05 D at t* = 1.9).
+- *After t* = 1.0 the depth grows with resolution* by 0.03-0.06 D per halving, with no sign yet
+  of the asymptotic range (observed order 0.1-0.5, so the Richardson value with the observed order
+  is not to be trusted; the column with p = 1 assumes the order of the artificial viscosity, whose
+  kinematic viscosity alpha c0 h / 8 halves with dx). The one-change rows say why: halving alpha
+  at D/dx = 22 deepens the cylinder by 0.032 D at t* = 1.9, two thirds of what halving dx does
+  (0.047 D), and alpha = 0.02 adds only 0.009 D more. Doubling c0 to 80 m/s brakes it by 0.20 D:
+  the soft repulsion of eq (15) scales with c0^2 and the artificial viscosity with c0 (the
+  `repulsion_scale = 0.5` row isolates the first). The time scheme (0.003 D) and a deeper tank
+  (0.006 D) do not matter; the 1.0 m x 0.3 m tank other codes use does (0.09 D at t* = 1.9: the
+  cylinder is then within half a diameter of its floor).
+- *So the late-time reference is not Sun et al.'s SPH curve.* Our depth converges from below
+  toward the BEM curve and the experiment's last point, away from Sun et al.'s SPH, and the part
+  of our error that shrinks with dx is the dissipation (artificial viscosity, repulsion) that an
+  SPH run at finite resolution adds; Sun et al.'s own SPH and BEM differ by more than our
+  D/dx = 44 run differs from either. The app therefore prints the RMS against Sun et al.'s SPH
+  over t* in [0, 1.0], where the references agree, beside the one over [0, 1.9]; the validation
+  test bounds the first and asks the late depth to lie within the band the two references span.
+- *Not settled*: Sun et al.'s tank and the resolution of their BEM solution are not in the
+  digitised data; the tank 1.0 m long shows whether ours matters before t* = 1.0 (its row), and
+  D/dx = 88 in it how the early error goes on falling (the order table of that tank).
+"""
+
 
 def table(out, name):
     path = os.path.join(out, name + ".md")
@@ -82,7 +118,7 @@ time at D/dx = 22.
 
 {table(out, "water_entry")}
 
-{open(os.path.join(out, "water_entry_findings.md")).read().strip() if os.path.exists(os.path.join(out, "water_entry_findings.md")) else ""}
+{WATER_ENTRY_FINDINGS}
 
 In CI: `tests/validation/test_water_entry.cpp` runs D/dx = 11 and bounds its error against the
 reference this study supports (the bound and its reason are beside the assertion).

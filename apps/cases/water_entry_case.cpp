@@ -173,8 +173,8 @@ CaseDefinition<2> water_entry_case() {
       // without one).
       const double t_contact = contact_time(t, depth);
       const double t_end = (t.back() - t_contact) * std::sqrt(9.81 / D);
-      // Two windows: to t* = 1.0, where Sun et al.'s SPH and their BEM solution agree to the
-      // digitisation, and to 1.9, past which they part (docs/validation.md, *Water entry*).
+      // Two windows: to t* = 1.0, where Sun et al.'s SPH and their BEM solution agree within
+      // 0.025 D, and to 1.9; between the two they part (docs/validation.md, *Water entry*).
       const auto sun = sun2018_sph_curve(data);
       const double t_early = std::min(1.0, t_end), t_max = std::min(1.9, t_end);
       const double rms_early = penetration_rms_error(t, depth, D, sun, t_early);

@@ -6,7 +6,8 @@ OUT holds the study's runs (base_11, base_22, base_44, small_*, and the one-chan
 D/dx = 22). Prints Markdown:
   1. depth/D at t sqrt(g/D) = 0.25 ... 1.9 from first contact for every run, beside Sun et al.
      2018's delta+-SPH (D/dx = 200), their BEM curve and Greenhow & Lin's points as Sun et al.
-     re-plot them;
+     re-plot them, and the RMS error against Sun et al.'s SPH over t* in [0, 1.0] and [0, 1.9]
+     as the app computes it (validation.toml: divided by their depth at the window's end);
   2. the observed order of convergence p = log2((f1 - f2) / (f2 - f3)) of three runs, each dx
      half the last, at each time, and Richardson's extrapolation f3 + (f3 - f2) / (2^p - 1)
      (only where the differences keep their sign, else the sequence is not in its asymptotic range
@@ -29,7 +30,8 @@ CHANGES = (("c0_80_22", "c0 = 80 m/s (40)"),
            ("pc_22", "time_scheme = predictor_corrector (velocity_verlet)"),
            ("strict_22", "repulsion = always, virtual_pressure = interpolated (the paper's)"),
            ("gw_22", "boundary = generalized_wall (coupled_dynamic)"),
-           ("small_22", "tank 1.0 m x 0.3 m deep (2.0 m x 0.5 m)"),
+           ("narrow_22", "tank 1.0 m long (2.0 m)"),
+           ("small_22", "tank 1.0 m long, water 0.3 m deep (2.0 m, 0.5 m)"),
            ("deep_22", "water 1.0 m deep (0.5 m)"),
            ("gap_22", "body.gap = dx/2, first contact in flight (0)"),
            ("alpha_0.04_22", "alpha = 0.04 (0.08)"),
@@ -74,6 +76,15 @@ def summary(out, name):
     return vals
 
 
+def rms(ts, ds, ref, t_max):
+    """RMS of depth/D less the reference over t* in [0, t_max], divided by the reference's depth/D
+    at t_max: the app's figure of merit (validation.toml); None for a run that ends before t_max."""
+    if ts[-1] < t_max:
+        return None
+    e = [(d - interp(*ref, t)) ** 2 for t, d in zip(ts, ds) if 0 <= t <= t_max + 1e-9]
+    return math.sqrt(sum(e) / len(e)) / interp(*ref, t_max)
+
+
 def fmt(x, f="%.3f"):
     return "-" if x is None or (isinstance(x, float) and math.isnan(x)) else f % x
 
@@ -104,21 +115,23 @@ def main():
     runs = {n: load(out, n) for n in sorted(os.listdir(out)) if os.path.isdir(os.path.join(out, n))}
     runs = {n: r for n, r in runs.items() if r}
 
-    head = "| run | D/dx | particles | steps | wall [s] | " + " | ".join(f"t*={t}" for t in T_STARS) + " |"
+    head = ("| run | D/dx | particles | steps | wall [s] | " + " | ".join(f"t*={t}" for t in T_STARS) +
+            " | RMS t* 0-1.0 | RMS t* 0-1.9 |")
     print("Depth/D of the cylinder's lowest point below the undisturbed surface, t* = t sqrt(g/D) from "
           "first contact.\n")
     print(head)
-    print("|---" * (5 + len(T_STARS)) + "|")
+    print("|---" * (7 + len(T_STARS)) + "|")
     for n, (ts, ds) in runs.items():
         s = summary(out, n)
         dx = float(s.get("dx", "nan")) if "dx" in s else float("nan")
         print(f"| {n} | {D / dx:.0f} | {s.get('particles', '?')} | {s.get('steps', '?')} | "
               f"{float(s.get('wall_seconds', 'nan')):.0f} | " +
-              " | ".join(fmt(interp(ts, ds, t)) for t in T_STARS) + " |")
+              " | ".join(fmt(interp(ts, ds, t)) for t in T_STARS) +
+              f" | {fmt(rms(ts, ds, refs['SPH'], 1.0), '%.4f')} | {fmt(rms(ts, ds, refs['SPH'], 1.9), '%.4f')} |")
     for n, label in (("SPH", "Sun et al. 2018, delta+-SPH"), ("BEM", "Sun et al. 2018, BEM")):
         xs, ys = refs[n]
         print(f"| {label} | {'200' if n == 'SPH' else '-'} | | | | " +
-              " | ".join(fmt(interp(xs, ys, t)) for t in T_STARS) + " |")
+              " | ".join(fmt(interp(xs, ys, t)) for t in T_STARS) + " | | |")
     ex = refs["experimental"]
     print("\nGreenhow & Lin's points as Sun et al. re-plot them (t*, depth/D): " +
           ", ".join(f"({a:.2f}, {b:.2f})" for a, b in zip(*ex)) +
@@ -126,13 +139,13 @@ def main():
 
     extrapolated = {}
     for series, names in (("default tank, D/dx = 11, 22, 44", ("base_11", "base_22", "base_44")),
-                          ("1.0 m x 0.3 m tank, D/dx = 22, 44, 88", ("small_22", "small_44", "small_88")),
-                          ("1.0 m x 0.3 m tank, D/dx = 11, 22, 44", ("small_11", "small_22", "small_44"))):
+                          ("tank 1.0 m long (water 0.5 m deep), D/dx = 22, 44, 88",
+                           ("narrow_22", "narrow_44", "narrow_88"))):
         if not all(n in runs for n in names):
             continue
         print(f"\nObserved order and Richardson extrapolation, {series}:\n")
         print("| t* | " + " | ".join(names) + " | order p | extrapolated | with p = 1 | Sun SPH | BEM |")
-        print("|---" * (7 + len(names)) + "|")
+        print("|---" * (6 + len(names)) + "|")
         ext = []
         for t in T_STARS:
             f = [interp(*runs[n], t) for n in names]
@@ -176,9 +189,9 @@ def main():
                 xs = [t for t in refs["BEM"][0] if t >= 0]
                 a2.plot(xs, [interp(*refs["BEM"], t) - interp(*refs["SPH"], t) for t in xs], style, label=label)
         a1.plot(*ex, "ks", mfc="none", label="Greenhow & Lin 1983 (re-plotted by Sun et al.)")
-        for n in ("base_11", "base_22", "base_44", "small_88"):
+        for n in ("base_11", "base_22", "base_44", "narrow_88"):
             if n in runs:
-                lab = f"this code, D/dx = {n.split('_')[1]}" + (", 1.0 m x 0.3 m tank" if n.startswith("small") else "")
+                lab = f"this code, D/dx = {n.split('_')[1]}" + (", tank 1.0 m long" if n.startswith("narrow") else "")
                 a1.plot(*runs[n], lw=1.2, label=lab)
                 ts = [t for t in runs[n][0] if 0 <= t <= refs["SPH"][0][-1]]
                 a2.plot(ts, [interp(*runs[n], t) - interp(*refs["SPH"], t) for t in ts], lw=1.2, label=lab)

@@ -1,21 +1,23 @@
 #!/usr/bin/env bash
-# Water entry convergence study: the shipped default at D/dx = 11, 22, 44 (to t sqrt(g/D) = 1.9),
-# the same in the 1.0 m x 0.3 m tank other codes use at D/dx = 22 and 44 and, to t sqrt(g/D) = 1.0,
-# at D/dx = 88; then one change at a time at D/dx = 22. Tables and figure:
+# Water entry convergence study: the shipped default at D/dx = 11, 22, 44 (to t sqrt(g/D) = 1.9);
+# in a tank half as long (1.0 m, water 0.5 m deep, so the finest run fits) at D/dx = 22 to 1.9 and
+# at 22, 44, 88 to t sqrt(g/D) = 1.0; then one change at a time at D/dx = 22 (among them the
+# 1.0 m x 0.3 m tank other codes use). Tables and figure:
 #   /usr/bin/python3 studies/water_entry/convergence.py OUT
 # usage: studies/water_entry/convergence.sh BUILD [OUT=out/wec] [GROUP...]
-# GROUP: base small fine changes (default: all, in that order). Each run is skipped when its
+# GROUP: base narrow changes (default: all, in that order). Each run is skipped when its
 # summary.toml exists, so an interrupted study resumes where it stopped.
 set -euo pipefail
 build=${1:?usage: convergence.sh BUILD [OUT] [GROUP...]}
 out=${2:-out/wec}
 shift $(( $# >= 2 ? 2 : 1 ))
-groups=${*:-base small fine changes}
+groups=${*:-base narrow changes}
 app="$build/apps/water_entry"
 threads=${THREADS:-2}
 T19=0.205   # t sqrt(g/D) = 1.93 for D = 0.11 m
 T10=0.11    # t sqrt(g/D) = 1.04
-small=(--set water.length=1.0 --set water.depth=0.3 --set tank.height=0.7)
+small=(--set water.length=1.0 --set water.depth=0.3 --set tank.height=0.7 --set body.x=0.5)
+narrow=(--set water.length=1.0 --set body.x=0.5)
 
 run() {  # name, then the app's arguments
   local name=$1 lock="$out/$1.lock" rc=0; shift
@@ -29,7 +31,8 @@ run() {  # name, then the app's arguments
   echo "== $name: $*"
   "$app" --out "$out/$name" --overwrite --threads "$threads" --set output.figures=false \
     --set output.snapshot_interval=0 --set 'output.snapshot_times=[]' "$@" || rc=$?
-  [[ $rc == 0 ]] || echo "$rc" > "$out/$name/rc"  # a run that stopped: the tables say where
+  # A run that stopped (exit 3: the tables say where) or was refused (exit 2) keeps its exit code.
+  [[ $rc == 0 ]] || { mkdir -p "$out/$name" && echo "$rc" > "$out/$name/rc"; }
   rm -rf "$lock"
 }
 
@@ -39,13 +42,12 @@ for g in $groups; do
       run base_11 --set dx=0.01 --set end_time=$T19
       run base_22 --set dx=0.005 --set end_time=$T19
       run base_44 --set dx=0.0025 --set end_time=$T19 ;;
-    small)
-      run small_22 --set dx=0.005 --set end_time=$T19 "${small[@]}"
-      run small_44 --set dx=0.0025 --set end_time=$T10 "${small[@]}" ;;
-    fine)
-      run small_11 --set dx=0.01 --set end_time=$T10 "${small[@]}"
-      run small_88 --set dx=0.00125 --set end_time=$T10 "${small[@]}" ;;
+    narrow)
+      run narrow_22 --set dx=0.005 --set end_time=$T19 "${narrow[@]}"
+      run narrow_44 --set dx=0.0025 --set end_time=$T10 "${narrow[@]}"
+      run narrow_88 --set dx=0.00125 --set end_time=$T10 "${narrow[@]}" ;;
     changes)
+      run small_22 --set dx=0.005 --set end_time=$T19 "${small[@]}"
       run c0_80_22 --set dx=0.005 --set end_time=$T19 --set c0=80
       run pc_22 --set dx=0.005 --set end_time=$T19 --set time_scheme=predictor_corrector
       run strict_22 --set dx=0.005 --set end_time=$T19 --set repulsion=always --set virtual_pressure=interpolated

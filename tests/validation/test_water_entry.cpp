@@ -38,16 +38,17 @@ TEST_CASE("water entry at D/dx = 11 against Sun et al. 2018 SPH and BEM to t sqr
   // The resolution's own scale: the free surface and the cylinder's outline are each placed to
   // about half a particle spacing, dx/2 = 0.045 D at D/dx = 11.
   const double half_dx = 0.5 * dx / D;
-  // To t* = 1.0 Sun et al.'s SPH (D/dx = 200) and their BEM solution agree to the digitisation
-  // (docs/validation.md, *Water entry*): the depth is known there, and ours must be within half a
-  // particle spacing of it in the RMS.
+  // To t* = 1.0 Sun et al.'s SPH (D/dx = 200) and their BEM solution agree within 0.025 D, and
+  // this code's error against them falls steadily as dx halves (docs/validation.md, *Water
+  // entry*): the depth is known there, and ours must be within half a particle spacing of it in
+  // the RMS.
   const double rms_early = app::penetration_rms_error(t, depth, D, sun, 1.0) * sun.at(1.0);
   INFO("RMS of depth/D against Sun et al. 2018 SPH over t* in [0, 1.0]: " << rms_early << " D");
   CHECK(rms_early < half_dx);
-  // Later the two references part (by up to 0.16 D at t* = 1.75) and the convergence study finds
-  // our depth moving from one toward the other as dx falls: there the test asks that the depth
-  // lie within the band the two references span, widened by dx/2 on each side. The BEM curve ends
-  // at t* = 1.81.
+  // Later the two references part (by 0.16 D at t* = 1.75) and the convergence study finds our
+  // depth moving from the SPH curve toward the BEM curve and the experiment as dx falls: there
+  // the test asks that the depth lie within the band the two references span, widened by dx/2 on
+  // each side. The BEM curve ends at t* = 1.81.
   const double scale = std::sqrt(9.81 / D), t0 = app::contact_time(t, depth);
   for (double ts : {1.25, 1.5, 1.75}) {
     const double lo = std::min(sun.at(ts), bem.at(ts)) - half_dx, hi = std::max(sun.at(ts), bem.at(ts)) + half_dx;
