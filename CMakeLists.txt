@@ -5,9 +5,10 @@ project(sph VERSION 0.1.0 LANGUAGES C CXX)
 option(SPH_USE_FLOAT "Store and compute particle data in single precision (float)" OFF)
 option(SPH_BUILD_APPS "Build the applications in apps/" ON)
 option(SPH_BUILD_TESTS "Build the Catch2 tests in tests/" ON)
-# For the host CPU by default: the programs are built where they run, and the pair loops gain
-# about a third from its instruction set (FMA, AVX; docs/benchmark.md). OFF for binaries that
-# must run on other machines (packages, a cluster's login node building for its compute nodes).
+# For the host CPU by default: the programs are built where they run, and the pair loops are
+# vectorised with the host's instruction set (FMA, AVX) only when the compiler may assume it. OFF
+# for binaries that must run on other machines (packages, a cluster's login node building for its
+# compute nodes).
 option(SPH_NATIVE "Compile for the host CPU (-march=native)" ON)
 option(SPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer (for tests, not for runs)" OFF)
 # The Python module `sph` (python/, docs/python.md): built when Python 3's development files and
