@@ -61,5 +61,6 @@ for f in "$out/d3b_default/"*.png; do [ -e "$f" ] && cp "$f" "docs/figures/valid
   --title "dam break against a sharp-edged obstacle, the defaults (dx = 0.01 m): pressure [Pa]" || true
 seconds=$(( $(date +%s) - started ))
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
-"$PY" studies/validation_doc.py "$out" "$seconds" "$load_before" "$load_after" "$threads" > docs/validation.md
+"$PY" studies/validation_doc.py "$out" "$seconds" "$load_before" "$load_after" > docs/validation.md.new
+mv docs/validation.md.new docs/validation.md
 echo "wrote docs/validation.md ($seconds s)"

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Writes docs/validation.md from the runs of studies/validate.sh (stdout).
 
-usage: validation_doc.py OUT SECONDS LOAD_BEFORE LOAD_AFTER THREADS
+usage: validation_doc.py OUT SECONDS LOAD_BEFORE LOAD_AFTER
 OUT holds the runs and the tables the case scripts printed (OUT/<case>.md). The text around the
 tables says what each case is, what it is compared with and which test bounds it in CI; every
 number in this document is in a table or figure the command made.
@@ -20,34 +20,47 @@ WATER_ENTRY_FINDINGS = """**What the study shows.**
 - *The references.* Sun et al.'s SPH and their BEM solution agree within 0.025 D to t* = 1.0
   (0.003 D at t* = 1.0) and part after it, by 0.16 D at t* = 1.75, the SPH curve below. Greenhow &
   Lin's last point, (1.88, 2.72), sits with the BEM curve. So to t* = 1.0 the depth is known to
-  about 0.025 D; past it the two references disagree by more than any of our runs differ from
+  about 0.025 D; past it the two references disagree by more than the default's runs differ from
   either.
-- *To t* = 1.0 the error falls as dx halves*: RMS 0.0193, 0.0132, 0.0071 of the depth at
-  t* = 1.0, at D/dx = 11, 22, 44 (observed order 0.5, then 0.9). Early on every run lags Sun et
-  al.'s SPH slightly (0.525, 0.533, 0.543 against 0.563 at t* = 0.25, BEM 0.547): the SPH free
-  surface is diffuse over about a particle spacing, so first contact is resolved to about
-  dx / V0 (the `body.gap = dx/2` row: a contact made in flight moves the whole curve by
+- *To t* = 1.0 every run is within the references' spread, but the depth has not converged
+  there either.* The RMS against Sun et al.'s SPH falls, 0.0193, 0.0132, 0.0071 of the depth at
+  t* = 1.0 for D/dx = 11, 22, 44, because the curve rises through the reference: the depth at
+  t* = 1.0 grows by about 0.02 D per halving of dx (1.718, 1.736, 1.756 in the default tank;
+  {NARROW_T1} in the tank half as long), so the observed order there is not positive and
+  no extrapolation is given; with p = 1 it would land 0.03 D above both references. Early on
+  every run lags Sun et al.'s SPH (0.525, 0.533, 0.543 against 0.563 at t* = 0.25, BEM 0.547):
+  the SPH free surface is diffuse over about a particle spacing, so first contact is resolved to
+  about dx / V0 (the `body.gap = dx/2` row: a contact made in flight moves the whole curve, by
   0.05 D at t* = 1.9).
 - *After t* = 1.0 the depth grows with resolution* by 0.03-0.06 D per halving, with no sign yet
   of the asymptotic range (observed order 0.1-0.5, so the Richardson value with the observed order
   is not to be trusted; the column with p = 1 assumes the order of the artificial viscosity, whose
   kinematic viscosity alpha c0 h / 8 halves with dx). The one-change rows say why: halving alpha
   at D/dx = 22 deepens the cylinder by 0.032 D at t* = 1.9, two thirds of what halving dx does
-  (0.047 D), and alpha = 0.02 adds only 0.009 D more. Doubling c0 to 80 m/s brakes it by 0.20 D:
-  the soft repulsion of eq (15) scales with c0^2 and the artificial viscosity with c0 (the
-  `repulsion_scale = 0.5` row isolates the first). The time scheme (0.003 D) and a deeper tank
-  (0.006 D) do not matter; the 1.0 m x 0.3 m tank other codes use does (0.09 D at t* = 1.9: the
-  cylinder is then within half a diameter of its floor).
-- *So the late-time reference is not Sun et al.'s SPH curve.* Our depth converges from below
-  toward the BEM curve and the experiment's last point, away from Sun et al.'s SPH, and the part
-  of our error that shrinks with dx is the dissipation (artificial viscosity, repulsion) that an
-  SPH run at finite resolution adds; Sun et al.'s own SPH and BEM differ by more than our
-  D/dx = 44 run differs from either. The app therefore prints the RMS against Sun et al.'s SPH
+  (0.047 D), and alpha = 0.02 adds only 0.009 D more. The larger brake is the soft repulsion of
+  eq (15): at half its strength (`repulsion_scale = 0.5`) the cylinder goes 0.106 D deeper at
+  t* = 1.9, and doubling c0 to 80 m/s, which makes the repulsion four times and the artificial
+  viscosity twice as strong, brakes it by 0.20 D. Both act within about a particle spacing of
+  the body, so both fade as dx falls: the growth of the depth with resolution is theirs. generalized_wall,
+  which has no repulsion but a contact spring, brakes more still (its row). The time scheme
+  (0.003 D) and a deeper tank (0.006 D) do not matter; a tank half as long does a little
+  (0.018 D at t* = 1.0, 0.037 D at 1.9), and the 1.0 m x 0.3 m tank other codes use does more
+  (0.09 D at t* = 1.9, the cylinder then within half a diameter of the floor). The body's mass,
+  exact in the code (rho pi D^2 / 4, not counted from particles), moves the late depth as much
+  as anything: 5% heavier, 0.09 D deeper at t* = 1.9, so a reference's late depth is only as good
+  as its body's density.
+- *So the late-time reference is not Sun et al.'s SPH curve.* With every halving of dx our depth
+  moves away from it toward the BEM curve and the experiment's last point (the extrapolation
+  with p = 1 reads 2.70 at t* = 1.9, the experiment 2.72 at 1.88), and the one-change rows tie
+  that motion to dissipation that fades with dx; Sun et al.'s own SPH and BEM differ by more than
+  our D/dx = 44 run differs from either, and their SPH, at D/dx = 200, carries such dissipation
+  of its own. The app therefore prints the RMS against Sun et al.'s SPH
   over t* in [0, 1.0], where the references agree, beside the one over [0, 1.9]; the validation
   test bounds the first and asks the late depth to lie within the band the two references span.
 - *Not settled*: Sun et al.'s tank and the resolution of their BEM solution are not in the
-  digitised data; the tank 1.0 m long shows whether ours matters before t* = 1.0 (its row), and
-  D/dx = 88 in it how the early error goes on falling (the order table of that tank).
+  digitised data. The tank 1.0 m long, where D/dx = 88 fits this machine, reads 0.018 D shallower
+  at t* = 1.0 than the default tank; its own order table shows how the depth to t* = 1.0 goes on
+  changing with dx there.
 """
 
 
@@ -65,12 +78,26 @@ def wall_seconds(paths):
     return total
 
 
+def narrow_t1(out):
+    """depth/D at t* = 1.0 of the narrow-tank runs, "a, b, c at D/dx = 22, 44, 88"."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "water_entry"))
+    import convergence
+    got = []
+    for n in ("narrow_22", "narrow_44", "narrow_88"):
+        r = convergence.load(out, n) if os.path.isdir(os.path.join(out, n)) else None
+        if r:
+            got.append((n.split("_")[1], convergence.interp(*r, 1.0)))
+    if not got:
+        return "not run"
+    return ", ".join(f"{d:.3f}" for _, d in got) + " at D/dx = " + ", ".join(k for k, _ in got)
+
+
 def figure(name, alt):
     return f"![{alt}]({FIG}/{name})" if os.path.exists(os.path.join("docs", FIG, name)) else ""
 
 
 def main():
-    out, seconds, before, after, threads = sys.argv[1:6]
+    out, seconds, before, after = sys.argv[1:5]
     commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
     cost = {
         "water entry": wall_seconds(glob.glob(os.path.join(out, "water_entry", "*"))),
@@ -79,6 +106,8 @@ def main():
         "obstacle": wall_seconds(glob.glob(os.path.join(out, "obstacle_*"))),
         "3D dam break": wall_seconds([os.path.join(out, "d3b_default")]),
     }
+    global WATER_ENTRY_FINDINGS
+    WATER_ENTRY_FINDINGS = WATER_ENTRY_FINDINGS.replace("{NARROW_T1}", narrow_t1(os.path.join(out, "water_entry")))
     w = sys.stdout.write
     w(f"""# Validation
 
@@ -93,11 +122,13 @@ Every table and figure below comes from its runs, made with each case's shipped 
 why: `<app> --help`, `docs/time_schemes.md` for the time scheme each case ships with). The tests
 that bound these numbers in CI run coarser versions of the same cases; each section names them.
 
-Written from commit `{commit}` with {threads} threads per run, one run at a time, on the project's
-two-core machine (load average {before} before, {after} after): {int(seconds)} s in all, of which
-the runs' time stepping took {cost['water entry']:.0f} s (water entry), {cost['dam break']:.0f} s
-(dam break), {cost['obstacle']:.0f} s (obstacle), {cost['3D dam break']:.0f} s (3D dam break) and
-{cost['still water']:.0f} s (still water).
+Written from commit `{commit}` on the project's two-core machine. The runs' time stepping took
+{sum(cost.values()):.0f} s of wall time in all: {cost['water entry']:.0f} s the water entry,
+{cost['dam break']:.0f} s the dam break, {cost['obstacle']:.0f} s the obstacle,
+{cost['3D dam break']:.0f} s the 3D dam break and {cost['still water']:.0f} s still water (each
+run's `summary.toml`, which also gives its threads; with other runs sharing the machine: a
+measure of cost, not a benchmark). The last invocation, which made what was
+missing and wrote this page, took {int(seconds)} s (load average {before} before, {after} after).
 
 ## Water entry of a cylinder (paper section 5.3)
 
@@ -110,9 +141,10 @@ digitisation's step is 1/192 D in depth and 1/312 in t*; two of the experiment's
 free flight and are not used.
 
 The study (`studies/water_entry/convergence.sh`, tables by `studies/water_entry/convergence.py`):
-the default case (water 2.0 m x 0.5 m) at D/dx = 11, 22 (the default dx) and 44; the tank of
-1.0 m x 0.3 m that other codes use at D/dx = 11, 22, 44 and, to t* = 1, 88; then one change at a
-time at D/dx = 22.
+the default case (water 2.0 m long and 0.5 m deep) at D/dx = 11, 22 (the default dx) and 44 to
+t* = 1.9; a tank half as long (water 1.0 m long, 0.5 m deep), where D/dx = 88 fits this machine,
+at D/dx = 22 to t* = 1.9 and at 44 and 88 to t* = 1.0; then one change at a time at D/dx = 22.
+Each row's keys are in its run's `case.toml`.
 
 {figure("water_entry_convergence.png", "depth/D against t* at each resolution, the extrapolation and the references")}
 

@@ -1,11 +1,10 @@
 #!/usr/bin/env python3
-"""The dam break's resolution study (issue 16): window means of the wall probes against their
+"""The dam break's resolution study: window means of the wall probes against their
 references, at each dx, for every treatment, and the observed order of convergence of the RMS.
 
 usage: table.py [--out out] [--H 0.6] [--write]
---write puts the tables into the docs between their markers instead of printing them: the full
-tables into studies/resolution/results.md, the summary (RMS per treatment and dx) into
-docs/validation.md.
+--write puts the tables into studies/resolution/results.md between its markers instead of
+printing them (studies/validate.sh prints them into docs/validation.md).
 Reads out/res_<treatment>_<dx>/probes.csv (studies/resolution/run.sh). For each run:
 - P1 (y = 0.16 m, 8.4 mm face): mean p* over t* 2.6-2.8, 2.8-3.0, 3.0-3.5, 3.5-4.5, 4.5-5.5 and
   the RMS of their difference from the same windows of De Courcy et al. 2024 (delta-SPH,
@@ -169,9 +168,8 @@ def main():
     if not a.write:
         print(full + "\n\n" + summary)
         return
-    root = os.path.join(here, "..", "..")
-    write_between(os.path.join(here, "results.md"), full)
-    write_between(os.path.join(root, "docs", "validation.md"), summary)
+    # docs/validation.md is written whole by studies/validate.sh, which prints these tables there.
+    write_between(os.path.join(here, "results.md"), full + "\n\n" + summary)
 
 
 BEGIN = "<!-- resolution tables: studies/resolution/table.py --write -->"

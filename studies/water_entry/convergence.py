@@ -188,7 +188,11 @@ def main():
             if n == "BEM":
                 xs = [t for t in refs["BEM"][0] if t >= 0]
                 a2.plot(xs, [interp(*refs["BEM"], t) - interp(*refs["SPH"], t) for t in xs], style, label=label)
-        a1.plot(*ex, "ks", mfc="none", label="Greenhow & Lin 1983 (re-plotted by Sun et al.)")
+        ok = [(t, d) for t, d in zip(*ex) if d <= 2.845 * t + t * t / 2]
+        bad = [(t, d) for t, d in zip(*ex) if d > 2.845 * t + t * t / 2]
+        a1.plot(*zip(*ok), "ks", mfc="none", label="Greenhow & Lin 1983 (re-plotted by Sun et al.)")
+        if bad:
+            a1.plot(*zip(*bad), "x", color="0.6", label="the same, beyond free flight (not used)")
         for n in ("base_11", "base_22", "base_44", "narrow_88"):
             if n in runs:
                 lab = f"this code, D/dx = {n.split('_')[1]}" + (", tank 1.0 m long" if n.startswith("narrow") else "")
@@ -196,11 +200,12 @@ def main():
                 ts = [t for t in runs[n][0] if 0 <= t <= refs["SPH"][0][-1]]
                 a2.plot(ts, [interp(*runs[n], t) - interp(*refs["SPH"], t) for t in ts], lw=1.2, label=lab)
         if key in extrapolated:
-            pts = [(t, fx) for t, fx, _ in extrapolated[key] if fx is not None]
-            if pts:
-                a1.plot(*zip(*pts), "r*", ms=9, label="Richardson extrapolation (11, 22, 44)")
-                a2.plot([t for t, _ in pts], [fx - interp(*refs["SPH"], t) for t, fx in pts], "r*", ms=9,
-                        label="Richardson extrapolation")
+            # With p = 1, the order of the artificial viscosity and the repulsion's reach (the
+            # observed order is below 0.5 everywhere: not yet asymptotic; the table has both).
+            pts = [(t, f1x) for t, _, f1x in extrapolated[key]]
+            a1.plot(*zip(*pts), "r*", ms=9, label="Richardson with p = 1 (D/dx = 11, 22, 44)")
+            a2.plot([t for t, _ in pts], [fx - interp(*refs["SPH"], t) for t, fx in pts], "r*", ms=9,
+                    label="Richardson with p = 1")
         a1.set_xlabel("t sqrt(g/D)")
         a1.set_ylabel("depth / D")
         a1.set_xlim(0, 2.0)
@@ -212,7 +217,7 @@ def main():
         a2.set_ylabel("depth/D minus Sun et al.'s SPH")
         a2.set_xlim(0, 2.0)
         a2.grid(alpha=0.3)
-        a2.legend(fontsize=7, loc="lower left")
+        a2.legend(fontsize=7, loc="upper left")
         fig.tight_layout()
         fig.savefig(opts["--png"], dpi=120)
 

@@ -38,10 +38,9 @@ TEST_CASE("water entry at D/dx = 11 against Sun et al. 2018 SPH and BEM to t sqr
   // The resolution's own scale: the free surface and the cylinder's outline are each placed to
   // about half a particle spacing, dx/2 = 0.045 D at D/dx = 11.
   const double half_dx = 0.5 * dx / D;
-  // To t* = 1.0 Sun et al.'s SPH (D/dx = 200) and their BEM solution agree within 0.025 D, and
-  // this code's error against them falls steadily as dx halves (docs/validation.md, *Water
-  // entry*): the depth is known there, and ours must be within half a particle spacing of it in
-  // the RMS.
+  // To t* = 1.0 Sun et al.'s SPH (D/dx = 200) and their BEM solution agree within 0.025 D
+  // (docs/validation.md, *Water entry*): the depth is known there to about that, and ours must be
+  // within half a particle spacing of it in the RMS.
   const double rms_early = app::penetration_rms_error(t, depth, D, sun, 1.0) * sun.at(1.0);
   INFO("RMS of depth/D against Sun et al. 2018 SPH over t* in [0, 1.0]: " << rms_early << " D");
   CHECK(rms_early < half_dx);
