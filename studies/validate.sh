@@ -54,8 +54,9 @@ for dx in 0.04 0.02 0.01; do obstacle_runs+=("dx = $dx m=$out/obstacle_dx$dx"); 
 "$PY" studies/obstacle/compare_obstacle.py docs/figures/validation/dam_break_obstacle "${obstacle_runs[@]}" \
   > "$out/obstacle.md"
 "$PY" studies/dam_break_3d/table.py "$out/d3b_default" > "$out/dam_break_3d.md"
-for f in "$out/res_generalized_wall_0.01/"*.png; do [ -e "$f" ] && cp "$f" "docs/figures/validation/dam_break_$(basename "$f")"; done
-for f in "$out/d3b_default/"*.png; do [ -e "$f" ] && cp "$f" "docs/figures/validation/dam_break_3d_$(basename "$f")"; done
+# The figures the page shows, from the runs' own (output.figures).
+for f in P1 P2 fields; do cp "$out/res_generalized_wall_0.01/$f.png" "docs/figures/validation/dam_break_$f.png" || true; done
+for f in P1 H2; do cp "$out/d3b_default/$f.png" "docs/figures/validation/dam_break_3d_$f.png" || true; done
 "$PY" apps/scripts/plot_fields.py "$out/obstacle_dx0.01" docs/figures/validation/dam_break_obstacle_fields.png \
   0.37 0.8 1.31 1.67 --pmax 11772 --window 0 5 0 4 \
   --title "dam break against a sharp-edged obstacle, the defaults (dx = 0.01 m): pressure [Pa]" || true

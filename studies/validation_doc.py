@@ -167,6 +167,7 @@ at dx = 0.02, 0.01 and 0.005 m to t* = 5.66.
 
 {figure("dam_break_P1.png", "P1 against t* at dx = 0.01 m")}
 {figure("dam_break_P2.png", "P2 against t* at dx = 0.01 m")}
+{figure("dam_break_fields.png", "the pressure field at dx = 0.01 m")}
 
 In CI: `tests/validation/test_dam_break.cpp` (P1 at dx = 0.02 m against De Courcy et al.'s windows)
 and `tests/validation/test_dam_break_near_wall.cpp`.
