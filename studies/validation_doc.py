@@ -22,16 +22,19 @@ WATER_ENTRY_FINDINGS = """**What the study shows.**
   Lin's last point, (1.88, 2.72), sits with the BEM curve. So to t* = 1.0 the depth is known to
   about 0.025 D; past it the two references disagree by more than the default's runs differ from
   either.
-- *To t* = 1.0 every run is within the references' spread, but the depth has not converged
-  there either.* The RMS against Sun et al.'s SPH falls, 0.0193, 0.0132, 0.0071 of the depth at
-  t* = 1.0 for D/dx = 11, 22, 44, because the curve rises through the reference: the depth at
-  t* = 1.0 grows by about 0.02 D per halving of dx (1.718, 1.736, 1.756 in the default tank;
-  {NARROW_T1} in the tank half as long), so the observed order there is not positive and
-  no extrapolation is given; with p = 1 it would land 0.03 D above both references. Early on
-  every run lags Sun et al.'s SPH (0.525, 0.533, 0.543 against 0.563 at t* = 0.25, BEM 0.547):
-  the SPH free surface is diffuse over about a particle spacing, so first contact is resolved to
-  about dx / V0 (the `body.gap = dx/2` row: a contact made in flight moves the whole curve, by
-  0.05 D at t* = 1.9).
+- *To t* = 1.0 every run is within the references' spread, and the depth does not move one way
+  with dx.* At t* = 1.0 it reads 1.718, 1.736, 1.756 at D/dx = 11, 22, 44 in the default tank and
+  {NARROW_T1} in the tank half as long: it rises to D/dx = 44 and falls back at 88,
+  so the sequence has no observed order there and no extrapolation is given. The changes,
+  0.01-0.02 D, are within the 0.025 D by which the two references differ; so is the RMS against
+  Sun et al.'s SPH to t* = 1.0 (0.0193, 0.0132, 0.0071 of the depth at D/dx = 11, 22, 44). Early
+  on every run lags Sun et al.'s SPH (0.525-0.543 against 0.563 at t* = 0.25, BEM 0.547): the SPH
+  free surface is diffuse over about a particle spacing, so first contact is resolved to about
+  dx / V0 (the `body.gap = dx/2` row: a contact made in flight moves the whole curve, by 0.05 D
+  at t* = 1.9).
+- *The D/dx = 88 run let 4 fluid particles into a solid* between t* = 0.86 and 1.03 (its "ever
+  inside"; none were inside at its end): the default treatment's only crossing in this study,
+  at its finest spacing, and not yet explained.
 - *After t* = 1.0 the depth grows with resolution* by 0.03-0.06 D per halving, with no sign yet
   of the asymptotic range (observed order 0.1-0.5, so the Richardson value with the observed order
   is not to be trusted; the column with p = 1 assumes the order of the artificial viscosity, whose
@@ -49,7 +52,7 @@ WATER_ENTRY_FINDINGS = """**What the study shows.**
   exact in the code (rho pi D^2 / 4, not counted from particles), moves the late depth as much
   as anything: 5% heavier, 0.09 D deeper at t* = 1.9, so a reference's late depth is only as good
   as its body's density.
-- *So the late-time reference is not Sun et al.'s SPH curve.* With every halving of dx our depth
+- *So the late-time reference is not Sun et al.'s SPH curve.* From D/dx = 11 to 44 our depth
   moves away from it toward the BEM curve and the experiment's last point (the extrapolation
   with p = 1 reads 2.70 at t* = 1.9, the experiment 2.72 at 1.88), and the one-change rows tie
   that motion to dissipation that fades with dx; Sun et al.'s own SPH and BEM differ by more than
@@ -58,9 +61,8 @@ WATER_ENTRY_FINDINGS = """**What the study shows.**
   over t* in [0, 1.0], where the references agree, beside the one over [0, 1.9]; the validation
   test bounds the first and asks the late depth to lie within the band the two references span.
 - *Not settled*: Sun et al.'s tank and the resolution of their BEM solution are not in the
-  digitised data. The tank 1.0 m long, where D/dx = 88 fits this machine, reads 0.018 D shallower
-  at t* = 1.0 than the default tank; its own order table shows how the depth to t* = 1.0 goes on
-  changing with dx there.
+  digitised data. Whether the late depth goes on growing past D/dx = 44 needs D/dx = 88 to
+  t* = 1.9, not run on this machine (the run to t* = 1.0 took the time in its row).
 """
 
 

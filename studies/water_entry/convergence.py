@@ -7,7 +7,8 @@ D/dx = 22). Prints Markdown:
   1. depth/D at t sqrt(g/D) = 0.25 ... 1.9 from first contact for every run, beside Sun et al.
      2018's delta+-SPH (D/dx = 200), their BEM curve and Greenhow & Lin's points as Sun et al.
      re-plot them, and the RMS error against Sun et al.'s SPH over t* in [0, 1.0] and [0, 1.9]
-     as the app computes it (validation.toml: divided by their depth at the window's end);
+     as the app computes it (validation.toml: divided by their depth at the window's end), and
+     the fluid particles found inside a solid at any step (summary.toml);
   2. the observed order of convergence p = log2((f1 - f2) / (f2 - f3)) of three runs, each dx
      half the last, at each time, and Richardson's extrapolation f3 + (f3 - f2) / (2^p - 1)
      (only where the differences keep their sign, else the sequence is not in its asymptotic range
@@ -116,22 +117,23 @@ def main():
     runs = {n: r for n, r in runs.items() if r}
 
     head = ("| run | D/dx | particles | steps | wall [s] | " + " | ".join(f"t*={t}" for t in T_STARS) +
-            " | RMS t* 0-1.0 | RMS t* 0-1.9 |")
+            " | RMS t* 0-1.0 | RMS t* 0-1.9 | ever inside |")
     print("Depth/D of the cylinder's lowest point below the undisturbed surface, t* = t sqrt(g/D) from "
           "first contact.\n")
     print(head)
-    print("|---" * (7 + len(T_STARS)) + "|")
+    print("|---" * (8 + len(T_STARS)) + "|")
     for n, (ts, ds) in runs.items():
         s = summary(out, n)
         dx = float(s.get("dx", "nan")) if "dx" in s else float("nan")
         print(f"| {n} | {D / dx:.0f} | {s.get('particles', '?')} | {s.get('steps', '?')} | "
               f"{float(s.get('wall_seconds', 'nan')):.0f} | " +
               " | ".join(fmt(interp(ts, ds, t)) for t in T_STARS) +
-              f" | {fmt(rms(ts, ds, refs['SPH'], 1.0), '%.4f')} | {fmt(rms(ts, ds, refs['SPH'], 1.9), '%.4f')} |")
+              f" | {fmt(rms(ts, ds, refs['SPH'], 1.0), '%.4f')} | {fmt(rms(ts, ds, refs['SPH'], 1.9), '%.4f')} | "
+              f"{s.get('fluid_ever_inside', '?')} |")
     for n, label in (("SPH", "Sun et al. 2018, delta+-SPH"), ("BEM", "Sun et al. 2018, BEM")):
         xs, ys = refs[n]
         print(f"| {label} | {'200' if n == 'SPH' else '-'} | | | | " +
-              " | ".join(fmt(interp(xs, ys, t)) for t in T_STARS) + " | | |")
+              " | ".join(fmt(interp(xs, ys, t)) for t in T_STARS) + " | | | |")
     ex = refs["experimental"]
     print("\nGreenhow & Lin's points as Sun et al. re-plot them (t*, depth/D): " +
           ", ".join(f"({a:.2f}, {b:.2f})" for a, b in zip(*ex)) +

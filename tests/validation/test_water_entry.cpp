@@ -45,9 +45,9 @@ TEST_CASE("water entry at D/dx = 11 against Sun et al. 2018 SPH and BEM to t sqr
   INFO("RMS of depth/D against Sun et al. 2018 SPH over t* in [0, 1.0]: " << rms_early << " D");
   CHECK(rms_early < half_dx);
   // Later the two references part (by 0.16 D at t* = 1.75) and the convergence study finds our
-  // depth moving from the SPH curve toward the BEM curve and the experiment as dx falls: there
-  // the test asks that the depth lie within the band the two references span, widened by dx/2 on
-  // each side. The BEM curve ends at t* = 1.81.
+  // depth moving from the SPH curve toward the BEM curve and the experiment from D/dx = 11 to
+  // 44: there the test asks that the depth lie within the band the two references span, widened
+  // by dx/2 on each side. The BEM curve ends at t* = 1.81.
   const double scale = std::sqrt(9.81 / D), t0 = app::contact_time(t, depth);
   for (double ts : {1.25, 1.5, 1.75}) {
     const double lo = std::min(sun.at(ts), bem.at(ts)) - half_dx, hi = std::max(sun.at(ts), bem.at(ts)) + half_dx;
