@@ -41,7 +41,7 @@ WATER_ENTRY_FINDINGS = """**What the study shows.**
   kinematic viscosity alpha c0 h / 8 halves with dx). The one-change rows say why: halving alpha
   at D/dx = 22 deepens the cylinder by 0.032 D at t* = 1.9, two thirds of what halving dx does
   (0.047 D), and alpha = 0.02 adds only 0.009 D more. The larger brake is the soft repulsion of
-  eq (15): at half its strength (`repulsion_scale = 0.5`) the cylinder goes 0.106 D deeper at
+  eq (15): at half its strength (`repulsion_scale = 0.5`) the cylinder goes 0.107 D deeper at
   t* = 1.9, and doubling c0 to 80 m/s, which makes the repulsion four times and the artificial
   viscosity twice as strong, brakes it by 0.20 D. Both act within about a particle spacing of
   the body, so both fade as dx falls: the growth of the depth with resolution is theirs. generalized_wall,
@@ -80,6 +80,37 @@ def wall_seconds(paths):
     return total
 
 
+# The runs' values the findings quote (depth/D, or its change from base_22 where a run is named
+# with a "+"), checked against the runs each time the page is written: text is not regenerated,
+# so a rerun that moves one of them marks the findings as stale instead of leaving them wrong.
+QUOTED = {("base_11", 1.0): 1.718, ("base_22", 1.0): 1.736, ("base_44", 1.0): 1.756,
+          ("base_11", 1.9): 2.547, ("base_22", 1.9): 2.605, ("base_44", 1.9): 2.652,
+          ("+rs_0.5_22", 1.9): 0.107, ("+alpha_0.04_22", 1.9): 0.032, ("+alpha_0.02_22", 1.9): 0.041,
+          ("+c0_80_22", 1.9): -0.202, ("+density_1050_22", 1.9): 0.090, ("+narrow_22", 1.0): -0.018,
+          ("+narrow_22", 1.9): -0.037, ("+small_22", 1.9): -0.089, ("+gap_22", 1.9): -0.049,
+          ("+deep_22", 1.9): 0.006, ("+pc_22", 1.9): -0.003}
+
+
+def stale_quotes(out):
+    """The quoted values the runs in OUT no longer give (to the third decimal), as text."""
+    sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "water_entry"))
+    import convergence
+    runs = {}
+    wrong = []
+    for (name, t), quoted in QUOTED.items():
+        for n in (name.lstrip("+"), "base_22"):
+            if n not in runs and os.path.isdir(os.path.join(out, n)):
+                runs[n] = convergence.load(out, n)
+        run, base = runs.get(name.lstrip("+")), runs.get("base_22")
+        if not run or (name.startswith("+") and not base):
+            wrong.append(f"{name.lstrip('+')} (not run)")
+            continue
+        got = convergence.interp(*run, t) - (convergence.interp(*base, t) if name.startswith("+") else 0)
+        if abs(round(got, 3) - quoted) > 1e-9:
+            wrong.append(f"{name.lstrip('+')} at t* = {t}: {got:+.3f}, the text {quoted:+.3f}")
+    return wrong
+
+
 def narrow_t1(out):
     """depth/D at t* = 1.0 of the narrow-tank runs, "a, b, c at D/dx = 22, 44, 88"."""
     sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "water_entry"))
@@ -110,6 +141,12 @@ def main():
     }
     global WATER_ENTRY_FINDINGS
     WATER_ENTRY_FINDINGS = WATER_ENTRY_FINDINGS.replace("{NARROW_T1}", narrow_t1(os.path.join(out, "water_entry")))
+    stale = stale_quotes(os.path.join(out, "water_entry"))
+    if stale:
+        print("validation_doc.py: the water entry's findings quote values these runs do not give: " +
+              "; ".join(stale), file=sys.stderr)
+        WATER_ENTRY_FINDINGS = ("> **Stale.** The text below quotes values these runs no longer give (" +
+                                "; ".join(stale) + "): read the tables, not the text.\n\n" + WATER_ENTRY_FINDINGS)
     w = sys.stdout.write
     w(f"""# Validation
 
