@@ -403,8 +403,8 @@ int run_case(const CaseDefinition<D>& def, ParameterSet params, const RunOptions
                       "': not the output folder of a run (it needs checkpoint.h5 and case.toml)");
     params = case_parameters(def);
     params.load_file(dir / "case.toml");
-    // A run stored before time_scheme existed ran the predictor-corrector: it continues with it
-    // (the default is now velocity Verlet), unless --set says otherwise.
+    // A run stored without a time_scheme key ran the predictor-corrector: it continues with it,
+    // whatever the case's default scheme, unless --set says otherwise.
     // (Every key a run had is written to its case.toml, so one not set there is one the code
     // did not have then.)
     if (!params.is_set("time_scheme")) params.set_override("time_scheme=predictor_corrector");
