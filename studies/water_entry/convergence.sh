@@ -19,8 +19,10 @@ T10=0.11    # t sqrt(g/D) = 1.04
 small=(--set water.length=1.0 --set water.depth=0.3 --set tank.height=0.7 --set body.x=0.5)
 narrow=(--set water.length=1.0 --set body.x=0.5)
 
+source "$(dirname "$0")/../study_lib.sh"  # run_once: keeps a finished or stopped run
+
 run() {  # name, then the app's arguments
-  local name=$1 lock="$out/$1.lock" rc=0; shift
+  local name=$1 lock="$out/$1.lock"; shift
   if [[ -f "$out/$name/summary.toml" || -f "$out/$name/rc" ]]; then echo "skip $name (done)"; return; fi
   # A run another invocation of this study is making (its process alive) is left to it.
   mkdir -p "$out"
@@ -29,10 +31,8 @@ run() {  # name, then the app's arguments
   fi
   echo $$ > "$lock/pid"
   echo "== $name: $*"
-  "$app" --out "$out/$name" --overwrite --threads "$threads" --set output.figures=false \
-    --set output.snapshot_interval=0 --set 'output.snapshot_times=[]' "$@" || rc=$?
-  # A run that stopped (exit 3: the tables say where) or was refused (exit 2) keeps its exit code.
-  [[ $rc == 0 ]] || { mkdir -p "$out/$name" && echo "$rc" > "$out/$name/rc"; }
+  run_once "$out/$name" "$app" --out "$out/$name" --overwrite --threads "$threads" --set output.figures=false \
+    --set output.snapshot_interval=0 --set 'output.snapshot_times=[]' "$@"
   rm -rf "$lock"
 }
 
