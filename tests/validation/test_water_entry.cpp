@@ -49,13 +49,15 @@ TEST_CASE("water entry at D/dx = 11 against Sun et al. 2018 SPH and BEM to t sqr
   // 44: there the test asks that the depth lie within the band the two references span, widened
   // by dx/2 on each side. The BEM curve ends at t* = 1.81.
   const double scale = std::sqrt(9.81 / D), t0 = app::contact_time(t, depth);
+  app::PenetrationCurve run;  // ours, as t* from first contact and depth/D
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    run.t_star.push_back((t[k] - t0) * scale);
+    run.depth_star.push_back(depth[k] / D);
+  }
+  REQUIRE(run.t_star.back() > 1.75);
   for (double ts : {1.25, 1.5, 1.75}) {
     const double lo = std::min(sun.at(ts), bem.at(ts)) - half_dx, hi = std::max(sun.at(ts), bem.at(ts)) + half_dx;
-    std::size_t k = 0;
-    while (k + 1 < t.size() && (t[k + 1] - t0) * scale < ts) ++k;
-    REQUIRE(k + 1 < t.size());
-    const double w = (ts - (t[k] - t0) * scale) / ((t[k + 1] - t[k]) * scale);
-    const double ours = ((1 - w) * depth[k] + w * depth[k + 1]) / D;
+    const double ours = run.at(ts);
     INFO("t* = " << ts << ": depth/D " << ours << ", Sun et al. SPH " << sun.at(ts) << ", BEM " << bem.at(ts));
     CHECK(ours > lo);
     CHECK(ours < hi);
