@@ -55,7 +55,8 @@ struct PairGeometry {
 /// i's own neighbours), and stored in kgc for the bodies' reactions.
 template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
 void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
-                const Settings<D>& settings, const WorkSplit& split, const std::vector<std::uint8_t>& in_sums,
+                const Settings<D>& settings, const WorkSplit& split, WorkSplit::Stealing& chunks,
+                const std::vector<std::uint8_t>& in_sums,
                 const std::vector<Real>& p_rho2, const std::vector<Real>& volume,
                 std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
   const std::size_t n = P.size();
@@ -80,9 +81,18 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
     // particles are ordered by cell, so an even split by index gives one thread the floor's
     // rows, full of fluid, and the other the tall walls' rows, with little). Each i's sums are
     // made by one thread in its list's order, so any split gives the same bits. Each thread's
-    // time for its range goes to the split, which follows the threads' speeds.
+    // time for its own range goes to the split, which follows the threads' speeds; a thread that
+    // runs out of its range takes chunks from the end of another's (WorkSplit::Stealing), so a
+    // thread the machine slows within a loop (another process on its core) is relieved there.
     const double started = omp_get_wtime();
-    for (auto [i, end] = split.range(n); i < end; ++i) {
+    bool recorded = false, own = true;
+    std::size_t first = 0, last = 0;
+    while (chunks.next(first, last, own))
+    for (std::size_t i = first; i < last; ++i) {
+      if (!own && !recorded) {
+        split.record(omp_get_wtime() - started);
+        recorded = true;
+      }
       if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xi = P.x[i], vi = P.v[i];
       // The neighbours in the sums and inside the support (the list may hold a Verlet skin
@@ -151,7 +161,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       accel[i] = a + gravity;
       drho[i] = dr + delta_h_c0 * diff;
     }
-    split.record(omp_get_wtime() - started);
+    if (!recorded) split.record(omp_get_wtime() - started);
   }
 }
 
@@ -175,12 +185,13 @@ void fluid_sums_kgc(bool kgc, DensityDiffusion diffusion, auto&&... args) {
 template <int D>
 void Simulation<D>::fluid_rates() {
   const bool kgc = settings_.kernel_gradient_correction;
+  fluid_chunks_.prepare(split_, particles_.size(), omp_get_max_threads());
   if (kernel_.type() == KernelType::wendland_c2)
     fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
-                                                split_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+                                                split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
   else
     fluid_sums_kgc<D, KernelType::cubic_spline>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
-                                                 split_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+                                                 split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
 }
 
 template <int D>

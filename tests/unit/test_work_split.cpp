@@ -170,3 +170,52 @@ TEST_CASE("work split: follow cuts a sorted index list where the particles are c
   early.follow(members, none);
   CHECK(ranges(early, members.size(), 2)[0].second == members.size() / 2);
 }
+
+TEST_CASE("work split: stealing takes every index once, from the owner's front first", "[split]") {
+  // A thread held up (here: thread 0 busy elsewhere before its first chunk) leaves the end of
+  // its range to the others; every index is still taken exactly once, and a thread's first chunk
+  // of its own range is its front, so each thread starts where it works in the step's other loops.
+  const std::size_t n = 10000;
+  for (int threads : {1, 2, 3, 4}) {
+    sph::WorkSplit split;
+    split.balance(n, threads, [](std::size_t i) { return i < 3000 ? 5.0 : 1.0; });
+    sph::WorkSplit::Stealing chunks;
+    chunks.prepare(split, n, threads);
+    std::vector<int> taken(n, 0);
+    std::vector<std::pair<std::size_t, std::size_t>> first_chunk(static_cast<std::size_t>(threads), {n, n});
+    std::vector<std::pair<std::size_t, std::size_t>> own(static_cast<std::size_t>(threads), {n, n});
+    std::vector<std::size_t> stolen(static_cast<std::size_t>(threads), 0);
+#pragma omp parallel num_threads(threads)
+    {
+      const auto t = static_cast<std::size_t>(omp_get_thread_num());
+      own[t] = split.range(n);
+      if (t == 0 && omp_get_num_threads() > 1) {
+        const double until = omp_get_wtime() + 0.05;
+        while (omp_get_wtime() < until) {
+        }
+      }
+      std::size_t first = 0, last = 0;
+      bool mine = true, started = false;
+      while (chunks.next(first, last, mine)) {
+        // The owner's first chunk of its own range is its front (thieves take from the back).
+        if (!started && mine) first_chunk[t] = {first, last};
+        started = true;
+        if (!mine) stolen[t] += last - first;
+        for (std::size_t i = first; i < last; ++i) {
+#pragma omp atomic
+          ++taken[i];
+        }
+      }
+    }
+    for (std::size_t i = 0; i < n; ++i) REQUIRE(taken[i] == 1);
+    for (std::size_t t = 0; t < first_chunk.size(); ++t) {
+      if (own[t].first == n || own[t].first == own[t].second || first_chunk[t].first == n) continue;
+      CHECK(first_chunk[t].first == own[t].first);
+    }
+    // The threads that were not held up took part of thread 0's range (it slept for longer
+    // than the whole loop takes the others).
+    std::size_t others = 0;
+    for (std::size_t t = 1; t < stolen.size(); ++t) others += stolen[t];
+    if (threads > 1 && own.size() > 1 && own[1].first != n) CHECK(others > 0);
+  }
+}

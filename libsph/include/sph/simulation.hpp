@@ -241,6 +241,7 @@ class Simulation {
   std::vector<Boundary<D>> boundaries_;
   NeighbourGrid<D> grid_;
   WorkSplit split_;  // every per-step particle loop's ranges, balanced at each list build
+  WorkSplit::Stealing fluid_chunks_;  // the fluid sums' chunks over split_'s ranges
 
   // Work arrays, indexed like the particles.
   std::vector<Vec<D>> accel_;

@@ -15,10 +15,13 @@
 /// work alone then leaves the faster thread waiting at every loop's end. The pair loop records
 /// each thread's time for its range (record); at the next balance each thread's share of the
 /// work is set in proportion to its speed (work per second, smoothed over the balances). Which
-/// thread computes a particle never changes a bit of it, so this only moves the cut.
+/// thread computes a particle never changes a bit of it, so this only moves the cut. The speeds
+/// are those of the last balance; within a loop, the heaviest loop (the fluid's pair sums) also
+/// lets a thread that has finished take chunks from the end of a slower one's range (Stealing).
 #include <omp.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -110,6 +113,36 @@ class WorkSplit {
     ++slots_[t].loops;
   }
 
+  /// A loop over [0, n) in which a thread that finishes its own range takes chunks from the
+  /// end of another's (work stealing). Each thread starts on its range(n), from the front, so
+  /// it reads what it wrote in the other loops; a thread that the machine runs slower (another
+  /// process on its core, a host's other work) is relieved of the rest of its range by the
+  /// others instead of holding every thread at the loop's end. Which thread computes an index
+  /// changes no bit of the results (each i is computed by one thread from the same inputs).
+  /// Set up by one thread (prepare) before the parallel region; each thread then calls
+  /// next(first, last) until it returns false. The time a thread takes for its own range is
+  /// recorded for the next balance (record's speed), not the time it spends stealing.
+  class Stealing {
+   public:
+    /// Before the region: the ranges for n indices and `threads` threads.
+    void prepare(const WorkSplit& split, std::size_t n, int threads);
+    /// Inside the region: the calling thread's next chunk [first, last); false when none is left.
+    /// `own` tells whether it came from the thread's own range.
+    bool next(std::size_t& first, std::size_t& last, bool& own);
+
+   private:
+    // front (low 32 bits) and back (high 32 bits) of one thread's range not yet taken; one
+    // cache line each, written by its owner from the front and by thieves from the back
+    struct alignas(64) Cursor {
+      std::atomic<std::uint64_t> span{0};
+      std::size_t chunk = 1;
+    };
+    static std::uint64_t pack(std::uint64_t front, std::uint64_t back) { return front | (back << 32); }
+    bool take_front(Cursor& c, std::size_t& first, std::size_t& last);
+    bool take_back(Cursor& c, std::size_t& first, std::size_t& last);
+    std::vector<Cursor> cursors_;
+  };
+
   /// Each thread's share of the work at the last balance (they sum to 1).
   const std::vector<double>& shares() const { return shares_; }
 
@@ -154,5 +187,67 @@ class WorkSplit {
   std::vector<double> speed_;         // each thread's smoothed weight per second
   mutable std::vector<Slot> slots_;   // time recorded since the last balance
 };
+
+inline void WorkSplit::Stealing::prepare(const WorkSplit& split, std::size_t n, int threads) {
+  const auto nt = static_cast<std::size_t>(threads > 0 ? threads : 1);
+  if (cursors_.size() != nt) cursors_ = std::vector<Cursor>(nt);
+  const bool fitted = split.bounds_.size() == nt + 1 && split.bounds_.back() == n;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::size_t first = fitted ? split.bounds_[t] : n * t / nt;
+    const std::size_t last = fitted ? split.bounds_[t + 1] : n * (t + 1) / nt;
+    cursors_[t].span.store(pack(first, last), std::memory_order_relaxed);
+    // Chunks of 1/32 of the range: the owner takes 32 of them (an atomic each, nothing beside
+    // the pair sums), and a thread stalled on one holds the others back by 1/32 of its range.
+    cursors_[t].chunk = std::max<std::size_t>(1, (last - first) / 32);
+  }
+}
+
+inline bool WorkSplit::Stealing::take_front(Cursor& c, std::size_t& first, std::size_t& last) {
+  std::uint64_t s = c.span.load(std::memory_order_relaxed);
+  for (;;) {
+    const std::uint64_t f = s & 0xffffffffu, b = s >> 32;
+    if (f >= b) return false;
+    const std::uint64_t e = std::min<std::uint64_t>(b, f + c.chunk);
+    if (c.span.compare_exchange_weak(s, pack(e, b), std::memory_order_relaxed)) {
+      first = f;
+      last = e;
+      return true;
+    }
+  }
+}
+
+inline bool WorkSplit::Stealing::take_back(Cursor& c, std::size_t& first, std::size_t& last) {
+  std::uint64_t s = c.span.load(std::memory_order_relaxed);
+  for (;;) {
+    const std::uint64_t f = s & 0xffffffffu, b = s >> 32;
+    if (f >= b) return false;
+    const std::uint64_t e = b - std::min<std::uint64_t>(b - f, c.chunk);
+    if (c.span.compare_exchange_weak(s, pack(f, e), std::memory_order_relaxed)) {
+      first = e;
+      last = b;
+      return true;
+    }
+  }
+}
+
+inline bool WorkSplit::Stealing::next(std::size_t& first, std::size_t& last, bool& own) {
+  const auto t = static_cast<std::size_t>(omp_get_thread_num());
+  own = t < cursors_.size() && take_front(cursors_[t], first, last);
+  if (own) return true;
+  // Own range done: from the thread with the most left, from its back end.
+  for (;;) {
+    std::size_t victim = cursors_.size(), most = 0;
+    for (std::size_t k = 0; k < cursors_.size(); ++k) {
+      const std::uint64_t s = cursors_[k].span.load(std::memory_order_relaxed);
+      const std::uint64_t f = s & 0xffffffffu, b = s >> 32;
+      if (b > f && b - f > most) {
+        most = b - f;
+        victim = k;
+      }
+    }
+    if (victim == cursors_.size()) return false;
+    if (take_back(cursors_[victim], first, last)) return true;
+  }
+}
 
 }  // namespace sph
