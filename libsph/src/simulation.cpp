@@ -172,7 +172,7 @@ template <int D>
 bool Simulation<D>::keeps_neighbour_list() const {
   if (!(settings_.neighbour_skin > 0)) return false;
   for (const auto& b : boundaries_)
-    if (b.treatment->searches_every_step()) return false;
+    if (b.treatment->searches_every_step(b.rigid)) return false;
   return true;
 }
 
@@ -220,10 +220,11 @@ void Simulation<D>::rebuild_neighbours(std::optional<Real> d2max) {
 template <int D>
 void Simulation<D>::build_neighbour_list(bool permute) {
   const Real support = kernel_.support_radius();
-  const Real radius = support * (1 + std::max(settings_.neighbour_skin, Real(0)));
   // One bin serves the reorder and the list when no treatment moves a particle in between.
   bool binned = false;
   const bool keep = keeps_neighbour_list();
+  // The skin only where the list is kept: a list rebuilt every step needs the support alone.
+  const Real radius = keep ? support * (1 + std::max(settings_.neighbour_skin, Real(0))) : support;
   // The passes over every particle are shared among the threads by the step's split, each over
   // the particles its kicks write: read by one thread for all, the other's positions would have
   // to be taken back from its cache by its next kick, which would wait for those lines.

@@ -4,6 +4,8 @@
 
 #include "boundary_test_support.hpp"
 
+#include <map>
+
 // ------------------------------------------------------------------------------------------------
 // ghost_mirror (eq 12)
 // ------------------------------------------------------------------------------------------------
@@ -81,3 +83,58 @@ TEST_CASE("ghost_mirror: a clear error in 3D and for a solid without outlines", 
                     Catch::Contains("outlines"));
 }
 
+
+TEST_CASE("ghost_mirror: a list kept with a skin gives the sums of images made afresh every step",
+          "[boundary][ghost_mirror]") {
+  // A small dam break in a box: the column collapses along the floor and runs up the far wall,
+  // so fluid particles enter and leave the walls' reach between two searches. With a skin the
+  // slots reach half the skin beyond 2h and each image is switched on where eq (12)'s condition
+  // holds at that stage; without one every step makes the images afresh. The two runs sum the
+  // same pairs in another order (the lists differ), so they agree to round-off grown over the
+  // steps, not bit for bit: 1e-9 m of positions after 1000 steps, against dx = 2 cm.
+  boundary_tests::OneThread one;
+  auto run = [](Real skin, long long* builds, std::vector<std::size_t>* active) {
+    sph::Settings<2> s = boundary_tests::pool_settings(2e-4);
+    s.neighbour_skin = skin;
+    s.time_scheme = "velocity_verlet";
+    sph::Simulation<2> sim(s);
+    const auto tank = sph::box_tank<2>(Vec<2>(0, 0), Vec<2>(Real(0.6), Real(0.4)), 3 * s.h());
+    sim.add_boundary("tank", sph::make_boundary_treatment<2>("ghost_mirror", sph::TreatmentOptions{}), tank);
+    sph::fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(0.2), Real(0.3)));
+    sim.initialize();
+    for (int k = 0; k < 1000; ++k) {
+      sim.step();
+      // The images with mass (eq (12)'s condition at the step's last evaluation).
+      std::size_t a = 0;
+      for (std::size_t i = 0; i < sim.particles().size(); ++i)
+        a += sim.particles().kind[i] == sph::Kind::ghost && sim.particles().m[i] > 0;
+      active->push_back(a);
+    }
+    *builds = sim.neighbour_builds();
+    std::map<std::uint32_t, Vec<2>> x;  // by particle id: the runs reorder by cell at different steps
+    const auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i)
+      if (P.kind[i] == sph::Kind::fluid) x[P.id[i]] = P.x[i];
+    return x;
+  };
+  long long kept = 0, fresh = 0;
+  std::vector<std::size_t> active_kept, active_fresh;
+  const auto xs = run(Real(0.1), &kept, &active_kept);
+  const auto xf = run(Real(0), &fresh, &active_fresh);
+  CHECK(kept < fresh / 4);  // the point of the skin: few searches
+  // The same images at every step: a fluid particle that came within 2h between two searches
+  // had its slot (the margin), and one that left lost its image.
+  std::size_t steps_differing = 0;
+  for (std::size_t k = 0; k < active_kept.size(); ++k) steps_differing += active_kept[k] != active_fresh[k];
+  INFO(steps_differing << " of " << active_kept.size() << " steps with another number of active images");
+  CHECK(steps_differing == 0);
+  REQUIRE(xs.size() == xf.size());
+  Real worst = 0, front = 0;
+  for (const auto& [id, x] : xs) {
+    worst = std::max(worst, (x - xf.at(id)).norm());
+    front = std::max(front, x.x());
+  }
+  CHECK(front > Real(0.3));  // the surge has run along the floor (the column's foot was at 0.2 m)
+  INFO("largest position difference " << worst << " m, " << kept << " and " << fresh << " searches");
+  CHECK(worst < (boundary_tests::real_is_float ? Real(1e-4) : Real(1e-9)));
+}

@@ -42,18 +42,19 @@ void GhostMirrorBoundary<D>::lay_particles(const SolidGeometry<D>& solid, const 
         if (std::abs(walls_[w1].n.dot(walls_[w2].n)) < Real(1e-6)) corners_.emplace_back(w1, w2);
       }
     }
-    // The pool. What a wall can need: the fluid lattice sites within 2h of it on the fluid side
-    // (at rest density), plus a 2h x 2h block per right-angle corner, with a quarter to spare for
-    // compression and clustering. The slots are laid on the solid's lattice of the support depth,
-    // in as many copies as that takes, copy c shifted by c dx / copies along the diagonal so that
-    // idle slots do not coincide.
+    // The pool. What a wall can need: the fluid lattice sites within its reach (2h and half the
+    // list's skin, see the header) on the fluid side (at rest density), plus a block of that reach
+    // squared per right-angle corner, with a quarter to spare for compression and clustering. The
+    // slots are laid on the solid's lattice of the support depth, in as many copies as that
+    // takes, copy c shifted by c dx / copies along the diagonal so that idle slots do not coincide.
     const Real depth = support_layers(settings) * settings.dx, support = 2 * settings.h();
-    const Vec<2> pad = Vec<2>::Constant(support + 2 * settings.dx);
+    const Real reach = support + margin(settings);
+    const Vec<2> pad = Vec<2>::Constant(reach + 2 * settings.dx);
     const auto band = lattice_points<2>(solid.lo - pad, solid.hi + pad, settings.dx, [&](const Vec<2>& p) {
       const Real d = solid.signed_distance(p);
-      return d <= 0 && d > -support;
+      return d <= 0 && d > -reach;
     });
-    const Real block = std::ceil(support / settings.dx);
+    const Real block = std::ceil(reach / settings.dx);
     const auto needed = static_cast<std::size_t>(
         std::ceil(Real(1.25) * (Real(band.size()) + Real(corners_.size()) * block * block)));
     const auto sites = lattice_points<2>(solid.lo - pad, solid.hi + pad, settings.dx, [&](const Vec<2>& p) {
@@ -108,33 +109,41 @@ bool GhostMirrorBoundary<D>::inside_solid(const StageContext<D>& ctx, const Vec<
 }
 
 template <int D>
+bool GhostMirrorBoundary<D>::near_wall(const Wall& w, const Vec<D>& x, Real reach, Real overhang) const {
+  const Vec<D> r = x - w.a;
+  const Real d = r.dot(w.n), s = r.dot(w.t);
+  return d > -overhang && d < reach && s >= -overhang && s <= w.length + overhang;
+}
+
+template <int D>
+bool GhostMirrorBoundary<D>::near_corner(const Wall& w1, const Wall& w2, const Vec<D>& x, Real reach) const {
+  const Real d1 = (x - w1.a).dot(w1.n), d2 = (x - w2.a).dot(w2.n);
+  return d1 > 0 && d1 < reach && d2 > 0 && d2 < reach;
+}
+
+template <int D>
+Real GhostMirrorBoundary<D>::margin(const Settings<D>& settings) {
+  // Half the list's skin: how far a particle moves before the list is rebuilt (see the header).
+  return Real(0.5) * std::max(settings.neighbour_skin, Real(0)) * 2 * settings.h();
+}
+
+template <int D>
 void GhostMirrorBoundary<D>::before_neighbour_search(StageContext<D>& ctx) {
   auto& P = ctx.particles;
-  const Real support = 2 * ctx.settings.h();
+  const Real support = 2 * ctx.settings.h(), m = margin(ctx.settings);
   const auto walls = current_walls(ctx);
   images_.clear();
-  // Near wall k: 0 < distance < 2h and the foot of the particle on the wall's segment.
-  auto near = [&](const Wall& w, const Vec<D>& x) {
-    const Vec<D> r = x - w.a;
-    const Real d = r.dot(w.n), s = r.dot(w.t);
-    return d > 0 && d < support && s >= 0 && s <= w.length;
-  };
-  auto corner_near = [&](const Wall& w, const Vec<D>& x) {
-    const Real d = (x - w.a).dot(w.n);
-    return d > 0 && d < support;
-  };
+  // Every image that may hold eq (12)'s condition before the next search (header): within the
+  // support and the margin of a wall, on either side of it by the margin, its foot on the wall
+  // extended by the margin; whether it does is decided at each stage (update_virtual).
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.kind[i] != Kind::fluid) continue;
     const auto fi = static_cast<std::uint32_t>(i);
-    for (int k = 0; k < int(walls.size()); ++k) {
-      if (!near(walls[k], P.x[i])) continue;
-      const Image image{fi, k, -1};
-      if (inside_solid(ctx, image_position(walls, image, P.x[i]))) images_.push_back(image);
-    }
+    for (int k = 0; k < int(walls.size()); ++k)
+      if (near_wall(walls[k], P.x[i], support + m, m)) images_.push_back(Image{fi, k, -1});
     for (const auto& [w1, w2] : corners_) {
-      if (!corner_near(walls[w1], P.x[i]) || !corner_near(walls[w2], P.x[i])) continue;
-      const Image image{fi, w1, w2};
-      if (inside_solid(ctx, image_position(walls, image, P.x[i]))) images_.push_back(image);
+      const Real d1 = (P.x[i] - walls[w1].a).dot(walls[w1].n), d2 = (P.x[i] - walls[w2].a).dot(walls[w2].n);
+      if (d1 > -m && d1 < support + m && d2 > -m && d2 < support + m) images_.push_back(Image{fi, w1, w2});
     }
   }
   const auto& members = ctx.members;
@@ -142,6 +151,7 @@ void GhostMirrorBoundary<D>::before_neighbour_search(StageContext<D>& ctx) {
     throw std::runtime_error("ghost_mirror on boundary " + std::to_string(members.empty() ? -1 : P.body[members[0]]) +
                              ": " + std::to_string(images_.size()) + " fluid particles need mirror images, " +
                              std::to_string(members.size()) + " slots");
+  active_.assign(images_.size(), 0);
   for (std::size_t k = 0; k < members.size(); ++k) {
     const std::uint32_t j = members[k];
     if (k < images_.size()) {
@@ -162,12 +172,28 @@ void GhostMirrorBoundary<D>::update_virtual(StageContext<D>& ctx) {
   const auto walls = current_walls(ctx);
   const auto& members = ctx.members;
   const std::size_t n = std::min(images_.size(), members.size());
+  const Real support = 2 * ctx.settings.h();
+  active_.resize(images_.size(), 0);
 #pragma omp parallel for schedule(static)
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t j = members[k];
     const Image& image = images_[k];
     const std::uint32_t i = image.fluid;
     const Vec<D> g = image_position(walls, image, P.x[i]);
+    P.x[j] = g;  // where it is, active or not: it follows its fluid particle for the list's skin
+    // Eq (12)'s condition now: within 2h of the wall (both walls for a corner), on its fluid side,
+    // the foot on the wall, the image inside the solid.
+    const bool near = image.second < 0 ? near_wall(walls[image.first], P.x[i], support, 0)
+                                       : near_corner(walls[image.first], walls[image.second], P.x[i], support);
+    active_[k] = near && inside_solid(ctx, g);
+    if (!active_[k]) {
+      P.m[j] = 0;
+      P.rho[j] = ctx.settings.eos.rho0;
+      P.p[j] = 0;
+      P.v[j].setZero();
+      P.v_wall[j].setZero();
+      continue;
+    }
     const Vec<D> vw = ctx.pose ? ctx.pose->velocity_at(g) : Vec<D>(Vec<D>::Zero());
     // Eq (12) relative to the wall: free slip reverses the normal part across each wall of the
     // image, no slip the whole relative velocity.
@@ -180,7 +206,6 @@ void GhostMirrorBoundary<D>::update_virtual(StageContext<D>& ctx) {
     }
     Vec<D> nrm = walls[image.first].n;
     if (image.second >= 0) nrm = (nrm + walls[image.second].n).normalized();
-    P.x[j] = g;
     P.v_wall[j] = vw;
     P.v[j] = vw + u;
     // Pressure: the mirror's p_g = p_i would impose dp/dn = 0 at the wall, which is wrong under
@@ -209,7 +234,7 @@ void GhostMirrorBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t j = members[k];
     const std::uint32_t i = images_[k].fluid;
-    if (images_[k].second >= 0) continue;  // a corner's double image lies along the diagonal
+    if (images_[k].second >= 0 || !active_[k]) continue;  // a corner's double image lies along the diagonal
     const Vec<D> xij = P.x[i] - P.x[j];
     const Real factor = liu2012::contact_factor(xij.norm(), c0, dd, h);
     if (factor == 0) continue;

@@ -90,10 +90,12 @@ class BoundaryTreatment {
   /// and before the neighbour search: the place to move virtual particles that follow the fluid.
   /// ctx.neighbours is stale here and must not be read.
   virtual void before_neighbour_search(StageContext<D>& /*ctx*/) {}
-  /// Whether the neighbour list must be rebuilt every step for this treatment (true where
-  /// before_neighbour_search moves particles by more than their motion, e.g. mirror images that
-  /// are reassigned): otherwise a list with a skin (Settings::neighbour_skin) is kept over steps.
-  virtual bool searches_every_step() const { return false; }
+  /// Whether the neighbour list must be rebuilt every step for this treatment on a fixed wall
+  /// (on_body false) or on a rigid body (true): true where its particles may move between two
+  /// searches by more than the skin's test can bound (Simulation::neighbour_list_holds bounds
+  /// the motion by the fluid's and the walls' speeds). Otherwise a list with a skin
+  /// (Settings::neighbour_skin) is kept over steps.
+  virtual bool searches_every_step(bool /*on_body*/) const { return false; }
   /// Once, after every particle is laid and the fluid has its initial state.
   virtual void initialize(StageContext<D>& /*ctx*/) {}
   virtual void update_virtual(StageContext<D>& /*ctx*/) {}

@@ -12,11 +12,19 @@
 /// image across both (the point reflection through the corner), so the corner's quadrant is filled.
 /// The ghosts enter the fluid's sums like fluid particles; nothing else keeps fluid out.
 ///
-/// The ghosts follow the fluid: they are regenerated before every neighbour search and moved with
-/// their fluid particles at every stage. The treatment lays a fixed pool of slots (two lattices of
-/// the wall's support depth, twice what a wall under fluid at rest density needs); a slot without
-/// a fluid particle to mirror has zero mass, so it is inert in every sum. More fluid particles
-/// near a wall than slots is an error, reported with the wall's name.
+/// The ghosts follow the fluid: they are assigned before every neighbour search and moved with
+/// their fluid particles at every stage. At a search each fluid particle within 2h + s/2 of a
+/// wall (s the list's Verlet skin, Settings::neighbour_skin of the support) gets an image slot;
+/// at every stage an image is active (the fluid particle's mass) only where eq (12)'s condition
+/// holds now (within 2h, its foot on the wall, the image inside the solid), else inert. A fluid
+/// particle that comes within 2h between two searches moved less than s/2 since the last one, so
+/// it has its slot, and a ghost moves as far as its fluid particle (a mirror keeps lengths): the
+/// list with the skin stays valid, and the sums are those of images made afresh every stage. On
+/// a moving body the ghost also moves with the wall, which the skin's test does not bound: there
+/// the list is rebuilt every step. The treatment lays a fixed pool of slots (lattices of the
+/// wall's support depth, a quarter more than a wall under fluid at rest density needs); a slot
+/// without an active image has zero mass, so it is inert in every sum. More fluid particles near
+/// a wall than slots is an error, reported with the wall's name.
 ///
 /// Walls are the straight edges of the solid's 2D outlines (box tanks, polygons). An image that
 /// falls outside the solid (at a corner that points into the fluid, or any corner that is not a
@@ -48,8 +56,8 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   /// pressure-only walls").
   bool fluid_tension_enters() const override { return false; }
   void before_neighbour_search(StageContext<D>& ctx) override;
-  /// The images are reassigned to the fluid particles near the walls at every search.
-  bool searches_every_step() const override { return true; }
+  /// On a body (see the class comment); on a fixed wall the slots reach s/2 beyond the support.
+  bool searches_every_step(bool on_body) const override { return on_body; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
   void add_fluid_forces(StageContext<D>& ctx) override;
@@ -73,13 +81,21 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   /// The position and the unit normal of the image described by `image`.
   Vec<D> image_position(const std::vector<Wall>& walls, const Image& image, const Vec<D>& x) const;
   bool inside_solid(const StageContext<D>& ctx, const Vec<D>& x) const;
+  /// Whether x is within `reach` of wall w on its fluid side, with its foot on the wall's segment
+  /// extended by `overhang` at each end (a single image), or within `reach` of both walls (a
+  /// corner's image).
+  bool near_wall(const Wall& w, const Vec<D>& x, Real reach, Real overhang) const;
+  bool near_corner(const Wall& w1, const Wall& w2, const Vec<D>& x, Real reach) const;
+  /// How far beyond eq (12)'s reach a search gives slots: half the list's skin.
+  static Real margin(const Settings<D>& settings);
 
   bool no_slip_;
   bool image_contact_;
   SolidGeometry<D> solid_;
   std::vector<Wall> walls_;
   std::vector<std::pair<int, int>> corners_;  ///< pairs of walls meeting at a right angle
-  std::vector<Image> images_;                 ///< source of slot k (members order), this step
+  std::vector<Image> images_;                 ///< source of slot k (members order), since the last search
+  std::vector<std::uint8_t> active_;          ///< whether image k holds eq (12)'s condition at this stage
   std::string owner_;
 };
 
