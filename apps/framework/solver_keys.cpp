@@ -32,6 +32,21 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_choice("density_diffusion", "fourtakas", {"none", "molteni", "fourtakas"},
                    "density diffusion in the continuity equation (delta-SPH; fourtakas removes the hydrostatic part)");
   p.declare_real("delta", 0.1, "", "density diffusion coefficient", 0, 1);
+  p.declare_choice("turbulence", "off", {"off", "mixing_length", "sps"},
+                   "eddy viscosity in the momentum equation: mixing_length (Prandtl mixing length l = "
+                   "turbulence_constant dx, nu_t = l^2 |S|, the RANS closure of the paper's section 2) or sps "
+                   "(the sub-particle-scale stress of Dalrymple & Rogers 2006, as in DualSPHysics); "
+                   "|S| from the (corrected) velocity gradient (docs/design.md, Turbulence)");
+  p.declare_real("turbulence_constant", 0.1, "",
+                 "turbulence = mixing_length: the mixing length in units of dx, l = C dx "
+                 "(0.1: the Smagorinsky-type constant of the SPH sub-particle-scale models, Gotoh et al. 2001)",
+                 0, 10);
+  p.declare_real("sps_cs", 0.12, "",
+                 "turbulence = sps: Smagorinsky constant Cs, nu_t = (Cs dx)^2 |S| (0.12: Dalrymple & Rogers 2006, "
+                 "DualSPHysics)", 0, 10);
+  p.declare_real("sps_ci", 0.0066, "",
+                 "turbulence = sps: isotropic constant C_I of the SPS stress, 2/3 C_I dx^2 |S|^2 "
+                 "(0.0066: Dalrymple & Rogers 2006, DualSPHysics)", 0, 10);
   p.declare_integer("shepard_interval", 0, "steps", "Shepard density filter every n steps (0 = off)", 0, 1000000);
   std::string schemes = "time integration:";
   for (const auto& t : time_schemes()) schemes += " " + t.name + " (" + t.description + ");";
@@ -100,6 +115,10 @@ Settings<D> settings_from(const ParameterSet& p) {
   s.diffusion = parse_diffusion(p.string("density_diffusion"));
   s.delta = Real(p.real("delta"));
   s.shepard_interval = static_cast<int>(p.integer("shepard_interval"));
+  s.turbulence = parse_turbulence(p.string("turbulence"));
+  s.turbulence_constant = Real(p.real("turbulence_constant"));
+  s.sps_cs = Real(p.real("sps_cs"));
+  s.sps_ci = Real(p.real("sps_ci"));
   s.time_scheme = p.string("time_scheme");
   s.adaptive_dt = p.boolean("adaptive_dt");
   s.dt = p.real("dt");

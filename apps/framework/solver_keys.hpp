@@ -27,7 +27,8 @@ struct SolverDefaults {
 };
 
 /// Declares: dx, h_over_dx, kernel, eos, rho0, c0, tait_gamma, gravity, viscosity, alpha, kgc,
-/// kgc_min_determinant, density_diffusion, delta, shepard_interval, time_scheme, adaptive_dt, dt, cfl_*,
+/// kgc_min_determinant, density_diffusion, delta, shepard_interval, turbulence, turbulence_constant, sps_cs,
+/// sps_ci, time_scheme, adaptive_dt, dt, cfl_*,
 /// end_time, boundary, probes, probe_offset and output.*.
 void declare_solver_keys(ParameterSet& params, int dimension, const SolverDefaults& defaults);
 

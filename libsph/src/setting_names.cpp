@@ -41,6 +41,21 @@ DensityDiffusion parse_diffusion(std::string_view name) {
                               "' (known: none, molteni, fourtakas)");
 }
 
+std::string_view turbulence_name(Turbulence t) {
+  switch (t) {
+    case Turbulence::off: return "off";
+    case Turbulence::mixing_length: return "mixing_length";
+    case Turbulence::sps: return "sps";
+  }
+  return "off";
+}
+Turbulence parse_turbulence(std::string_view name) {
+  if (name == "off") return Turbulence::off;
+  if (name == "mixing_length") return Turbulence::mixing_length;
+  if (name == "sps") return Turbulence::sps;
+  throw std::invalid_argument("unknown turbulence model '" + std::string(name) + "' (known: off, mixing_length, sps)");
+}
+
 std::string_view interpolation_name(Interpolation m) { return m == Interpolation::shepard ? "shepard" : "mls"; }
 Interpolation parse_interpolation(std::string_view name) {
   if (name == "shepard") return Interpolation::shepard;

@@ -3,6 +3,7 @@
 // bodies' loads as the exact reaction of what their particles add to the fluid.
 #include <sph/fluid_equations.hpp>
 #include <sph/simulation.hpp>
+#include <sph/turbulence.hpp>
 
 #include <Eigen/LU>
 
@@ -52,13 +53,17 @@ struct PairGeometry {
 /// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
 /// time, so the pair loop has no branch on them. With the kernel gradient correction, each fluid
 /// particle's matrix L_i is built from the same neighbours just before its sums (it needs only
-/// i's own neighbours), and stored in kgc for the bodies' reactions.
-template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC>
+/// i's own neighbours), and stored in kgc for the bodies' reactions. With TURBULENCE the eddy
+/// stress's divergence sum_j m_j (tau_i / rho_i^2 + tau_j / rho_j^2) . grad_i W_ij is added
+/// (sph/turbulence.hpp: tau_rho2 from its pass, zero on wall particles; the plain gradient, so
+/// the pair term is antisymmetric and conserves momentum).
+template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC, bool TURBULENCE>
 void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
                 const Settings<D>& settings, const WorkSplit& split, WorkSplit::Stealing& chunks,
                 const std::vector<std::uint8_t>& in_sums,
                 const std::vector<Real>& p_rho2, const std::vector<Real>& volume,
-                std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho) {
+                std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho,
+                const std::vector<Mat<D>>& tau_rho2) {
   const std::size_t n = P.size();
   const Real h = kernel.h();
   const PairConstants k = fluid_pair_constants(settings, kernel);
@@ -128,6 +133,8 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
       // p_i / rho_i^2 in a pair with a virtual particle whose treatment keeps the fluid's tension
       // out (in_sums bit 1: Settings::wall_tension off, or BoundaryTreatment::fluid_tension_enters).
       const Real pri_pushing = std::max(pri, Real(0));
+      [[maybe_unused]] Mat<D> taui;
+      if constexpr (TURBULENCE) taui = tau_rho2[i];
       Vec<D> a = Vec<D>::Zero();
       Real dr = 0, diff = 0;
       for (std::size_t q = 0; q < np; ++q) {
@@ -135,6 +142,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
         const Vec<D>& xij = xs[q];
         const Real r2 = r2s[q], F = Fs[q];
         Vec<D> grad = F * xij;
+        if constexpr (TURBULENCE) a.noalias() += P.m[j] * ((taui + tau_rho2[j]) * grad);  // plain gradient
         const bool fluid_j = P.kind[j] == Kind::fluid;
         if constexpr (KGC) {
           const Vec<D> corrected = L * grad;
@@ -165,19 +173,25 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
   }
 }
 
-template <int D, KernelType K, bool KGC>
+template <int D, KernelType K, bool KGC, bool TURBULENCE>
 void fluid_sums_diffusion(DensityDiffusion diffusion, auto&&... args) {
   switch (diffusion) {
-    case DensityDiffusion::none: return fluid_sums<D, K, KGC, false, false>(args...);
-    case DensityDiffusion::molteni: return fluid_sums<D, K, KGC, true, false>(args...);
-    case DensityDiffusion::fourtakas: return fluid_sums<D, K, KGC, true, true>(args...);
+    case DensityDiffusion::none: return fluid_sums<D, K, KGC, false, false, TURBULENCE>(args...);
+    case DensityDiffusion::molteni: return fluid_sums<D, K, KGC, true, false, TURBULENCE>(args...);
+    case DensityDiffusion::fourtakas: return fluid_sums<D, K, KGC, true, true, TURBULENCE>(args...);
   }
 }
 
+template <int D, KernelType K, bool KGC>
+void fluid_sums_turbulence(bool turbulence, DensityDiffusion diffusion, auto&&... args) {
+  if (turbulence) fluid_sums_diffusion<D, K, KGC, true>(diffusion, args...);
+  else fluid_sums_diffusion<D, K, KGC, false>(diffusion, args...);
+}
+
 template <int D, KernelType K>
-void fluid_sums_kgc(bool kgc, DensityDiffusion diffusion, auto&&... args) {
-  if (kgc) fluid_sums_diffusion<D, K, true>(diffusion, args...);
-  else fluid_sums_diffusion<D, K, false>(diffusion, args...);
+void fluid_sums_kgc(bool kgc, bool turbulence, DensityDiffusion diffusion, auto&&... args) {
+  if (kgc) fluid_sums_turbulence<D, K, true>(turbulence, diffusion, args...);
+  else fluid_sums_turbulence<D, K, false>(turbulence, diffusion, args...);
 }
 
 }  // namespace
@@ -185,13 +199,19 @@ void fluid_sums_kgc(bool kgc, DensityDiffusion diffusion, auto&&... args) {
 template <int D>
 void Simulation<D>::fluid_rates() {
   const bool kgc = settings_.kernel_gradient_correction;
+  const bool turbulence = settings_.turbulence != Turbulence::off;
+  // The eddy stress of every fluid particle first: the momentum sum of i reads its neighbours'.
+  if (turbulence)
+    sph::turbulent_stress<D>(particles_, grid_, kernel_, settings_, split_, in_sums_, volume_, strain_, tau_rho2_);
   fluid_chunks_.prepare(split_, particles_.size(), omp_get_max_threads());
   if (kernel_.type() == KernelType::wendland_c2)
-    fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
-                                                split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+    fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, turbulence, settings_.diffusion, particles_, grid_, kernel_,
+                                                settings_, split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_,
+                                                accel_, drho_, tau_rho2_);
   else
-    fluid_sums_kgc<D, KernelType::cubic_spline>(kgc, settings_.diffusion, particles_, grid_, kernel_, settings_,
-                                                 split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_, accel_, drho_);
+    fluid_sums_kgc<D, KernelType::cubic_spline>(kgc, turbulence, settings_.diffusion, particles_, grid_, kernel_,
+                                                 settings_, split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_,
+                                                 accel_, drho_, tau_rho2_);
 }
 
 template <int D>
@@ -258,6 +278,7 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
   const auto& P = particles_;
   const PairConstants k_wall = wall_pair_constants(settings_, kernel_);
   const bool kgc = settings_.kernel_gradient_correction && settings_.kgc_walls;
+  const bool turbulence = settings_.turbulence != Turbulence::off;
   const auto& members = b.members;
   const auto& fluid = b.fluid_neighbours;
   const std::size_t n = members.size();
@@ -275,6 +296,8 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
       const Real r2 = xij.squaredNorm();
       const Real F = kernel_.F(std::sqrt(r2));
       Vec<D> grad = F * xij;
+      // The eddy stress's pair term as fluid_sums adds it (plain gradient, tau_j = 0 here).
+      if (turbulence) f -= P.m[i] * P.m[j] * ((tau_rho2_[i] + tau_rho2_[j]) * grad);
       if (kgc) grad = kgc_[i] * grad;
       const Vec<D> vij = P.v[i] - P.v[j];
       f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, Real(1) / (r2 + k_wall.eta2), vij, grad, F, P.rho[i],

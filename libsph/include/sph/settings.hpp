@@ -21,6 +21,17 @@ enum class DensityDiffusion {
 std::string_view diffusion_name(DensityDiffusion d);
 DensityDiffusion parse_diffusion(std::string_view name);
 
+/// Eddy-viscosity model of the momentum equation (sph/turbulence.hpp).
+enum class Turbulence {
+  off,
+  mixing_length,  ///< Prandtl mixing length l = C dx: nu_t = (C dx)^2 |S| (Settings::turbulence_constant)
+  sps,            ///< sub-particle-scale stress of Dalrymple & Rogers (2006): Smagorinsky nu_t = (Cs dx)^2 |S|
+                  ///< plus the isotropic part 2/3 C_I dx^2 |S|^2 (Settings::sps_cs, sps_ci)
+};
+
+std::string_view turbulence_name(Turbulence t);
+Turbulence parse_turbulence(std::string_view name);
+
 
 template <int D>
 struct Settings {
@@ -60,6 +71,11 @@ struct Settings {
   DensityDiffusion diffusion = DensityDiffusion::none;
   Real delta = Real(0.1);           ///< density diffusion coefficient
   int shepard_interval = 0;         ///< re-initialise fluid density by Shepard every n steps (0 = off)
+  /// Eddy viscosity added to the momentum equation (sph/turbulence.hpp); off by default.
+  Turbulence turbulence = Turbulence::off;
+  Real turbulence_constant = Real(0.1);  ///< mixing_length: l = turbulence_constant dx
+  Real sps_cs = Real(0.12);              ///< sps: Smagorinsky constant Cs (Dalrymple & Rogers 2006, DualSPHysics)
+  Real sps_ci = Real(0.0066);            ///< sps: isotropic constant C_I (Dalrymple & Rogers 2006, DualSPHysics)
   /// How a step advances the particles: a registered scheme's name (sph/time_scheme.hpp,
   /// time_scheme_names()). The paper's two-stage scheme by default: the one the cases were
   /// validated with, and the one that lets no particle through a wall in the dam break where the

@@ -100,6 +100,11 @@ class Simulation {
   std::vector<Boundary<D>>& boundaries() { return boundaries_; }
   const std::vector<Boundary<D>>& boundaries() const { return boundaries_; }
   const std::vector<Vec<D>>& acceleration() const { return accel_; }
+  /// With an eddy-viscosity model on (Settings::turbulence): each fluid particle's strain rate S
+  /// and turbulent stress tau / rho^2 at the last evaluation of the rates (sph/turbulence.hpp);
+  /// empty with the model off.
+  const std::vector<Mat<D>>& strain_rate() const { return strain_; }
+  const std::vector<Mat<D>>& turbulent_stress() const { return tau_rho2_; }
   /// The particles' ranges for the threads that every loop of a step takes (WorkSplit): a loop
   /// of the caller's over the particles between steps (a probe, a sampled series) that takes it
   /// too reads the lines each core writes in the steps, and leaves them in that core.
@@ -251,6 +256,8 @@ class Simulation {
   std::vector<Real> p_rho2_;                // p / rho^2
   std::vector<Real> volume_;                // m / rho
   std::vector<Mat<D>> kgc_;                 // kernel gradient correction matrices L_i
+  std::vector<Mat<D>> strain_;              // strain rate S_i (turbulence on)
+  std::vector<Mat<D>> tau_rho2_;            // turbulent stress tau_i / rho_i^2 (turbulence on)
   std::vector<Vec<D>> wall_force_;          // fluid's force on each virtual particle of a body
   std::vector<std::shared_ptr<BodyDriver<D>>> drivers_;
   std::unique_ptr<TimeIntegrator<D>> scheme_;
