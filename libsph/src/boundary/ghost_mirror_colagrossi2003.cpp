@@ -2,6 +2,8 @@
 #include <sph/boundary/detail/repulsive_force_liu2012.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -136,16 +138,25 @@ void GhostMirrorBoundary<D>::before_neighbour_search(StageContext<D>& ctx) {
   // Every image that may hold eq (12)'s condition before the next search (header): within the
   // support and the margin of a wall, on either side of it by the margin, its foot on the wall
   // extended by the margin; whether it does is decided at each stage (update_virtual).
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
-    const auto fi = static_cast<std::uint32_t>(i);
-    for (int k = 0; k < int(walls.size()); ++k)
-      if (near_wall(walls[k], P.x[i], support + m, m)) images_.push_back(Image{fi, k, -1});
-    for (const auto& [w1, w2] : corners_) {
-      const Real d1 = (P.x[i] - walls[w1].a).dot(walls[w1].n), d2 = (P.x[i] - walls[w2].a).dot(walls[w2].n);
-      if (d1 > -m && d1 < support + m && d2 > -m && d2 < support + m) images_.push_back(Image{fi, w1, w2});
+  // Each thread over its range of the particles (the step's split), its images then appended in
+  // thread order: the list is in particle order for any number of threads.
+  thread_images_.resize(static_cast<std::size_t>(omp_get_max_threads()));
+#pragma omp parallel
+  {
+    auto& mine = thread_images_[static_cast<std::size_t>(omp_get_thread_num())];
+    mine.clear();
+    for (auto [i, end] = ctx.particle_split.range(P.size()); i < end; ++i) {
+      if (P.kind[i] != Kind::fluid) continue;
+      const auto fi = static_cast<std::uint32_t>(i);
+      for (int k = 0; k < int(walls.size()); ++k)
+        if (near_wall(walls[k], P.x[i], support + m, m)) mine.push_back(Image{fi, k, -1});
+      for (const auto& [w1, w2] : corners_) {
+        const Real d1 = (P.x[i] - walls[w1].a).dot(walls[w1].n), d2 = (P.x[i] - walls[w2].a).dot(walls[w2].n);
+        if (d1 > -m && d1 < support + m && d2 > -m && d2 < support + m) mine.push_back(Image{fi, w1, w2});
+      }
     }
   }
+  for (const auto& t : thread_images_) images_.insert(images_.end(), t.begin(), t.end());
   const auto& members = ctx.members;
   if (images_.size() > members.size())
     throw std::runtime_error("ghost_mirror on boundary " + std::to_string(members.empty() ? -1 : P.body[members[0]]) +

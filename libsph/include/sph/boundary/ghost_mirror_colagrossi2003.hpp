@@ -96,6 +96,7 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   std::vector<std::pair<int, int>> corners_;  ///< pairs of walls meeting at a right angle
   std::vector<Image> images_;                 ///< source of slot k (members order), since the last search
   std::vector<std::uint8_t> active_;          ///< whether image k holds eq (12)'s condition at this stage
+  std::vector<std::vector<Image>> thread_images_;  ///< each thread's images at a search, in its range's order
   std::string owner_;
 };
 
