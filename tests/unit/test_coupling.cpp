@@ -108,9 +108,11 @@ struct FluidWithBodies {
 };
 
 // With driven = false the disc and the box are bodies that no driver moves (held still).
-FluidWithBodies fluid_with_bodies(const std::string& treatment, bool kgc, bool driven = true) {
+FluidWithBodies fluid_with_bodies(const std::string& treatment, bool kgc, bool driven = true,
+                                  sph::Turbulence turbulence = sph::Turbulence::off) {
   auto s = settings_2d();
   s.kernel_gradient_correction = kgc;
+  s.turbulence = turbulence;
   FluidWithBodies f;
   f.sim = std::make_unique<Simulation<2>>(s);
   const Real layers = std::ceil(2 * s.h() / s.dx);
@@ -149,8 +151,9 @@ namespace {
 struct MomentumBalance {
   double residual = 0, scale = 0, disc_load = 0;
 };
-MomentumBalance momentum_balance(const std::string& treatment, bool kgc) {
-  auto f = fluid_with_bodies(treatment, kgc);
+MomentumBalance momentum_balance(const std::string& treatment, bool kgc,
+                                 sph::Turbulence turbulence = sph::Turbulence::off) {
+  auto f = fluid_with_bodies(treatment, kgc, true, turbulence);
   for (int k = 0; k < 20; ++k) f.sim->step();  // the bodies move, the fluid hits them
   const auto& P = f.sim->particles();
   const auto& a = f.sim->acceleration();
@@ -187,6 +190,19 @@ TEST_CASE("the loads on the bodies are the exact reaction of what their particle
     CHECK(m.disc_load > 1e-3 * m.scale / 100);  // the disc does feel the fluid
     CHECK(m.residual < 1e-11 * m.scale);
   }
+}
+
+TEST_CASE("the loads stay the exact reaction with an eddy-viscosity model on", "[coupling][turbulence]") {
+  // The eddy stress's pair term is antisymmetric between fluid particles and taken into the bodies'
+  // reactions as the fluid's sums take it (sph/turbulence.hpp), so the balance above still holds
+  // to round-off without KGC.
+  for (const auto model : {sph::Turbulence::sps, sph::Turbulence::mixing_length})
+    for (const std::string treatment : {"coupled_dynamic", "dynamic", "generalized_wall"}) {
+      CAPTURE(treatment);
+      const MomentumBalance m = momentum_balance(treatment, false, model);
+      REQUIRE(m.scale > 0);
+      CHECK(m.residual < 1e-11 * m.scale);
+    }
 }
 
 TEST_CASE("the load and its torque are the sums of the body's particle forces", "[coupling]") {
