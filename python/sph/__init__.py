@@ -451,6 +451,16 @@ class _Simulation:
     fluid_count = property(lambda self: self._core.fluid_count)
     boundary_names = property(lambda self: self._core.boundary_names)
 
+    @property
+    def phase_times(self) -> Dict[str, float]:
+        """Wall seconds in each phase of the steps since initialize() or reset_phase_times():
+        neighbours, virtual_update, fluid_sums, boundary_forces, integration, bodies, crossings
+        (as the apps' summary.toml [phases])."""
+        return dict(self._core.phase_times)
+
+    def reset_phase_times(self) -> None:
+        self._core.reset_phase_times()
+
     def fluid_inside_walls(self) -> int:
         return self._core.fluid_inside_walls()
 

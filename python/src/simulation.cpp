@@ -564,6 +564,17 @@ void bind_dimension(py::module_& m, const char* name, const char* solid_name, co
       .def("read_checkpoint", &S::read_checkpoint, py::arg("file"))
       .def_property_readonly("time", [](S& s) { return s.sim().time(); })
       .def_property_readonly("step_count", [](S& s) { return s.sim().step_count(); })
+      .def_property_readonly(
+          "phase_times",
+          [](S& s) {
+            // Wall seconds in each phase of the steps (sph::Phase) since initialize or the last
+            // reset: what the apps write to summary.toml's [phases].
+            py::dict d;
+            const auto& t = s.sim().phase_times();
+            for (std::size_t k = 0; k < t.seconds.size(); ++k) d[py::str(std::string(phase_names[k]))] = t.seconds[k];
+            return d;
+          })
+      .def("reset_phase_times", [](S& s) { s.sim().reset_phase_times(); })
       .def_property_readonly("last_dt", [](S& s) { return s.sim().last_dt(); })
       .def_property_readonly("failure", [](S& s) -> py::object {
         if (s.sim().failure()) return py::str(*s.sim().failure());

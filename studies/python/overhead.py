@@ -14,9 +14,11 @@ B: a fresh `python3` process with PYTHONPATH=BUILD/python that builds the same c
    each step as the example samples the depth; its time is the same span, the loop from the
    first step to the end, on `sph.set_threads(T)`.
 
-The runs alternate A B A B ...; every run is printed (step-loop seconds, steps, the whole
-process's wall seconds, the final depth), then the medians and the overhead B / A - 1 of the
-medians. The two sides must take the same steps to the same final depth, else it stops.
+The runs alternate A B A B ...; every run is printed (step-loop seconds, the seconds inside the
+steps' phases as the library times them, steps, the whole process's wall seconds, the final
+depth), then the medians and the overhead B / A - 1 of the medians, and the overhead paired
+within each run: the median of B's loop / phases over A's, minus 1 (the work inside the steps is
+the same on both sides; the ratio cancels what slows a whole run). The two sides must take the same steps to the same final depth, else it stops.
 `uptime` is printed before and after (and a warning where the load average is above 0.5 before):
 a figure counts only from an otherwise idle machine.
 """
@@ -43,6 +45,7 @@ def child(a):
     sph.set_threads(a.threads)
     sim, cylinder, s2c = we.build(dx=a.dx)
     sim.initialize()
+    sim.reset_phase_times()  # as the app does before its first step
     interval, k = 5e-4, 1
     depth = s2c - cylinder.centre[1]
     t0 = time.perf_counter()
@@ -53,7 +56,9 @@ def child(a):
             while sim.time >= k * interval - 1e-12:
                 k += 1
     loop = time.perf_counter() - t0
-    print(json.dumps({"loop": loop, "steps": sim.step_count, "depth": depth, "threads": sph.threads()}))
+    inside = sum(sim.phase_times.values())
+    print(json.dumps({"loop": loop, "inside": inside, "steps": sim.step_count, "depth": depth,
+                      "threads": sph.threads()}))
 
 
 def run_app(a, out):
@@ -66,13 +71,18 @@ def run_app(a, out):
     wall = time.perf_counter() - w0
     if p.returncode != 0:
         sys.exit(f"the app failed ({p.returncode}):\n{p.stderr}")
-    summary = {}
+    summary, phases, section = {}, {}, ""
     for line in (out / "summary.toml").read_text().splitlines():
-        if "=" in line and not line.startswith(("#", "[")):
+        if line.startswith("["):
+            section = line.strip("[] ")
+        elif "=" in line and not line.startswith("#"):
             key, value = (s.strip() for s in line.split("=", 1))
-            summary[key] = value
+            (phases if section == "phases" else summary)[key] = value
     last = (out / "penetration.csv").read_text().split()[-1]
-    return {"loop": float(summary["wall_seconds"]), "steps": int(summary["steps"]),
+    # The steps' own phases, as the library times them on both sides (the app's output phase is
+    # the app's, not the steps').
+    inside = sum(float(v) for k, v in phases.items() if k != "output")
+    return {"loop": float(summary["wall_seconds"]), "inside": inside, "steps": int(summary["steps"]),
             "depth": float(last.split(",")[1]), "threads": int(summary["threads"]), "wall": wall}
 
 
@@ -114,12 +124,14 @@ def main():
         print(f"warning: load average {os.getloadavg()[0]:.2f} before the runs: the machine is not idle, "
               "so these times are no figure to publish")
     times = {"A": [], "B": []}
+    ratios = {"A": [], "B": []}  # each run's loop over the time in its steps' phases
     reference = None
     for r in range(1, a.runs + 1):
         for side in ("A", "B"):
             res = run_app(a, out / f"app_{r}") if side == "A" else run_python(a)
             name = "A app        " if side == "A" else "B Python loop"
-            print(f"{name} run {r}: step loop {res['loop']:.3f} s, {res['steps']} steps, "
+            print(f"{name} run {r}: step loop {res['loop']:.3f} s (in the steps' phases {res['inside']:.3f} s), "
+                  f"{res['steps']} steps, "
                   f"process {res['wall']:.3f} s, {res['threads']} threads, depth {res['depth']:.6f} m", flush=True)
             if reference is None:
                 reference = (res["steps"], res["depth"])
@@ -127,9 +139,18 @@ def main():
                 sys.exit(f"not the same work: {res['steps']} steps to depth {res['depth']!r} against "
                          f"{reference[0]} to {reference[1]!r}")
             times[side].append(res["loop"])
+            ratios[side].append(res["loop"] / res["inside"])
     print("after: ", uptime())
     a_med, b_med = statistics.median(times["A"]), statistics.median(times["B"])
     print(f"medians: A app {a_med:.3f} s, B Python loop {b_med:.3f} s; overhead B / A - 1 = {b_med / a_med - 1:+.2%}")
+    # The same work runs inside the steps on both sides (the same particles and steps, bit for
+    # bit): what a side adds is its loop's time outside them. Each run's loop over its own
+    # phases' time cancels what slows the whole run (the machine's other work, a slow minute),
+    # which the difference of two runs' totals does not.
+    a_r, b_r = statistics.median(ratios["A"]), statistics.median(ratios["B"])
+    print(f"loop / steps' phases, medians: A {a_r:.4f}, B {b_r:.4f}; overhead of the loop, paired within "
+          f"each run: {b_r / a_r - 1:+.2%} (runs: A {', '.join(f'{x:.4f}' for x in ratios['A'])}; "
+          f"B {', '.join(f'{x:.4f}' for x in ratios['B'])})")
     for r in range(1, a.runs + 1):
         shutil.rmtree(out / f"app_{r}", ignore_errors=True)
 

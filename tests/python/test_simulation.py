@@ -49,6 +49,17 @@ def test_fields_shapes_dtypes_and_views():
     assert sorted(sim.id.tolist()) == list(range(N))
 
 
+def test_phase_times():
+    sim, _ = still_water()
+    sim.reset_phase_times()
+    assert all(v == 0 for v in sim.phase_times.values())
+    sim.step(5)
+    t = sim.phase_times
+    assert set(t) == {"neighbours", "virtual_update", "fluid_sums", "boundary_forces", "integration", "bodies",
+                      "crossings"}
+    assert all(v >= 0 for v in t.values()) and t["fluid_sums"] > 0
+
+
 def test_run_until_and_probe():
     sim, _ = still_water()
     steps = sim.run_until(0.01)
