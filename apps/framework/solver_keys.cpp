@@ -34,12 +34,13 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
   p.declare_real("delta", 0.1, "", "density diffusion coefficient", 0, 1);
   p.declare_choice("turbulence", "off", {"off", "mixing_length", "sps"},
                    "eddy viscosity in the momentum equation: mixing_length (Prandtl mixing length l = "
-                   "turbulence_constant dx, nu_t = l^2 |S|, the RANS closure of the paper's section 2) or sps "
+                   "turbulence_constant dx, nu_t = l^2 |S|, for the paper's RANS model of its section 2, whose form "
+                   "the paper leaves to its ref. 12, Yang & Peng 2010) or sps "
                    "(the sub-particle-scale stress of Dalrymple & Rogers 2006, as in DualSPHysics); "
                    "|S| from the (corrected) velocity gradient (docs/design.md, Turbulence)");
   p.declare_real("turbulence_constant", 0.1, "",
                  "turbulence = mixing_length: the mixing length in units of dx, l = C dx "
-                 "(0.1: the Smagorinsky-type constant of the SPH sub-particle-scale models, Gotoh et al. 2001)",
+                 "(0.1, at the low end of the usual Smagorinsky-type range 0.1-0.2; the paper gives no value)",
                  0, 10);
   p.declare_real("sps_cs", 0.12, "",
                  "turbulence = sps: Smagorinsky constant Cs, nu_t = (Cs dx)^2 |S| (0.12: Dalrymple & Rogers 2006, "

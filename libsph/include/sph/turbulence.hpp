@@ -10,8 +10,9 @@
 /// - `sps`: the Smagorinsky eddy viscosity nu_t = (Cs dx)^2 |S|, Cs = Settings::sps_cs,
 ///   C_I = Settings::sps_ci (0.12 and 0.0066, the values of Dalrymple & Rogers and DualSPHysics);
 /// - `mixing_length`: Prandtl's mixing length tied to the particle spacing, l = C dx,
-///   nu_t = l^2 |S| (the RANS closure of Liu, Shao & Chang 2012, section 2, in the form of the
-///   sub-particle-scale models of Gotoh, Shibahara & Sakai 2001 and Shao & Gotoh 2005), with
+///   nu_t = l^2 |S|: for the RANS model of Liu, Shao & Chang 2012, section 2, whose form the
+///   paper leaves to its ref. [12] (Yang & Peng 2010, not at hand); Prandtl's mixing length is the
+///   simplest RANS closure, and with l = C dx it has the Smagorinsky form of the SPS model, with
 ///   C = Settings::turbulence_constant and C_I = 0. It takes the same tensor form rather than a
 ///   Morris-type laminar term with nu_i + nu_j: the tensor form is the divergence of a stress
 ///   and conserves linear momentum pair by pair, it is exact for a variable nu_t (the Morris
