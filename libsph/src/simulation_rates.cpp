@@ -92,82 +92,83 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
     const double started = omp_get_wtime();
     bool recorded = false, own = true;
     std::size_t first = 0, last = 0;
-    while (chunks.next(first, last, own))
-    for (std::size_t i = first; i < last; ++i) {
-      if (!own && !recorded) {
+    while (chunks.next(first, last, own)) {
+      if (!own && !recorded) {  // own range done: its time is this thread's speed
         split.record(omp_get_wtime() - started);
         recorded = true;
       }
-      if (P.kind[i] != Kind::fluid) continue;
-      const Vec<D> xi = P.x[i], vi = P.v[i];
-      // The neighbours in the sums and inside the support (the list may hold a Verlet skin
-      // beyond it), kept without a branch per candidate as in the list's build.
-      const auto candidates = grid.neighbours(i);
-      pairs.hold(candidates.size());
-      Vec<D>* const xs = pairs.xij.data();
-      Real* const r2s = pairs.r2.data();
-      Real* const Fs = pairs.F.data();
-      std::uint32_t* const js = pairs.j.data();
-      std::size_t np = 0;
-      for (std::uint32_t j : candidates) {
-        const Vec<D> xij = xi - P.x[j];
-        const Real r2 = xij.squaredNorm();
-        xs[np] = xij;
-        r2s[np] = r2;
-        js[np] = j;
-        np += static_cast<std::size_t>((in_sums[j] != 0) & (r2 < support2));
-      }
-      // All kept pairs are inside the support: F_inside has no branch, and the loop vectorises
-      // (on a local copy of the kernel, which the stores to Fs cannot alias).
-      for (std::size_t q = 0; q < np; ++q) Fs[q] = local_kernel.template F_inside<K>(std::sqrt(r2s[q]));
-      Mat<D> L;
-      if constexpr (KGC) {
-        // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so
-        // the corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
-        Mat<D> M = Mat<D>::Zero();
-        for (std::size_t q = 0; q < np; ++q) M.noalias() -= (volume[js[q]] * Fs[q]) * xs[q] * xs[q].transpose();
-        L = std::abs(M.determinant()) > min_det ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
-        kgc[i] = L;
-      }
-      const Real rhoi = P.rho[i], pri = p_rho2[i];
-      // p_i / rho_i^2 in a pair with a virtual particle whose treatment keeps the fluid's tension
-      // out (in_sums bit 1: Settings::wall_tension off, or BoundaryTreatment::fluid_tension_enters).
-      const Real pri_pushing = std::max(pri, Real(0));
-      [[maybe_unused]] Mat<D> taui;
-      if constexpr (TURBULENCE) taui = tau_rho2[i];
-      Vec<D> a = Vec<D>::Zero();
-      Real dr = 0, diff = 0;
-      for (std::size_t q = 0; q < np; ++q) {
-        const std::uint32_t j = js[q];
-        const Vec<D>& xij = xs[q];
-        const Real r2 = r2s[q], F = Fs[q];
-        Vec<D> grad = F * xij;
-        if constexpr (TURBULENCE) a.noalias() += P.m[j] * ((taui + tau_rho2[j]) * grad);  // plain gradient
-        const bool fluid_j = P.kind[j] == Kind::fluid;
+      for (std::size_t i = first; i < last; ++i) {
+        if (P.kind[i] != Kind::fluid) continue;
+        const Vec<D> xi = P.x[i], vi = P.v[i];
+        // The neighbours in the sums and inside the support (the list may hold a Verlet skin
+        // beyond it), kept without a branch per candidate as in the list's build.
+        const auto candidates = grid.neighbours(i);
+        pairs.hold(candidates.size());
+        Vec<D>* const xs = pairs.xij.data();
+        Real* const r2s = pairs.r2.data();
+        Real* const Fs = pairs.F.data();
+        std::uint32_t* const js = pairs.j.data();
+        std::size_t np = 0;
+        for (std::uint32_t j : candidates) {
+          const Vec<D> xij = xi - P.x[j];
+          const Real r2 = xij.squaredNorm();
+          xs[np] = xij;
+          r2s[np] = r2;
+          js[np] = j;
+          np += static_cast<std::size_t>((in_sums[j] != 0) & (r2 < support2));
+        }
+        // All kept pairs are inside the support: F_inside has no branch, and the loop vectorises
+        // (on a local copy of the kernel, which the stores to Fs cannot alias).
+        for (std::size_t q = 0; q < np; ++q) Fs[q] = local_kernel.template F_inside<K>(std::sqrt(r2s[q]));
+        Mat<D> L;
         if constexpr (KGC) {
-          const Vec<D> corrected = L * grad;
-          grad = (fluid_j || kgc_walls) ? corrected : grad;  // a select: fluid and wall neighbours alternate
+          // M_i = sum_j V_j (x_j - x_i) (x) grad_i W_ij = -sum_j V_j F x_ij x_ij^T (symmetric), so
+          // the corrected gradient L_i grad W with L_i = M_i^-1 differentiates linear fields exactly.
+          Mat<D> M = Mat<D>::Zero();
+          for (std::size_t q = 0; q < np; ++q) M.noalias() -= (volume[js[q]] * Fs[q]) * xs[q] * xs[q].transpose();
+          L = std::abs(M.determinant()) > min_det ? Mat<D>(M.inverse()) : Mat<D>(Mat<D>::Identity());
+          kgc[i] = L;
         }
-        const Vec<D> vij = vi - P.v[j];
-        const Real mj = P.m[j];
-        const Real inv_r2_eta2 = Real(1) / (r2 + k.eta2);
-        // eq (5); a treatment may have its particles enter it at the wall's velocity (in_sums bit 2)
-        dr += mj * ((in_sums[j] & 4) ? Vec<D>(vi - P.v_wall[j]) : vij).dot(grad);
-        a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, inv_r2_eta2, vij, grad, F, rhoi, P.rho[j],
-                                  (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
-        if constexpr (DIFFUSION) {
-          // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
-          // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j,
-          // between fluid particles only; selected, not branched on (fluid and wall neighbours
-          // alternate in no pattern a predictor learns).
-          Real d = P.rho[j] - rhoi;
-          if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
-          const Real term = 2 * d * F * r2 * inv_r2_eta2 * volume[j];
-          diff -= fluid_j ? term : Real(0);
+        const Real rhoi = P.rho[i], pri = p_rho2[i];
+        // p_i / rho_i^2 in a pair with a virtual particle whose treatment keeps the fluid's tension
+        // out (in_sums bit 1: Settings::wall_tension off, or BoundaryTreatment::fluid_tension_enters).
+        const Real pri_pushing = std::max(pri, Real(0));
+        [[maybe_unused]] Mat<D> taui;
+        if constexpr (TURBULENCE) taui = tau_rho2[i];
+        Vec<D> a = Vec<D>::Zero();
+        Real dr = 0, diff = 0;
+        for (std::size_t q = 0; q < np; ++q) {
+          const std::uint32_t j = js[q];
+          const Vec<D>& xij = xs[q];
+          const Real r2 = r2s[q], F = Fs[q];
+          Vec<D> grad = F * xij;
+          if constexpr (TURBULENCE) a.noalias() += P.m[j] * ((taui + tau_rho2[j]) * grad);  // plain gradient
+          const bool fluid_j = P.kind[j] == Kind::fluid;
+          if constexpr (KGC) {
+            const Vec<D> corrected = L * grad;
+            grad = (fluid_j || kgc_walls) ? corrected : grad;  // a select: fluid and wall neighbours alternate
+          }
+          const Vec<D> vij = vi - P.v[j];
+          const Real mj = P.m[j];
+          const Real inv_r2_eta2 = Real(1) / (r2 + k.eta2);
+          // eq (5); a treatment may have its particles enter it at the wall's velocity (in_sums bit 2)
+          dr += mj * ((in_sums[j] & 4) ? Vec<D>(vi - P.v_wall[j]) : vij).dot(grad);
+          a += pair_acceleration<D>(fluid_j ? k : k_wall, xij, r2, inv_r2_eta2, vij, grad, F, rhoi, P.rho[j],
+                                    (in_sums[j] & 2) ? pri_pushing : pri, p_rho2[j], mj);
+          if constexpr (DIFFUSION) {
+            // psi_ji . grad W_ij V_j with psi_ji = 2 (rho_j - rho_i) x_ji / r^2 and x_ji . grad W =
+            // -F r^2 (plain gradient): the term is -2 (rho_j - rho_i) F r^2 / (r^2 + eta^2) V_j,
+            // between fluid particles only; selected, not branched on (fluid and wall neighbours
+            // alternate in no pattern a predictor learns).
+            Real d = P.rho[j] - rhoi;
+            if constexpr (HYDROSTATIC) d += g_rho_c2.dot(xij);
+            const Real term = 2 * d * F * r2 * inv_r2_eta2 * volume[j];
+            diff -= fluid_j ? term : Real(0);
+          }
         }
+        accel[i] = a + gravity;
+        drho[i] = dr + delta_h_c0 * diff;
       }
-      accel[i] = a + gravity;
-      drho[i] = dr + delta_h_c0 * diff;
     }
     if (!recorded) split.record(omp_get_wtime() - started);
   }

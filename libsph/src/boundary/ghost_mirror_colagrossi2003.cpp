@@ -118,9 +118,10 @@ bool GhostMirrorBoundary<D>::near_wall(const Wall& w, const Vec<D>& x, Real reac
 }
 
 template <int D>
-bool GhostMirrorBoundary<D>::near_corner(const Wall& w1, const Wall& w2, const Vec<D>& x, Real reach) const {
+bool GhostMirrorBoundary<D>::near_corner(const Wall& w1, const Wall& w2, const Vec<D>& x, Real reach,
+                                         Real overhang) const {
   const Real d1 = (x - w1.a).dot(w1.n), d2 = (x - w2.a).dot(w2.n);
-  return d1 > 0 && d1 < reach && d2 > 0 && d2 < reach;
+  return d1 > -overhang && d1 < reach && d2 > -overhang && d2 < reach;
 }
 
 template <int D>
@@ -150,10 +151,8 @@ void GhostMirrorBoundary<D>::before_neighbour_search(StageContext<D>& ctx) {
       const auto fi = static_cast<std::uint32_t>(i);
       for (int k = 0; k < int(walls.size()); ++k)
         if (near_wall(walls[k], P.x[i], support + m, m)) mine.push_back(Image{fi, k, -1});
-      for (const auto& [w1, w2] : corners_) {
-        const Real d1 = (P.x[i] - walls[w1].a).dot(walls[w1].n), d2 = (P.x[i] - walls[w2].a).dot(walls[w2].n);
-        if (d1 > -m && d1 < support + m && d2 > -m && d2 < support + m) mine.push_back(Image{fi, w1, w2});
-      }
+      for (const auto& [w1, w2] : corners_)
+        if (near_corner(walls[w1], walls[w2], P.x[i], support + m, m)) mine.push_back(Image{fi, w1, w2});
     }
   }
   for (const auto& t : thread_images_) images_.insert(images_.end(), t.begin(), t.end());
@@ -195,7 +194,7 @@ void GhostMirrorBoundary<D>::update_virtual(StageContext<D>& ctx) {
     // Eq (12)'s condition now: within 2h of the wall (both walls for a corner), on its fluid side,
     // the foot on the wall, the image inside the solid.
     const bool near = image.second < 0 ? near_wall(walls[image.first], P.x[i], support, 0)
-                                       : near_corner(walls[image.first], walls[image.second], P.x[i], support);
+                                       : near_corner(walls[image.first], walls[image.second], P.x[i], support, 0);
     active_[k] = near && inside_solid(ctx, g);
     if (!active_[k]) {
       P.m[j] = 0;

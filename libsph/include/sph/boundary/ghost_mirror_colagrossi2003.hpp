@@ -81,11 +81,11 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   /// The position and the unit normal of the image described by `image`.
   Vec<D> image_position(const std::vector<Wall>& walls, const Image& image, const Vec<D>& x) const;
   bool inside_solid(const StageContext<D>& ctx, const Vec<D>& x) const;
-  /// Whether x is within `reach` of wall w on its fluid side, with its foot on the wall's segment
-  /// extended by `overhang` at each end (a single image), or within `reach` of both walls (a
-  /// corner's image).
+  /// Whether x is less than `reach` from wall w and more than `overhang` behind it, with its foot
+  /// on the wall's segment extended by `overhang` at each end (a single image), or so placed
+  /// against both walls (a corner's image). Overhang 0 is eq (12)'s condition.
   bool near_wall(const Wall& w, const Vec<D>& x, Real reach, Real overhang) const;
-  bool near_corner(const Wall& w1, const Wall& w2, const Vec<D>& x, Real reach) const;
+  bool near_corner(const Wall& w1, const Wall& w2, const Vec<D>& x, Real reach, Real overhang) const;
   /// How far beyond eq (12)'s reach a search gives slots: half the list's skin.
   static Real margin(const Settings<D>& settings);
 
