@@ -15,6 +15,10 @@ option(SPH_SANITIZE "Build everything with AddressSanitizer and UndefinedBehavio
 # pybind11 are found (Debian: python3-dev python3-pybind11); without them the configure says so
 # and goes on without it.
 option(SPH_PYTHON "Build the Python module sph (needs Python 3 development files, pybind11 and the apps)" ON)
+# Runs over several processes (domain decomposition, docs/parallel.md): needs an MPI library
+# (Debian: libopenmpi-dev openmpi-bin). Off, the library and every program build and run without
+# MPI, on one process.
+option(SPH_MPI "Build with MPI: a run may span several processes and machines (mpirun, srun)" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -29,6 +33,10 @@ find_package(HDF5 REQUIRED COMPONENTS C)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
+if(SPH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+  find_program(SPH_MPIEXEC NAMES mpirun mpiexec HINTS ${MPI_HOME} REQUIRED)
+endif()
 
 # Shared compile settings for every target of this project (not exported).
 add_library(sph_warnings INTERFACE)

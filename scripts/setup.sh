@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libbullet-dev libhdf5-dev catch2 libtomlplusplus-dev libcli11-dev
   python3-matplotlib python3-h5py python3-numpy
   python3-dev python3-pybind11 python3-pytest
+  libopenmpi-dev openmpi-bin
 )
 missing=()
 for p in "${packages[@]}"; do

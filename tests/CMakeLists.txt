@@ -60,3 +60,58 @@ if(TARGET sph_python)
                    "(Debian: apt-get install python3-pytest)")
   endif()
 endif()
+
+# Runs over several ranks (SPH_MPI): each case on 2 ranks (and 3, an uneven cut) against one
+# process, particle by particle (tests/mpi/distributed_run.cpp; the tolerances and why:
+# docs/parallel.md, *What a distributed run gives*). As root, as CI runs, mpirun needs
+# --allow-run-as-root; --oversubscribe lets 3 ranks share 2 cores.
+if(SPH_MPI)
+  add_executable(distributed_run mpi/distributed_run.cpp)
+  target_link_libraries(distributed_run PRIVATE sph sph_case coupling sph_warnings)
+  set(SPH_MPIRUN ${SPH_MPIEXEC} --allow-run-as-root --oversubscribe --mca btl self,vader)
+  # The library: every fluid particle of R ranks against one process after N steps, within a
+  # position bound (distributed_run CASE STEPS BOUND key=value...).
+  function(sph_mpi_test name ranks)
+    add_test(NAME "mpi: ${name}" COMMAND ${SPH_MPIRUN} -np ${ranks} $<TARGET_FILE:distributed_run> ${ARGN})
+    set_tests_properties("mpi: ${name}" PROPERTIES LABELS mpi PROCESSORS 2 ENVIRONMENT OMP_NUM_THREADS=1
+                         PASS_REGULAR_EXPRESSION "\nok\n" TIMEOUT 900)
+  endfunction()
+  # Before the impact (t = 0.5 s at 2000 steps) the runs part at round-off alone: 1e-8 m is
+  # 2.5e-7 dx, and a neighbour missing from a halo moves a particle by more within a few steps.
+  foreach(treatment generalized_wall dynamic coupled_dynamic repulsive_lj)
+    foreach(scheme predictor_corrector velocity_verlet)
+      sph_mpi_test("dam_break ${treatment} ${scheme} 2 ranks" 2 dam_break 2000 1e-8 dx=0.04
+                   boundary=${treatment} time_scheme=${scheme})
+    endforeach()
+  endforeach()
+  sph_mpi_test("dam_break 3 ranks" 3 dam_break 2000 1e-8 dx=0.04)
+  sph_mpi_test("dam_break velocity_verlet_ab2 sps turbulence 2 ranks" 2 dam_break 1500 1e-8 dx=0.04
+               time_scheme=velocity_verlet_ab2 turbulence=sps)
+  # The cylinder straddles the ranks' plane (the tank's middle) as it enters the water.
+  sph_mpi_test("water_entry body across the ranks 2 ranks" 2 water_entry 800 1e-8 dx=0.02 body.diameter=0.11)
+  sph_mpi_test("dam_break_3d 2 ranks" 2 dam_break_3d 300 1e-8 dx=0.1)
+  # A rank that hangs or dies while the others wait: the job ends within SPH_RANK_TIMEOUT with
+  # the message (hangs), or through mpirun with a failure (dies), never a silent hang (TIMEOUT).
+  add_test(NAME "mpi: a hung rank ends the job" COMMAND ${SPH_MPIRUN} -np 2 $<TARGET_FILE:distributed_run> hangs)
+  set_tests_properties("mpi: a hung rank ends the job" PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 60
+                       ENVIRONMENT SPH_RANK_TIMEOUT=5 PASS_REGULAR_EXPRESSION "one of them is hung or has died")
+  add_test(NAME "mpi: a dead rank ends the job" COMMAND ${SPH_MPIRUN} -np 2 $<TARGET_FILE:distributed_run> dies)
+  set_tests_properties("mpi: a dead rank ends the job" PROPERTIES LABELS mpi PROCESSORS 2 TIMEOUT 60
+                       ENVIRONMENT SPH_RANK_TIMEOUT=20 WILL_FAIL TRUE)
+  # The apps: probes, series and checkpoints of 2 ranks against 1; restarts from 2 ranks on 1
+  # and from 1 on 2; SIGKILL and --restart on 2 ranks; a bad input's exit and message
+  # (mpi/app_runs.sh; the bounds and why in mpi/compare_runs.py).
+  function(sph_mpi_app_test name app scenario)
+    add_test(NAME "mpi: ${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/app_runs.sh ${SPH_MPIEXEC}
+             $<TARGET_FILE:${app}> ${CMAKE_CURRENT_BINARY_DIR}/mpi_runs/${app}_${scenario} ${scenario} ${ARGN})
+    set_tests_properties("mpi: ${name}" PROPERTIES LABELS mpi PROCESSORS 2 PASS_REGULAR_EXPRESSION "\nok\n"
+                         TIMEOUT 900)
+  endfunction()
+  set(SPH_MPI_DAM_BREAK --set dx=0.04 --set end_time=1.0 --set output.checkpoint_interval=0.2)
+  sph_mpi_app_test("dam_break app 2 ranks against 1" dam_break ranks ${SPH_MPI_DAM_BREAK})
+  sph_mpi_app_test("dam_break app restarts 2 to 1 and 1 to 2 ranks" dam_break restart ${SPH_MPI_DAM_BREAK})
+  sph_mpi_app_test("dam_break app killed and resumed on 2 ranks" dam_break kill ${SPH_MPI_DAM_BREAK})
+  sph_mpi_app_test("dam_break app bad input on 2 ranks" dam_break bad --set dx=-1)
+  sph_mpi_app_test("water_entry app 2 ranks against 1" water_entry ranks --set dx=0.02 --set body.diameter=0.11
+                   --set end_time=0.1)
+endif()

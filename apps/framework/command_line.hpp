@@ -2,7 +2,10 @@
 /// The command line shared by every app: `app [CASE.toml] [--out DIR] [--overwrite] [--restart DIR]
 /// [--threads N] [--set key=value]...`. The case keys themselves live in ParameterSet, so
 /// `--help` lists them and `--set` reaches every one of them.
+#include <sph/collective.hpp>
+
 #include <filesystem>
+#include <memory>
 #include <functional>
 #include <optional>
 #include <string>
@@ -21,6 +24,9 @@ struct RunOptions {
   std::optional<std::filesystem::path> restart;    ///< --restart DIR (continue the run stored in DIR)
   int threads = 0;                                 ///< --threads N (0 = OpenMP default)
   std::vector<std::string> sets;                   ///< --set key=value, repeatable, in order
+  /// The ranks of a run started by mpirun over several processes (docs/parallel.md); null on
+  /// one process. Set by run_case from MPI, not from the command line.
+  std::shared_ptr<Collective> ranks;
 };
 
 class CommandLine {

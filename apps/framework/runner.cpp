@@ -8,6 +8,9 @@
 #include <sph/io/time_series.hpp>
 #include <sph/io/xdmf.hpp>
 #include <sph/probes.hpp>
+#ifdef SPH_HAVE_MPI
+#include <sph/mpi_collective.hpp>
+#endif
 
 #include <omp.h>
 #include <unistd.h>
@@ -113,7 +116,8 @@ class Run {
  public:
   Run(const CaseDefinition<D>& def, ParameterSet params, const RunOptions& opt, RunControl* control)
       : def_(def), params_(std::move(params)), opt_(opt), control_(control),
-        dir_(opt.restart ? *opt.restart : opt.out_dir), xdmf_(dir_ / "particles.xdmf", D), probes_({"t"}) {
+        dir_(opt.restart ? *opt.restart : opt.out_dir), xdmf_(dir_ / "particles.xdmf", D), probes_({"t"}),
+        ranks_(opt.ranks), root_(!ranks_ || ranks_->rank() == 0) {
     if (control_) control_->dir = dir_;
   }
 
@@ -122,7 +126,10 @@ class Run {
     sim_ = def_.build(params_);
     probes_def_ = probe_points<D>(params_);
     check_probes();
-    prepare_folder();
+    // Over several ranks rank 0 alone writes, from the whole run gathered into a simulation of
+    // the case as laid (Simulation::gather); every rank steps its own region.
+    if (ranks_ && root_) whole_ = def_.build(params_);
+    on_root([&] { prepare_folder(); });
     std::vector<std::string> header{"t"};
     for (const auto& p : probes_def_) header.push_back(p.name);
     probes_ = io::TimeSeries(header);
@@ -136,6 +143,7 @@ class Run {
     if (opt_.restart) {
       restore();
     } else {
+      if (ranks_) sim_->distribute(ranks_);
       sim_->initialize();
       if (def_.prepare) def_.prepare(*sim_, params_);
     }
@@ -153,10 +161,11 @@ class Run {
       sample();
       snapshot();
     }
-    const auto& P = sim_->particles();
+    const auto& P = view().particles();
     std::cerr << "[" << def_.name << "] " << P.size() << " particles (" << P.count(Kind::fluid)
-              << " fluid), dx = " << params_.real("dx") << " m, " << omp_get_max_threads()
-              << " threads, to t = " << end_time << " s, output in " << dir_.string() << "\n";
+              << " fluid), dx = " << params_.real("dx") << " m, " << omp_get_max_threads() << " threads"
+              << (ranks_ ? " on each of " + std::to_string(ranks_->size()) + " ranks" : std::string()) << ", to t = "
+              << end_time << " s, output in " << dir_.string() << "\n";
 
     const auto wall0 = std::chrono::steady_clock::now();
     auto last_progress = wall0;
@@ -202,10 +211,11 @@ class Run {
         const double eta = (end_time - t) / ((t - t0) / wall);
         if (control_ && control_->progress)
           control_->progress(RunProgress{t, end_time, sim_->step_count(), sim_->last_dt(), rate,
-                                         sim_->particles().size(), eta});
-        else std::fprintf(stderr, "[%s] t = %.4f / %.4f s  step %lld  dt %.2e s  %.0f steps/s  %zu particles  ETA %s%s",
-                     def_.name.c_str(), t, end_time, sim_->step_count(), sim_->last_dt(), rate,
-                     sim_->particles().size(), clock_text(eta).c_str(), isatty(2) ? "   \r" : "\n");
+                                         view().particles().size(), eta});
+        else if (root_)
+          std::fprintf(stderr, "[%s] t = %.4f / %.4f s  step %lld  dt %.2e s  %.0f steps/s  %zu particles  ETA %s%s",
+                       def_.name.c_str(), t, end_time, sim_->step_count(), sim_->last_dt(), rate,
+                       view().particles().size(), clock_text(eta).c_str(), isatty(2) ? "   \r" : "\n");
         std::fflush(stderr);
       }
       if (control_ && control_->stop && control_->stop()) {
@@ -219,18 +229,21 @@ class Run {
     if (last_snapshot_step_ != sim_->step_count()) snapshot();
     checkpoint();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    const std::size_t ever_entered = sim_->ever_entered();  // collective
+    if (!root_) return 0;
+    const auto& whole = view();
     std::fprintf(stderr, "\n[%s] done: t = %.4f s, %lld steps in %.1f s wall (%.0f steps/s), %zu fluid particles ever inside a solid\n",
                  def_.name.c_str(), sim_->time(), sim_->step_count() - step0, wall,
-                 double(sim_->step_count() - step0) / wall, sim_->ever_entered());
+                 double(sim_->step_count() - step0) / wall, ever_entered);
     // What the comparison tables quote: the cost of this run (of this leg, after a restart).
     std::ostringstream summary;
-    summary << "particles = " << sim_->particles().size() << "\nfluid_particles = "
-            << sim_->particles().count(Kind::fluid) << "\nsteps = " << sim_->step_count() - step0
+    summary << "particles = " << whole.particles().size() << "\nfluid_particles = "
+            << whole.particles().count(Kind::fluid) << "\nsteps = " << sim_->step_count() - step0
             << "\n# neighbour lists built (fewer than steps with a Verlet skin, neighbour_skin)\nneighbour_builds = "
             << sim_->neighbour_builds() << "\nend_time = " << sim_->time() << "\nwall_seconds = " << wall << "\nthreads = " << omp_get_max_threads()
-            << "\nrestarted = " << (opt_.restart ? "true" : "false")
+            << "\nranks = " << (ranks_ ? ranks_->size() : 1) << "\nrestarted = " << (opt_.restart ? "true" : "false")
             << "\n# distinct fluid particles found inside a wall or body at any step of the run\nfluid_ever_inside = "
-            << sim_->ever_entered() << "\n"
+            << ever_entered << "\n"
             << "\n# wall seconds in each phase of the steps (sph::Phase) and in the output, this leg\n[phases]\n";
     for (std::size_t k = 0; k < sim_->phase_times().seconds.size(); ++k)
       summary << phase_names[k] << " = " << sim_->phase_times().seconds[k] << "\n";
@@ -288,10 +301,13 @@ class Run {
   void restore() {
     io::CheckpointMeta meta;
     try {
+      // Every rank reads the whole checkpoint (written by any number of ranks: it is the whole
+      // run's) and keeps its own region of it.
       meta = io::read_simulation_checkpoint<D>(dir_ / "checkpoint.h5", *sim_);
     } catch (const std::runtime_error& e) {
       throw CaseError("--restart '" + dir_.string() + "': " + e.what());
     }
+    if (ranks_) sim_->distribute(ranks_);
     sim_->initialize(true);
     const double t = meta.time;
     if (fs::exists(dir_ / "probes.csv")) {
@@ -313,12 +329,18 @@ class Run {
   }
 
   void sample() {
-    const double t = sim_->time();
+    gather();
+    if (!root_) {
+      sim_->reset_entered();
+      return;
+    }
+    const Simulation<D>& sim = view();
+    const double t = sim.time();
     std::vector<double> row{t};
     // Every probe's sample points in one pass over the particles.
     std::vector<Vec<D>> points;
     for (const auto& p : probes_def_) points.insert(points.end(), p.samples.begin(), p.samples.end());
-    const auto values = probe_pressures<D>(std::as_const(*sim_).particles(), sim_->kernel(), points, sim_->split());
+    const auto values = probe_pressures<D>(sim.particles(), sim.kernel(), points, sim.split());
     std::size_t k = 0;
     for (const auto& p : probes_def_) {
       double sum = 0;
@@ -328,7 +350,7 @@ class Run {
     probes_.append(row);
     for (std::size_t k = 0; k < series_specs_.size(); ++k) {
       const auto& spec = series_specs_[k];
-      auto rows = spec.sample_rows ? spec.sample_rows(*sim_) : std::vector<std::vector<double>>{spec.sample(*sim_)};
+      auto rows = spec.sample_rows ? spec.sample_rows(sim) : std::vector<std::vector<double>>{spec.sample(sim)};
       for (auto& v : rows) {
         v.insert(v.begin(), t);
         series_[k].append(std::move(v));
@@ -339,14 +361,40 @@ class Run {
   }
 
   void snapshot() {
+    gather();
+    last_snapshot_step_ = sim_->step_count();
+    if (!root_) return;
     char name[64];
     std::snprintf(name, sizeof name, "snapshots/step_%09lld.h5", sim_->step_count());
-    io::write_snapshot<D>(dir_ / name, sim_->particles(), sim_->time(), sim_->step_count());
-    xdmf_.add(name, sim_->time(), sim_->particles().size());
-    last_snapshot_step_ = sim_->step_count();
+    io::write_snapshot<D>(dir_ / name, view().particles(), sim_->time(), sim_->step_count());
+    xdmf_.add(name, sim_->time(), view().particles().size());
+  }
+
+  /// A distributed run's whole state on rank 0 (whole_), once per step whatever asks for it.
+  void gather() {
+    if (!ranks_ || gathered_step_ == sim_->step_count()) return;
+    sim_->gather(whole_.get());
+    gathered_step_ = sim_->step_count();
+  }
+  const Simulation<D>& view() const { return whole_ ? *whole_ : *sim_; }
+
+  /// Runs `work` (files, folders) on rank 0 alone; its CaseError, if any, is every rank's.
+  void on_root(const std::function<void()>& work) {
+    std::string error;
+    if (root_) {
+      try {
+        work();
+      } catch (const CaseError& e) {
+        if (!ranks_) throw;
+        error = e.what();
+      }
+    }
+    if (ranks_) error = ranks_->broadcast(error, 0);
+    if (!error.empty()) throw CaseError(error);
   }
 
   void flush() {
+    if (!root_) return;
     probes_.write(dir_ / "probes.csv");
     for (std::size_t k = 0; k < series_specs_.size(); ++k) series_[k].write(dir_ / series_specs_[k].file);
     xdmf_.write();
@@ -357,7 +405,8 @@ class Run {
     // series that reach at least t_c, which --restart cuts back to t_c and continues. (The other
     // order loses the rows since the last flush if the kill falls between the two writes.)
     flush();
-    io::write_simulation_checkpoint<D>(dir_ / "checkpoint.h5", *sim_);
+    gather();
+    if (root_) io::write_simulation_checkpoint<D>(dir_ / "checkpoint.h5", view());
   }
 
   const CaseDefinition<D>& def_;
@@ -375,19 +424,53 @@ class Run {
   std::vector<double> extra_times_;
   std::size_t next_extra_ = 0;
   long long last_snapshot_step_ = -1;
+  std::shared_ptr<Collective> ranks_;
+  bool root_ = true;
+  std::unique_ptr<Simulation<D>> whole_;  // rank 0 of a distributed run: the whole state, gathered
+  long long gathered_step_ = -1;
 };
 
 }  // namespace
 
 template <int D>
 int run_case(const CaseDefinition<D>& def, int argc, char** argv) {
-  return run_guarded([&]() -> int {
+  auto parse_and_run = [&](std::shared_ptr<Collective> ranks) -> int {
     ParameterSet params = case_parameters(def);
     CommandLine cli(def.name, def.description);
     cli.options.out_dir = fs::path("out") / def.name;
+    cli.options.ranks = std::move(ranks);
     if (auto rc = cli.parse(argc, argv, params)) return *rc;
     return run_case(def, std::move(params), cli.options);
+  };
+#ifdef SPH_HAVE_MPI
+  // Started by mpirun (or srun) over several processes: one run over all of them. Every rank
+  // reads the same input and makes the same checks, so rank 0 alone speaks for the job (the
+  // others would say the same); an error on one rank alone ends every rank.
+  MpiSession mpi(argc, argv);
+  std::shared_ptr<Collective> ranks = mpi.parallel() ? mpi_world() : nullptr;
+  std::streambuf* const kept_err = std::cerr.rdbuf();
+  std::streambuf* const kept_out = std::cout.rdbuf();
+  if (ranks && ranks->rank() != 0) {
+    std::cerr.rdbuf(nullptr);
+    std::cout.rdbuf(nullptr);
+  }
+  const int rc = run_guarded([&]() -> int {
+    try {
+      return parse_and_run(ranks);
+    } catch (const CaseError&) {
+      throw;
+    } catch (const std::exception& e) {
+      if (!ranks) throw;
+      std::fprintf(stderr, "error on rank %d of %d: %s\n", ranks->rank(), ranks->size(), e.what());
+      mpi_abort(1);
+    }
   });
+  std::cerr.rdbuf(kept_err);
+  std::cout.rdbuf(kept_out);
+  return rc;
+#else
+  return run_guarded([&] { return parse_and_run(nullptr); });
+#endif
 }
 
 template <int D>

@@ -245,6 +245,14 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   if (permute) {
     const auto& order = grid_.binned_order();
     particles_.permute(order, permute_scratch_);
+    if (!halo_.empty()) {
+      // A distributed run builds its list at the start of a step, after the exchange: the halo
+      // flags and the rates the step starts from follow the particles.
+      std::vector<std::uint8_t> scratch;
+      reorder(halo_, order, scratch);
+      if (accel_.size() == order.size()) reorder(accel_, order, permute_scratch_.vec);
+      if (drho_.size() == order.size()) reorder(drho_, order, permute_scratch_.real);
+    }
     // A scheme may build between two stages of a step: its own per-particle state follows the
     // particles.
     scheme_->reorder(order, permute_scratch_);
@@ -324,6 +332,10 @@ void Simulation<D>::assign_roles() {
 
 template <int D>
 void Simulation<D>::initialize(bool restarted) {
+  // A distributed run: every rank laid the whole case (or read the whole checkpoint), and each
+  // keeps its region's particles and its halo. A restart rebuilds its list at its first step,
+  // as every step of a distributed run does.
+  if (ranks_) exchange(true);
   const std::size_t n = particles_.size();
   if (!rates_ready_) {
     accel_.assign(n, Vec<D>::Zero());

@@ -263,10 +263,28 @@ void Simulation<D>::evaluate_rates(double t, bool fluid_pressures_set) {
     // the paper sums the same forces over the body's boundary particles).
     RigidLoad<D> load;
     for (std::uint32_t j : b.members) {
+      if (is_halo(j)) continue;  // its own rank adds it
       load.force += wall_force_[j];
       load.torque += moment_of<D>(P.x[j] - b.pose.centre, wall_force_[j]);
     }
     b.load = load;
+  }
+  if (ranks_) {
+    // Over several ranks a load is the sum of every rank's share, added in rank order, so each
+    // rank moves its bodies by the same load (and Bullet steps the same world on every rank).
+    std::vector<double> loads;
+    for (const auto& b : boundaries_) {
+      if (!(b.rigid || settings_.wall_loads)) continue;
+      for (int d = 0; d < D; ++d) loads.push_back(double(b.load.force[d]));
+      for (Eigen::Index d = 0; d < b.load.torque.size(); ++d) loads.push_back(double(b.load.torque[d]));
+    }
+    ranks_->sum(loads);
+    std::size_t k = 0;
+    for (auto& b : boundaries_) {
+      if (!(b.rigid || settings_.wall_loads)) continue;
+      for (int d = 0; d < D; ++d) b.load.force[d] = Real(loads[k++]);
+      for (Eigen::Index d = 0; d < b.load.torque.size(); ++d) b.load.torque[d] = Real(loads[k++]);
+    }
   }
 }
 

@@ -28,8 +28,9 @@ template <int D>
 std::pair<Real, Real> Simulation<D>::fluid_maxima(std::size_t first, std::size_t end) const {
   const auto& P = particles_;
   Real vmax2 = 0, amax2 = 0;
+  const bool halo = !halo_.empty();
   for (std::size_t i = first; i < end; ++i) {
-    if (P.kind[i] != Kind::fluid) continue;
+    if (P.kind[i] != Kind::fluid || (halo && halo_[i])) continue;  // a copy's rates may be wrong at the halo's edge
     vmax2 = std::max(vmax2, P.v[i].squaredNorm());
     amax2 = std::max(amax2, accel_[i].squaredNorm());
   }
@@ -47,6 +48,7 @@ double Simulation<D>::stable_dt() const {
     const auto [first, end] = split_.range(n);
     std::tie(vmax2, amax2) = fluid_maxima(first, end);
   }
+  global_maxima(vmax2, amax2);
   return dt_from_maxima(vmax2, amax2);
 }
 
@@ -64,6 +66,17 @@ double Simulation<D>::dt_from_maxima(Real vmax2, Real amax2) const {
 template <int D>
 void Simulation<D>::step() {
   if (!initialized_) throw std::logic_error("Simulation::step before initialize");
+  if (ranks_) {
+    // Each particle to the rank whose region holds it now, the halo afresh, and the list of
+    // the new set; the rates the step starts from came with the particles.
+    {
+      PhaseTimer timer(phase_times_, Phase::exchange);
+      exchange(false);
+    }
+    PhaseTimer timer(phase_times_, Phase::neighbours);
+    build_neighbour_list(settings_.reorder_interval > 0);
+    fingerprint_ = state_fingerprint();
+  }
   refresh_carried_rates();
   scheme_->step(*this);
   PhaseTimer timer(phase_times_, Phase::crossings);
@@ -195,6 +208,7 @@ void Simulation<D>::check_state() {
   // The fingerprint of the state the step left (state_fingerprint's sum, in this pass), for a
   // scheme that carries the step's rates into the next (refresh_carried_rates).
   const bool fingerprint = carries_rates();
+  const bool halo = !halo_.empty();
   std::uint64_t print = 0;
 #pragma omp parallel reduction(+ : nonfinite, print) reduction(|| : outside)
   {
@@ -202,6 +216,7 @@ void Simulation<D>::check_state() {
     Vec<D> below = Vec<D>::Zero(), above = Vec<D>::Zero();  // how far fluid lies past lo and hi
     for (auto [i, end] = split_.range(n); i < end; ++i) {
       if (fingerprint) print += particle_hash(P, i);
+      if (halo && halo_[i]) continue;  // another rank's particle: that rank checks it
       z += (P.x[i].sum() + P.v[i].sum() + P.rho[i] + P.p[i]) * Real(0);
       const Real fluid = P.kind[i] == Kind::fluid ? Real(1) : Real(0);
       below = below.cwiseMax(fluid * (lo - P.x[i]));
@@ -213,7 +228,7 @@ void Simulation<D>::check_state() {
     // it is in this core's cache: every fluid particle inside a solid now. Each particle writes
     // only its own id's entries: no race, any thread count gives the same.
     for (auto [i, end] = split_.range(n); i < end; ++i) {
-      if (P.kind[i] != Kind::fluid) continue;
+      if (P.kind[i] != Kind::fluid || (halo && halo_[i])) continue;
       const std::int32_t b = detail::solid_holding<D>(boundaries_, P.x[i]);
       if (b < 0) continue;
       inside_body_[P.id[i]] = b + 1;
@@ -221,16 +236,27 @@ void Simulation<D>::check_state() {
     }
   }
   if (fingerprint) fingerprint_ = print;
-  if (nonfinite == 0 && !outside) return;
+  // Over several ranks every rank learns of a failure on any, and all take the message of the
+  // lowest rank that has one.
+  int root = -1;
+  if (ranks_) {
+    std::vector<double> failed = {nonfinite == 0 && !outside ? 0.0 : double(ranks_->size() - ranks_->rank())};
+    ranks_->max(failed);
+    if (failed[0] == 0) return;
+    root = ranks_->size() - static_cast<int>(failed[0]);
+  } else if (nonfinite == 0 && !outside) {
+    return;
+  }
   std::size_t bad = n;
   for (std::size_t i = 0; i < n && bad == n; ++i) {
+    if (halo && halo_[i]) continue;
     const bool finite = P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) &&
                         std::isfinite(P.p[i]);
     const bool out = P.kind[i] == Kind::fluid &&
                      ((P.x[i].array() < lo.array()).any() || (P.x[i].array() > hi.array()).any());
     if (!finite || out) bad = i;
   }
-  if (bad == n) return;
+  if (bad == n && !ranks_) return;
   auto vec = [](const Vec<D>& v) {
     std::ostringstream s;
     s << "(";
@@ -240,15 +266,18 @@ void Simulation<D>::check_state() {
   };
   const std::size_t i = bad;
   std::ostringstream msg;
-  if (!(P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) && std::isfinite(P.p[i])))
-    msg << "non-finite state of " << kind_name(P.kind[i]) << " particle id " << P.id[i] << " at "
-        << vec(P.x[i]) << ", velocity " << vec(P.v[i]) << ", density " << P.rho[i] << ", at t = " << time_
-        << " s (step " << step_ << ")";
-  else
-    msg << "fluid particle id " << P.id[i] << " left the domain " << vec(settings_.domain_lo) << " - "
-        << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
-        << ", at t = " << time_ << " s (step " << step_ << ")";
-  failure_ = msg.str();
+  if (bad < n) {
+    if (!(P.x[i].allFinite() && P.v[i].allFinite() && std::isfinite(P.rho[i]) && std::isfinite(P.p[i])))
+      msg << "non-finite state of " << kind_name(P.kind[i]) << " particle id " << P.id[i] << " at "
+          << vec(P.x[i]) << ", velocity " << vec(P.v[i]) << ", density " << P.rho[i] << ", at t = " << time_
+          << " s (step " << step_ << ")";
+    else
+      msg << "fluid particle id " << P.id[i] << " left the domain " << vec(settings_.domain_lo) << " - "
+          << vec(settings_.domain_hi) << ": at " << vec(P.x[i]) << " with velocity " << vec(P.v[i])
+          << ", at t = " << time_ << " s (step " << step_ << ")";
+    if (ranks_) msg << " on rank " << ranks_->rank();
+  }
+  failure_ = ranks_ ? ranks_->broadcast(msg.str(), root) : msg.str();
 }
 
 #define SPH_STEP(D)                                 \

@@ -13,14 +13,27 @@ namespace sph {
 
 using detail::solid_holding;
 
+namespace {
+
+/// A count over every rank of a distributed run (each particle's flags live on the rank that
+/// owns it, so the ranks' counts add up).
+std::size_t over_ranks(Collective* ranks, std::size_t count) {
+  if (!ranks) return count;
+  std::vector<double> c = {double(count)};
+  ranks->sum(c);
+  return static_cast<std::size_t>(c[0]);
+}
+
+}  // namespace
+
 template <int D>
 std::size_t Simulation<D>::fluid_inside_walls() const {
   const auto& P = particles_;
   std::size_t count = 0;
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.kind[i] == Kind::fluid && solid_holding<D>(boundaries_, P.x[i]) >= 0) ++count;
-  return count;
+    if (P.kind[i] == Kind::fluid && !is_halo(i) && solid_holding<D>(boundaries_, P.x[i]) >= 0) ++count;
+  return over_ranks(ranks_.get(), count);
 }
 
 template <int D>
@@ -28,12 +41,13 @@ std::size_t Simulation<D>::entered(std::int32_t body) const {
   std::size_t count = 0;
   for (std::size_t k = 0; k < inside_body_.size(); ++k)
     if (inside_recent_[k] && inside_body_[k] == body + 1) ++count;
-  return count;
+  return over_ranks(ranks_.get(), count);
 }
 
 template <int D>
 std::size_t Simulation<D>::entered() const {
-  return static_cast<std::size_t>(std::count(inside_recent_.begin(), inside_recent_.end(), std::uint8_t(1)));
+  return over_ranks(ranks_.get(),
+                    static_cast<std::size_t>(std::count(inside_recent_.begin(), inside_recent_.end(), std::uint8_t(1))));
 }
 
 template <int D>
@@ -43,8 +57,8 @@ void Simulation<D>::reset_entered() {
 
 template <int D>
 std::size_t Simulation<D>::ever_entered() const {
-  return static_cast<std::size_t>(
-      std::count_if(inside_body_.begin(), inside_body_.end(), [](std::int32_t b) { return b > 0; }));
+  return over_ranks(ranks_.get(), static_cast<std::size_t>(std::count_if(inside_body_.begin(), inside_body_.end(),
+                                                                          [](std::int32_t b) { return b > 0; })));
 }
 
 template <int D>

@@ -56,7 +56,7 @@ def test_phase_times():
     sim.step(5)
     t = sim.phase_times
     assert set(t) == {"neighbours", "virtual_update", "fluid_sums", "boundary_forces", "integration", "bodies",
-                      "crossings"}
+                      "crossings", "exchange"}
     assert all(v >= 0 for v in t.values()) and t["fluid_sums"] > 0
 
 

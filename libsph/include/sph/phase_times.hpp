@@ -17,11 +17,12 @@ enum class Phase : std::size_t {
   integration,      ///< dt, the stages' updates, the Shepard filter
   bodies,           ///< the body drivers (rigid-body solver, Bullet) between the stages
   crossings,        ///< after each step, in one pass: fluid inside the solids, and the state check
+  exchange,         ///< a distributed run's particles sent to their owners and its halo made afresh
   count
 };
 
 inline constexpr std::array<std::string_view, static_cast<std::size_t>(Phase::count)> phase_names = {
-    "neighbours", "virtual_update", "fluid_sums", "boundary_forces", "integration", "bodies", "crossings"};
+    "neighbours", "virtual_update", "fluid_sums", "boundary_forces", "integration", "bodies", "crossings", "exchange"};
 
 struct PhaseTimes {
   std::array<double, static_cast<std::size_t>(Phase::count)> seconds{};

@@ -3,6 +3,8 @@
 /// (walls or bodies), each with its own boundary treatment, advanced by a time scheme
 /// (sph/time_scheme.hpp, Settings::time_scheme) with fixed or adaptive time step.
 #include <sph/boundary/boundary_treatment.hpp>
+#include <sph/collective.hpp>
+#include <sph/decomposition.hpp>
 #include <sph/geometry.hpp>
 #include <sph/kernel.hpp>
 #include <sph/neighbour_grid.hpp>
@@ -13,6 +15,8 @@
 #include <sph/time_scheme.hpp>
 #include <sph/work_split.hpp>
 
+#include <cstddef>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -27,6 +31,9 @@ class Simulation;
 namespace detail {
 template <int D>
 struct StepAccess;
+struct RecordLayout;
+template <int D>
+struct Record;
 }
 
 /// Moves rigid bodies between the stages of a step: a rigid-body solver (coupling::CoupledBodies)
@@ -142,6 +149,36 @@ class Simulation {
   /// elsewhere), indexed like the particles.
   const std::vector<Vec<D>>& wall_force() const { return wall_force_; }
 
+  /// Spreads the run over the ranks of `ranks` (docs/parallel.md): call on every rank, with the
+  /// same case laid on each, before initialize(). initialize() then cuts space among the ranks
+  /// (Decomposition) and each keeps the particles in its region plus, as halo copies, those of
+  /// the others within halo_width(); each step starts by sending every particle that left its
+  /// rank's region to its new owner and by making the halo afresh. The halo is deep enough that
+  /// everything a step computes for a rank's own particles depends only on particles it holds,
+  /// so the run gives what one process gives, to the round-off of the sums' order. Reductions
+  /// (the time step, the bodies' loads, the crossing counts, a failure) are made over the ranks.
+  /// Throws std::invalid_argument for a treatment that does not run over several ranks.
+  void distribute(std::shared_ptr<Collective> ranks);
+  /// The ranks of a distributed run, or null on one process.
+  Collective* ranks() const { return ranks_.get(); }
+  /// Whether particle i is a copy of another rank's particle (its halo): read, never reported
+  /// (probes, counts, output take this rank's own particles only).
+  bool is_halo(std::size_t i) const { return !halo_.empty() && halo_[i] != 0; }
+  /// This rank's own particles (all of them on one process).
+  std::size_t owned_count() const;
+  const Decomposition<D>& decomposition() const { return decomposition_; }
+  /// How far from its region a rank holds copies of the others' particles: the support radius
+  /// times the chain of neighbour sums one step makes (time_scheme().evaluations_per_step(), each
+  /// a treatment's virtual update, the fluid's sums and a wall's extrapolation from them; one more
+  /// for the eddy stress and for the Shepard filter), plus dx.
+  Real halo_width() const;
+  /// Collective: every rank's own particles into `whole` on rank 0 (null elsewhere), a
+  /// simulation of the same case as laid (its particles in id order, never initialized): their
+  /// fields, the rates and the scheme's state a checkpoint keeps, the crossing flags, the clock,
+  /// the bodies' poses and loads and what their drivers keep. What is written of a distributed
+  /// run (probes, series, snapshots, checkpoints) is written from it, as on one process.
+  void gather(Simulation<D>* whole) const;
+
   /// Prepares the first step (neighbours, pressures, treatments' initial state). Call once after
   /// the particles are laid, or with restarted = true after the particles were read from a
   /// checkpoint and restore() was called (then the treatments keep the stored state).
@@ -239,6 +276,18 @@ class Simulation {
   StageContext<D> context(Boundary<D>& b, double t);
   void body_reactions(Boundary<D>& b);
   void advance_drivers(double t0, double dt, bool final);
+  /// Distributed run: every particle to the rank whose region holds it, the halo made afresh
+  /// (simulation_distribution.cpp); `first`: at initialize, where every rank holds every particle.
+  void exchange(bool first);
+  void rebalance(bool first);  // the decomposition cut anew where the work has drifted apart
+  /// The largest of the fluid's |v|^2 and |a|^2 over the ranks (in place).
+  void global_maxima(Real& v2, Real& a2) const;
+  bool any_rank(bool mine) const;  // true on every rank if it is true on one
+  // A particle's record for another rank (simulation_distribution.cpp).
+  detail::RecordLayout record_layout() const;
+  void pack(std::size_t i, bool owned, const detail::RecordLayout& layout, std::vector<std::byte>& out) const;
+  void unpack(const std::vector<std::byte>& bytes, const detail::RecordLayout& layout,
+              const std::function<void(const detail::Record<D>&)>& take) const;
 
   Settings<D> settings_;
   Kernel<D> kernel_;
@@ -270,6 +319,13 @@ class Simulation {
   // whether that happened since the last reset_entered().
   std::vector<std::int32_t> inside_body_;
   std::vector<std::uint8_t> inside_recent_;
+
+  // Distributed run (distribute()): the ranks, their regions, which particles are halo copies
+  // (indexed like the particles), and the step of the last cut.
+  std::shared_ptr<Collective> ranks_;
+  Decomposition<D> decomposition_;
+  std::vector<std::uint8_t> halo_;
+  long long cut_step_ = 0;
 
   double time_ = 0, dt_ = 0;
   long long step_ = 0;

@@ -36,6 +36,10 @@ class TimeIntegrator {
   /// evaluates again half a step on without a test of its own.
   virtual double list_lookahead() const = 0;
 
+  /// How many times a step evaluates the rates (each a chain of neighbour sums): a distributed
+  /// run holds copies of the other ranks' particles that far (Simulation::halo_width).
+  virtual int evaluations_per_step() const = 0;
+
   /// Whether a step starts from the rates of the previous step's evaluation (acceleration,
   /// density rate, the bodies' loads): Simulation::initialize then evaluates them once, and a
   /// checkpoint keeps them (they are not a function of the particles' state alone).

@@ -16,6 +16,7 @@ class PredictorCorrector final : public TimeIntegrator<D> {
   void step(Simulation<D>& sim) override;
   /// The second evaluation is at the midpoint, half a step past the list's test.
   double list_lookahead() const override { return 0.5; }
+  int evaluations_per_step() const override { return 2; }
   bool carries_rates() const override { return false; }
 
  private:

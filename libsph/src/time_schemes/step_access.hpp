@@ -37,6 +37,10 @@ struct StepAccess {
   double stable_dt() const { return sim.stable_dt(); }
   double dt_from_maxima(Real vmax2, Real amax2) const { return sim.dt_from_maxima(vmax2, amax2); }
   std::pair<Real, Real> fluid_maxima(std::size_t first, std::size_t end) const { return sim.fluid_maxima(first, end); }
+  /// A run over several ranks (Simulation::distribute): the maxima above are this rank's own,
+  /// and global_maxima() makes them every rank's (collective: the master thread alone calls it).
+  bool distributed() const { return sim.ranks_ != nullptr; }
+  void global_maxima(Real& v2, Real& a2) const { sim.global_maxima(v2, a2); }
 
   bool keeps_neighbour_list() const { return sim.keeps_neighbour_list(); }
   const std::vector<Vec<D>>& neighbour_reference() const { return sim.x_ref_; }

@@ -37,6 +37,7 @@ void VelocityVerlet<D>::step(Simulation<D>& sim) {
     drho_prev_ = drho;
   }
   const bool adaptive = s.settings().adaptive_dt;
+  const bool distributed = adaptive && s.distributed();
   // With no driver to move a body after the kick, the particles are where the list is tested
   // once the kick is done: the kick also takes their largest distance from the list's positions.
   const auto& x_ref = s.neighbour_reference();
@@ -59,6 +60,18 @@ void VelocityVerlet<D>::step(Simulation<D>& sim) {
     for (std::size_t k = 0; k < nt; ++k) {
       vmax2 = std::max(vmax2, thread_maxima_[k].v2);
       amax2 = std::max(amax2, thread_maxima_[k].a2);
+    }
+    if (distributed) {
+      // Over several ranks the maxima of all: the thread that talks to the other ranks asks,
+      // the others wait for the answer.
+#pragma omp master
+      {
+        s.global_maxima(vmax2, amax2);
+        global_ = {vmax2, amax2, 0};
+      }
+#pragma omp barrier
+      vmax2 = global_.v2;
+      amax2 = global_.a2;
     }
     const double step_dt = s.dt_from_maxima(vmax2, amax2);
     if (t == 0) dt = step_dt;

@@ -27,6 +27,7 @@ class VelocityVerlet final : public TimeIntegrator<D> {
   void step(Simulation<D>& sim) override;
   /// The one evaluation is where the list is tested.
   double list_lookahead() const override { return 0; }
+  int evaluations_per_step() const override { return 1; }
   bool carries_rates() const override { return true; }
   void reorder(const std::vector<std::uint32_t>& order, PermuteScratch<D>& scratch) override;
   void save(std::map<std::string, std::vector<double>>& arrays) const override;
@@ -49,6 +50,7 @@ class VelocityVerlet final : public TimeIntegrator<D> {
   // Each thread's fluid max |v|^2 and |a|^2 (for dt), and its particles' max |x - x_ref|^2 (for
   // the kept list's test).
   std::vector<ThreadMaxima> thread_maxima_;
+  ThreadMaxima global_{};  // over every rank, in a distributed run
 };
 
 }  // namespace sph

@@ -96,6 +96,10 @@ class BoundaryTreatment {
   /// the motion by the fluid's and the walls' speeds). Otherwise a list with a skin
   /// (Settings::neighbour_skin) is kept over steps.
   virtual bool searches_every_step(bool /*on_body*/) const { return false; }
+  /// Whether the treatment runs over several ranks (Simulation::distribute): its virtual
+  /// particles keep no state beyond their fields, so a rank may hold any of them as its own or
+  /// as a halo copy.
+  virtual bool runs_distributed() const { return true; }
   /// Once, after every particle is laid and the fluid has its initial state.
   virtual void initialize(StageContext<D>& /*ctx*/) {}
   virtual void update_virtual(StageContext<D>& /*ctx*/) {}

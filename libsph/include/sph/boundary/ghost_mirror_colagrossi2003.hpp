@@ -58,6 +58,9 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   void before_neighbour_search(StageContext<D>& ctx) override;
   /// On a body (see the class comment); on a fixed wall the slots reach s/2 beyond the support.
   bool searches_every_step(bool on_body) const override { return on_body; }
+  /// Not yet: its slots are a pool of the boundary's particles handed to fluid particles, which a
+  /// rank would have to share with the ranks its fluid particles go to.
+  bool runs_distributed() const override { return false; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
   void add_fluid_forces(StageContext<D>& ctx) override;

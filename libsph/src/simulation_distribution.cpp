@@ -1,0 +1,445 @@
+// Simulation over several ranks (Simulation::distribute, docs/parallel.md): the particles each
+// rank owns, the halo of copies it holds of the others', and the exchange that makes both afresh
+// at the start of every step.
+//
+// Why a deep halo, made once per step: a step chains a few neighbour sums (a treatment fills its
+// virtual particles from the fluid, the fluid sums over them and over itself, a predictor's second
+// evaluation sums over what the first gave, a Shepard filter over the result). A rank that holds
+// every particle within that chain's reach of its region computes its own particles exactly as
+// one process does, copies included, and needs one exchange per step, not one per sum; the copies
+// near the halo's edge come out wrong and are dropped at the next exchange. A particle's record
+// carries all it has (its fields, the rates a scheme carries into the next step, the scheme's own
+// per-particle state, its wall-crossing flags), so the treatments and the schemes need not know.
+#include <sph/simulation.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace sph {
+
+namespace {
+
+/// Appends and reads a particle's record, field by field, as raw bytes.
+struct Writer {
+  std::vector<std::byte>& out;
+  template <class T>
+  void put(const T& value) {
+    const auto at = out.size();
+    out.resize(at + sizeof(T));
+    std::memcpy(out.data() + at, &value, sizeof(T));
+  }
+};
+struct Reader {
+  const std::byte* at;
+  template <class T>
+  T get() {
+    T value;
+    std::memcpy(static_cast<void*>(&value), at, sizeof(T));
+    at += sizeof(T);
+    return value;
+  }
+};
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::distribute(std::shared_ptr<Collective> ranks) {
+  if (initialized_) throw std::logic_error("Simulation::distribute after initialize");
+  if (!ranks) throw std::invalid_argument("Simulation::distribute: no ranks");
+  for (const auto& b : boundaries_)
+    if (!b.treatment->runs_distributed())
+      throw std::invalid_argument("boundary '" + b.name + "': the treatment '" + std::string(b.treatment->name()) +
+                                  "' does not run over several ranks yet; run it on one process");
+  ranks_ = std::move(ranks);
+  decomposition_ = Decomposition<D>(ranks_->size());
+  // The crossing flags are kept by particle id, and a rank holds particles of any id.
+  if (inside_body_.size() < particles_.size()) {
+    inside_body_.resize(particles_.size(), 0);
+    inside_recent_.resize(particles_.size(), 0);
+  }
+}
+
+template <int D>
+std::size_t Simulation<D>::owned_count() const {
+  if (halo_.empty()) return particles_.size();
+  return particles_.size() - static_cast<std::size_t>(std::count(halo_.begin(), halo_.end(), std::uint8_t(1)));
+}
+
+template <int D>
+Real Simulation<D>::halo_width() const {
+  const int per_evaluation = 3 + (settings_.turbulence != Turbulence::off ? 1 : 0);
+  const int depth = scheme_->evaluations_per_step() * per_evaluation + (settings_.shepard_interval > 0 ? 1 : 0);
+  return Real(depth) * kernel_.support_radius() + settings_.dx;
+}
+
+template <int D>
+void Simulation<D>::global_maxima(Real& v2, Real& a2) const {
+  if (!ranks_) return;
+  std::vector<double> m = {double(v2), double(a2)};
+  ranks_->max(m);
+  v2 = Real(m[0]);
+  a2 = Real(m[1]);
+}
+
+template <int D>
+bool Simulation<D>::any_rank(bool mine) const {
+  if (!ranks_) return mine;
+  std::vector<double> m = {mine ? 1.0 : 0.0};
+  ranks_->max(m);
+  return m[0] > 0;
+}
+
+template <int D>
+void Simulation<D>::rebalance(bool first) {
+  // The work of a particle as the list's split counts it: a fluid particle's pairs, one for the
+  // others. Before the first list: the fluid's pairs in a full support, about (2h/dx)^D pi-ish.
+  const std::size_t n = particles_.size();
+  const bool listed = grid_.size() == n;
+  const Real reach = kernel_.support_radius() / settings_.dx;
+  const double full = D == 2 ? 3.14 * reach * reach : 4.19 * reach * reach * reach;
+  std::vector<Vec<D>> x;
+  std::vector<double> w;
+  x.reserve(n);
+  w.reserve(n);
+  const int me = ranks_->rank(), size = ranks_->size();
+  for (std::size_t i = 0; i < n; ++i) {
+    // At the first cut every rank holds every particle: each gives its share of them.
+    if (first ? static_cast<int>(i % static_cast<std::size_t>(size)) != me : is_halo(i)) continue;
+    x.push_back(particles_.x[i]);
+    const bool fluid = particles_.kind[i] == Kind::fluid;
+    w.push_back(fluid ? 2.0 + (listed ? double(grid_.neighbours(i).size()) : full) : 1.0);
+  }
+  // Hysteresis: cut again only where the heaviest rank carries a tenth more than the mean;
+  // a cut moves particles between ranks, which costs an exchange of its own.
+  if (!first && Decomposition<D>::imbalance(w, *ranks_) <= 1.1) return;
+  decomposition_.bisect(x, w, *ranks_);
+  cut_step_ = step_;
+}
+
+namespace detail {
+
+/// What a particle's record holds beyond its fields: the scheme's saved arrays of k values per
+/// particle, by name (an array of another length, a scalar or an empty history, stays where it
+/// is). Every rank must agree on k, so it is the ranks' largest.
+struct RecordLayout {
+  std::map<std::string, std::vector<double>> arrays;  // the scheme's, as saved on this rank
+  std::vector<std::string> names;
+  std::vector<std::size_t> widths;
+  std::size_t extra = 0;  // doubles per record for them
+  bool carried = false;   // the rates the step starts from travel too
+  template <int D>
+  std::size_t bytes() const {
+    return 1 + 7 * sizeof(Vec<D>) + 4 * sizeof(Real) + sizeof(Kind) + 2 * sizeof(std::int32_t) +
+           sizeof(std::uint32_t) + sizeof(std::uint8_t) + extra * sizeof(double);
+  }
+};
+
+/// One particle as it arrives.
+template <int D>
+struct Record {
+  bool owned = false;
+  Vec<D> x, v, normal, x_body, normal_body, v_wall, accel;
+  Real rho = 0, p = 0, m = 0, drho = 0;
+  Kind kind = Kind::fluid;
+  std::int32_t body = fluid_body, inside = 0;
+  std::uint32_t id = 0;
+  std::uint8_t recent = 0;
+  const double* extra = nullptr;  // layout.extra values, in the record's bytes (unaligned: read by memcpy)
+};
+
+}  // namespace detail
+
+template <int D>
+detail::RecordLayout Simulation<D>::record_layout() const {
+  detail::RecordLayout L;
+  const std::size_t n = particles_.size();
+  scheme_->save(L.arrays);
+  std::vector<double> widths;
+  for (const auto& [name, a] : L.arrays) {
+    L.names.push_back(name);
+    widths.push_back(n > 0 && a.size() % n == 0 ? double(a.size() / n) : 0.0);
+  }
+  ranks_->max(widths);
+  for (double k : widths) {
+    L.widths.push_back(static_cast<std::size_t>(k));
+    L.extra += static_cast<std::size_t>(k);
+  }
+  L.carried = carries_rates() && accel_.size() == n && drho_.size() == n;
+  return L;
+}
+
+template <int D>
+void Simulation<D>::pack(std::size_t i, bool owned, const detail::RecordLayout& L, std::vector<std::byte>& out) const {
+  const auto& P = particles_;
+  const std::size_t n = P.size();
+  Writer w{out};
+  w.put(std::uint8_t(owned ? 1 : 0));
+  w.put(P.x[i]);
+  w.put(P.v[i]);
+  w.put(P.normal[i]);
+  w.put(P.x_body[i]);
+  w.put(P.normal_body[i]);
+  w.put(P.v_wall[i]);
+  w.put(L.carried ? accel_[i] : Vec<D>::Zero().eval());
+  w.put(P.rho[i]);
+  w.put(P.p[i]);
+  w.put(P.m[i]);
+  w.put(L.carried ? drho_[i] : Real(0));
+  w.put(P.kind[i]);
+  w.put(P.body[i]);
+  const std::uint32_t id = P.id[i];
+  // The crossing flags go with the particle's own record only (a copy's are its owner's).
+  const bool flags = owned && id < inside_body_.size();
+  w.put(flags ? inside_body_[id] : std::int32_t(0));
+  w.put(id);
+  w.put(flags ? inside_recent_[id] : std::uint8_t(0));
+  for (std::size_t a = 0; a < L.names.size(); ++a) {
+    const std::size_t k = L.widths[a];
+    const auto& values = L.arrays.at(L.names[a]);
+    for (std::size_t c = 0; c < k; ++c) w.put(values.size() == n * k ? values[i * k + c] : 0.0);
+  }
+}
+
+template <int D>
+void Simulation<D>::unpack(const std::vector<std::byte>& bytes, const detail::RecordLayout& L,
+                           const std::function<void(const detail::Record<D>&)>& take) const {
+  const std::size_t size = L.bytes<D>();
+  if (bytes.size() % size != 0) throw std::logic_error("Simulation: a particle record of another size arrived");
+  detail::Record<D> q;
+  for (std::size_t at = 0; at < bytes.size(); at += size) {
+    Reader r{bytes.data() + at};
+    q.owned = r.get<std::uint8_t>() != 0;
+    q.x = r.get<Vec<D>>();
+    q.v = r.get<Vec<D>>();
+    q.normal = r.get<Vec<D>>();
+    q.x_body = r.get<Vec<D>>();
+    q.normal_body = r.get<Vec<D>>();
+    q.v_wall = r.get<Vec<D>>();
+    q.accel = r.get<Vec<D>>();
+    q.rho = r.get<Real>();
+    q.p = r.get<Real>();
+    q.m = r.get<Real>();
+    q.drho = r.get<Real>();
+    q.kind = r.get<Kind>();
+    q.body = r.get<std::int32_t>();
+    q.inside = r.get<std::int32_t>();
+    q.id = r.get<std::uint32_t>();
+    q.recent = r.get<std::uint8_t>();
+    q.extra = reinterpret_cast<const double*>(r.at);
+    take(q);
+  }
+}
+
+namespace {
+
+/// The extra values of a record, read without assuming their alignment.
+inline double extra_value(const double* extra, std::size_t k) {
+  double v;
+  std::memcpy(&v, reinterpret_cast<const std::byte*>(extra) + k * sizeof(double), sizeof(double));
+  return v;
+}
+
+}  // namespace
+
+template <int D>
+void Simulation<D>::exchange(bool first) {
+  const int me = ranks_->rank(), size = ranks_->size();
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  // Cut anew at the start and, every few steps, where the work has drifted apart.
+  constexpr long long cut_interval = 50;
+  if (first || step_ - cut_step_ >= cut_interval) rebalance(first);
+  const detail::RecordLayout L = record_layout();
+  const Real width = halo_width();
+
+  // Each of this rank's own particles to its owner (now, by position), and a copy to every other
+  // rank whose region it is near; a particle that leaves stays here as a copy where it is near.
+  // At the first exchange every rank holds every particle and keeps its own share without a word.
+  std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(size));
+  std::vector<std::size_t> stay, copies;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (is_halo(i)) continue;
+    const int owner = decomposition_.owner(P.x[i]);
+    if (owner == me) stay.push_back(i);
+    else if (decomposition_.near(me, P.x[i], width)) copies.push_back(i);
+    if (first) {
+      // Every rank read the same flags (a restart): each keeps those of its own particles.
+      if (owner != me && P.id[i] < inside_body_.size()) {
+        inside_body_[P.id[i]] = 0;
+        inside_recent_[P.id[i]] = 0;
+      }
+      continue;
+    }
+    if (owner != me) {
+      pack(i, true, L, to[static_cast<std::size_t>(owner)]);
+      if (P.id[i] < inside_body_.size()) {
+        inside_body_[P.id[i]] = 0;  // the flags went with the particle
+        inside_recent_[P.id[i]] = 0;
+      }
+    }
+    for (int q = 0; q < size; ++q)
+      if (q != me && q != owner && decomposition_.near(q, P.x[i], width)) pack(i, false, L, to[static_cast<std::size_t>(q)]);
+  }
+  const auto from = first ? std::vector<std::vector<std::byte>>(static_cast<std::size_t>(size)) : ranks_->exchange(to);
+
+  // The new set: this rank's own particles (those that stayed, then those that came, by sender),
+  // then the copies.
+  ParticleSet<D> Q;
+  std::vector<Vec<D>> accel;
+  std::vector<Real> drho;
+  std::vector<std::uint8_t> halo;
+  std::map<std::string, std::vector<double>> moved;
+  auto add = [&](const Vec<D>& x, const Vec<D>& v, Real rho, Real p, Real m, Kind kind, std::int32_t body,
+                 std::uint32_t id, const Vec<D>& normal, const Vec<D>& x_body, const Vec<D>& normal_body,
+                 const Vec<D>& v_wall, const Vec<D>& a, Real r, bool copy) {
+    const std::size_t k = Q.add(x, v, rho, m, kind, body, normal);
+    Q.p[k] = p;
+    Q.id[k] = id;
+    Q.x_body[k] = x_body;
+    Q.normal_body[k] = normal_body;
+    Q.v_wall[k] = v_wall;
+    accel.push_back(a);
+    drho.push_back(r);
+    halo.push_back(copy ? 1 : 0);
+  };
+  auto keep = [&](std::size_t i, bool copy) {
+    add(P.x[i], P.v[i], P.rho[i], P.p[i], P.m[i], P.kind[i], P.body[i], P.id[i], P.normal[i], P.x_body[i],
+        P.normal_body[i], P.v_wall[i], L.carried ? accel_[i] : Vec<D>::Zero().eval(), L.carried ? drho_[i] : Real(0),
+        copy);
+    for (std::size_t a = 0; a < L.names.size(); ++a) {
+      const std::size_t w = L.widths[a];
+      const auto& values = L.arrays.at(L.names[a]);
+      for (std::size_t c = 0; c < w; ++c) moved[L.names[a]].push_back(values.size() == n * w ? values[i * w + c] : 0.0);
+    }
+  };
+  auto arrived = [&](bool owned_pass) {
+    for (const auto& bytes : from)
+      unpack(bytes, L, [&](const detail::Record<D>& q) {
+        if (q.owned != owned_pass) return;
+        add(q.x, q.v, q.rho, q.p, q.m, q.kind, q.body, q.id, q.normal, q.x_body, q.normal_body, q.v_wall, q.accel,
+            q.drho, !q.owned);
+        std::size_t k = 0;
+        for (std::size_t a = 0; a < L.names.size(); ++a)
+          for (std::size_t c = 0; c < L.widths[a]; ++c) moved[L.names[a]].push_back(extra_value(q.extra, k++));
+        if (q.owned && (q.inside != 0 || q.recent != 0)) {
+          if (inside_body_.size() <= q.id) {
+            inside_body_.resize(q.id + 1, 0);
+            inside_recent_.resize(q.id + 1, 0);
+          }
+          inside_body_[q.id] = q.inside;
+          inside_recent_[q.id] = q.recent;
+        }
+      });
+  };
+  for (std::size_t i : stay) keep(i, false);
+  arrived(true);
+  for (std::size_t i : copies) keep(i, true);
+  arrived(false);
+
+  particles_ = std::move(Q);
+  halo_ = std::move(halo);
+  const std::size_t m = particles_.size();
+  if (L.carried) {
+    accel_ = std::move(accel);
+    drho_ = std::move(drho);
+  } else {
+    accel_.assign(m, Vec<D>::Zero());
+    drho_.assign(m, 0);
+  }
+  p_rho2_.resize(m);
+  volume_.resize(m);
+  wall_force_.assign(m, Vec<D>::Zero());
+  auto arrays = L.arrays;
+  for (auto& [name, values] : moved) arrays[name] = std::move(values);
+  for (std::size_t a = 0; a < L.names.size(); ++a)
+    if (L.widths[a] > 0 && !moved.count(L.names[a])) arrays[L.names[a]].clear();
+  scheme_->restore(arrays, m);
+  x_ref_.clear();
+}
+
+template <int D>
+void Simulation<D>::gather(Simulation<D>* whole) const {
+  // Every rank's own particles to rank 0, each into its place (its id) in `whole`, with what a
+  // checkpoint keeps of it; then the clock, the bodies and what the drivers keep.
+  const int size = ranks_ ? ranks_->size() : 1;
+  if (!ranks_) throw std::logic_error("Simulation::gather: not a distributed run");
+  const detail::RecordLayout L = record_layout();
+  std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(size));
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (!is_halo(i)) pack(i, true, L, to[0]);
+  const auto from = ranks_->exchange(to);
+  if (ranks_->rank() != 0) return;
+  if (!whole) throw std::invalid_argument("Simulation::gather: rank 0 needs the simulation to gather into");
+  auto& W = whole->particles_;
+  const std::size_t N = W.size();
+  std::vector<Vec<D>> accel(N, Vec<D>::Zero());
+  std::vector<Real> drho(N, 0);
+  std::vector<std::int32_t> flags(N, 0);
+  auto arrays = L.arrays;
+  for (std::size_t a = 0; a < L.names.size(); ++a)
+    if (L.widths[a] > 0) arrays[L.names[a]].assign(N * L.widths[a], 0.0);
+  std::size_t count = 0;
+  for (const auto& bytes : from)
+    unpack(bytes, L, [&](const detail::Record<D>& q) {
+      if (q.id >= N || W.id[q.id] != q.id)
+        throw std::logic_error("Simulation::gather: particle id " + std::to_string(q.id) + " has no place in the whole set");
+      const std::size_t i = q.id;
+      W.x[i] = q.x;
+      W.v[i] = q.v;
+      W.rho[i] = q.rho;
+      W.p[i] = q.p;
+      W.m[i] = q.m;
+      W.normal[i] = q.normal;
+      W.v_wall[i] = q.v_wall;
+      accel[i] = q.accel;
+      drho[i] = q.drho;
+      flags[i] = 2 * q.inside + q.recent;
+      std::size_t k = 0;
+      for (std::size_t a = 0; a < L.names.size(); ++a)
+        for (std::size_t c = 0; c < L.widths[a]; ++c) arrays[L.names[a]][i * L.widths[a] + c] = extra_value(q.extra, k++);
+      ++count;
+    });
+  if (count != N)
+    throw std::logic_error("Simulation::gather: " + std::to_string(count) + " particles came for a whole set of " +
+                           std::to_string(N));
+  whole->time_ = time_;
+  whole->step_ = step_;
+  whole->dt_ = dt_;
+  for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+    whole->boundaries_[b].pose = boundaries_[b].pose;
+    whole->boundaries_[b].initial_pose = boundaries_[b].initial_pose;
+    whole->boundaries_[b].load = boundaries_[b].load;
+  }
+  whole->accel_ = std::move(accel);
+  whole->drho_ = std::move(drho);
+  whole->set_crossing_flags(flags);
+  whole->scheme_->restore(arrays, N);
+  for (std::size_t k = 0; k < drivers_.size() && k < whole->drivers_.size(); ++k)
+    whole->drivers_[k]->restore_state(drivers_[k]->state());
+  whole->phase_times_ = phase_times_;
+  whole->builds_ = builds_;
+}
+
+#define SPH_DISTRIBUTION(D)                                                        \
+  template void Simulation<D>::distribute(std::shared_ptr<Collective>);            \
+  template std::size_t Simulation<D>::owned_count() const;                         \
+  template Real Simulation<D>::halo_width() const;                                 \
+  template void Simulation<D>::global_maxima(Real&, Real&) const;                  \
+  template bool Simulation<D>::any_rank(bool) const;                               \
+  template void Simulation<D>::rebalance(bool);                                    \
+  template void Simulation<D>::exchange(bool);                                     \
+  template detail::RecordLayout Simulation<D>::record_layout() const;              \
+  template void Simulation<D>::pack(std::size_t, bool, const detail::RecordLayout&, std::vector<std::byte>&) const; \
+  template void Simulation<D>::unpack(const std::vector<std::byte>&, const detail::RecordLayout&,          \
+                                      const std::function<void(const detail::Record<D>&)>&) const;         \
+  template void Simulation<D>::gather(Simulation<D>*) const;
+SPH_DISTRIBUTION(2)
+SPH_DISTRIBUTION(3)
+#undef SPH_DISTRIBUTION
+
+}  // namespace sph
