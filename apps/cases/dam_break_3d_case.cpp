@@ -89,11 +89,7 @@ CaseDefinition<3> dam_break_3d_case() {
                      "(default H1-H4 of Kleefsman et al. 2005 on the centre line y = tank.width / 2)");
   };
   def.derive = [](ParameterSet& p) {
-    // generalized_wall's walls carry pressure only and push nothing at contact; as in the 2D dam
-    // break they take their contact spring (zero for fluid at rest at the spacing dx): without it
-    // fluid entered the box and the walls after the impact (docs/boundary_treatments.md, *The
-    // sweep*).
-    if (p.string("boundary") == "generalized_wall") p.derive_default("wall_contact", std::string("on"));
+    derive_wall_contact(p);
     // The pressure sensors follow the box as built (its faces on the lattice): P1-P4 on the face
     // that meets the water, normal +x, on the box's centre line; P5-P8 on its top, normal +z, the
     // same distances back from that face.

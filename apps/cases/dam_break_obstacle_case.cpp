@@ -45,6 +45,14 @@ CaseDefinition<2> dam_break_obstacle_case() {
   // obstacle into the fluid under the face, so each probe reads probe_offset dx inside the fluid.
   const double s = std::sqrt(0.5);
   def.defaults.probes = {{"P1", {2.875, 0.125}, {-s, -s}}, {"P2", {2.75, 0.25}, {-s, -s}}};
+  // 37 fluid particles entered the walls with generalized_wall at the default dx without its
+  // contact spring, none with it (docs/boundary_treatments.md, *The sweep*).
+  def.derive = [](ParameterSet& p) { derive_wall_contact(p); };
+  // ghost_mirror makes no image where two walls meet at other than a right angle, and the
+  // obstacle's toe meets the floor at 45 degrees: fluid went through the floor there at t =
+  // 0.46-0.49 s, with and without its image contact (docs/boundary_treatments.md, *The sweep*).
+  def.defaults.unsupported_boundaries = {"ghost_mirror"};
+  def.defaults.unsupported_why = "which makes no image in the obstacle's 45-degree corner at its toe";
   def.declare = [](ParameterSet& p) {
     p.declare_real("obstacle.height", 0.5, "m",
                    "obstacle height Ho, the unit of every other length of this case (probes excepted: metres)", 1e-3,

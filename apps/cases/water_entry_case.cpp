@@ -62,11 +62,7 @@ CaseDefinition<2> water_entry_case() {
   def.defaults.treatment = coupling::body_treatment_options();
   def.defaults.probes = {};
   def.derive = [](ParameterSet& p) {
-    // generalized_wall's walls carry pressure only and push nothing at contact; as in the dam
-    // break they take their contact spring (zero for fluid at rest at the spacing dx): without it
-    // a fluid particle entered the cylinder at the default dx once it slowed late in the run
-    // (docs/boundary_treatments.md, *No particle inside a wall*).
-    if (p.string("boundary") == "generalized_wall") p.derive_default("wall_contact", std::string("on"));
+    derive_wall_contact(p);  // a fluid particle entered the cylinder without it (docs/boundary_treatments.md)
   };
   def.declare = [](ParameterSet& p) {
     p.declare_real("water.length", 2.0, "m", "length of the water (and of the tank)", 0.01, 1e3);

@@ -3,6 +3,8 @@
 #include <sph/boundary/registry.hpp>
 #include <sph/time_scheme.hpp>
 
+#include <algorithm>
+
 namespace sph::app {
 
 void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d) {
@@ -63,7 +65,17 @@ void declare_solver_keys(ParameterSet& p, int dimension, const SolverDefaults& d
                  "Verlet skin of the neighbour list, a fraction of the support radius 2h: the list is kept over steps "
                  "until a particle may have moved half of it (0 = rebuilt every step)", 0, 1);
   p.declare_real("end_time", d.end_time, "s", "simulated time at which the run stops", 0, 1e6);
-  p.declare_choice("boundary", d.boundary, boundary_treatment_names(dimension), "solid boundary treatment of the walls");
+  std::vector<std::string> offered;
+  for (auto& name : boundary_treatment_names(dimension))
+    if (std::find(d.unsupported_boundaries.begin(), d.unsupported_boundaries.end(), name) == d.unsupported_boundaries.end())
+      offered.push_back(name);
+  std::string description = "solid boundary treatment of the walls";
+  if (!d.unsupported_boundaries.empty()) {
+    description += " (not offered here:";
+    for (const auto& name : d.unsupported_boundaries) description += " " + name;
+    description += ", " + d.unsupported_why + ")";
+  }
+  p.declare_choice("boundary", d.boundary, offered, description);
   // The treatments' options, as each treatment declares them (sph/boundary/registry.hpp), with
   // the case's own defaults where it sets one (SolverDefaults::treatment).
   for (const auto& o : boundary_treatment_options()) {
@@ -141,5 +153,9 @@ TreatmentOptions treatment_options(const ParameterSet& p) {
 
 template Settings<2> settings_from<2>(const ParameterSet&);
 template Settings<3> settings_from<3>(const ParameterSet&);
+
+void derive_wall_contact(ParameterSet& params) {
+  if (params.string("boundary") == "generalized_wall") params.derive_default("wall_contact", std::string("on"));
+}
 
 }  // namespace sph::app

@@ -17,6 +17,10 @@ struct SolverDefaults {
   std::vector<double> snapshot_times;  ///< extra snapshots (the paper's figure times)
   double probe_interval = 5e-4;
   std::string boundary = "dynamic";
+  /// Treatments the case does not offer (refused at input, left out of the choices), and why
+  /// (said in the key's description, so --help and the refusal's message say it).
+  std::vector<std::string> unsupported_boundaries;
+  std::string unsupported_why;
   bool kgc = true;        ///< kernel gradient correction
   bool kgc_walls = true;  ///< KGC also in fluid-wall pairs
   std::string time_scheme = "predictor_corrector";  ///< by name (sph/time_scheme.hpp); docs/time_schemes.md
@@ -38,5 +42,12 @@ Settings<D> settings_from(const ParameterSet& params);
 
 /// The options of the boundary treatments, every declared key (sph::boundary_treatment_options()).
 TreatmentOptions treatment_options(const ParameterSet& params);
+
+/// generalized_wall's walls carry pressure only and push nothing at contact: a case's derive
+/// gives that treatment its contact spring (wall_contact = "on", zero for fluid at rest at the
+/// spacing dx) unless its case file or --set says otherwise. Without it fluid entered the walls
+/// after the impact in the 3D dam break, the obstacle and the water entry
+/// (docs/boundary_treatments.md, *The sweep*); the 2D dam break sets it in its own defaults.
+void derive_wall_contact(ParameterSet& params);
 
 }  // namespace sph::app

@@ -72,7 +72,11 @@ std::size_t Simulation<D>::owned_count() const {
 
 template <int D>
 Real Simulation<D>::halo_width() const {
-  const int per_evaluation = 3 + (settings_.turbulence != Turbulence::off ? 1 : 0);
+  // Per evaluation: the fluid's sums over its neighbours, the deepest treatment's reach into
+  // the fluid behind its virtual particles, and the eddy stress's own sum.
+  int reach = 0;
+  for (const auto& b : boundaries_) reach = std::max(reach, b.treatment->virtual_depth());
+  const int per_evaluation = 1 + reach + (settings_.turbulence != Turbulence::off ? 1 : 0);
   const int depth = scheme_->evaluations_per_step() * per_evaluation + (settings_.shepard_interval > 0 ? 1 : 0);
   return Real(depth) * kernel_.support_radius() + settings_.dx;
 }

@@ -45,7 +45,8 @@ def main(a, b):
         # Pressures to TOL_PA; every other column (lengths, velocities, forces, counts) to
         # TOL_REL of its largest magnitude (or exactly where it is 0).
         bound = np.full(len(ha), TOL_PA) if name == "probes.csv" else TOL_REL * np.abs(ta).max(axis=0)
-        worst = int(np.argmax(d - bound))
+        ratio = np.where(bound > 0, d / np.where(bound > 0, bound, 1), np.where(d > 0, np.inf, 0))
+        worst = int(np.argmax(ratio))
         print(f"{name}: {len(ta)} rows, largest difference {d[worst]:.3e} in '{ha[worst]}' (bound {bound[worst]:.3e})")
         ok &= bool((d <= bound).all())
     with h5py.File(f"{a}/checkpoint.h5") as fa, h5py.File(f"{b}/checkpoint.h5") as fb:

@@ -7,6 +7,7 @@
 // exceeds TOLERANCE [m] or the clocks differ by more than 1e-9 s.
 //   mpirun -np R distributed_run hangs|dies
 // The last rank hangs or dies while the others wait for it: the job must end with a message.
+// With SPH_NO_REFERENCE set, the one-process run is skipped and only the times are printed.
 #include "cases/dam_break_3d_case.hpp"
 #include "cases/dam_break_case.hpp"
 #include "cases/still_water_case.hpp"
@@ -19,6 +20,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 #include <string>
@@ -49,16 +51,23 @@ int compare(const sph::app::CaseDefinition<D>& def, long long steps, double tole
   };
   const std::size_t width = 2 + 2 * D;
 
+  auto clock = [] { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); };
+  const bool compared = std::getenv("SPH_NO_REFERENCE") == nullptr;  // a timing of the distributed run alone
   auto one = make();
   one->initialize();
-  for (long long k = 0; k < steps && !one->failure(); ++k) one->step();
+  const double one_start = clock();
+  for (long long k = 0; compared && k < steps && !one->failure(); ++k) one->step();
+  const double one_seconds = clock() - one_start;
   std::vector<double> reference;
   record(*one, reference);
 
   auto many = make();
   many->distribute(world);
   many->initialize();
+  const double many_start = clock();
   for (long long k = 0; k < steps && !many->failure(); ++k) many->step();
+  const double many_seconds = clock() - many_start;
+  const auto phases = many->phase_times();
   std::vector<double> mine;
   record(*many, mine);
   const std::size_t owned = many->owned_count(), held = many->particles().size();
@@ -111,6 +120,9 @@ int compare(const sph::app::CaseDefinition<D>& def, long long steps, double tole
     if (one->boundaries()[b].rigid)
       std::printf("  body '%s': centre difference %.3e m\n", one->boundaries()[b].name.c_str(),
                   double((one->boundaries()[b].pose.centre - many->boundaries()[b].pose.centre).norm()));
+  std::printf("  steps' wall time: one process %.3f s, %d ranks %.3f s (rank 0: exchange %.3f s, neighbours %.3f s)\n",
+              one_seconds, world->size(), many_seconds, phases[sph::Phase::exchange], phases[sph::Phase::neighbours]);
+  if (!compared) return 0;
   if (one->failure() || many->failure()) {
     std::printf("FAIL: a run stopped: %s\n", (many->failure() ? *many->failure() : *one->failure()).c_str());
     return 1;

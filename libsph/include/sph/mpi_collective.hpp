@@ -8,8 +8,9 @@
 namespace sph {
 
 /// Starts MPI for the process's lifetime (MPI_Init_thread with MPI_THREAD_FUNNELED: the OpenMP
-/// threads inside each rank never call MPI) and ends it when destroyed (MPI_Finalize). One per
-/// process, made first thing in main. Throws std::runtime_error if MPI cannot give FUNNELED.
+/// threads inside each rank never call MPI), once however many are made, and ends it at the
+/// process's exit (MPI_Finalize). Made first thing in main. Throws std::runtime_error if MPI
+/// cannot give FUNNELED.
 class MpiSession {
  public:
   MpiSession(int& argc, char**& argv);

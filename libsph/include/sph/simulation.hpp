@@ -168,9 +168,10 @@ class Simulation {
   std::size_t owned_count() const;
   const Decomposition<D>& decomposition() const { return decomposition_; }
   /// How far from its region a rank holds copies of the others' particles: the support radius
-  /// times the chain of neighbour sums one step makes (time_scheme().evaluations_per_step(), each
-  /// a treatment's virtual update, the fluid's sums and a wall's extrapolation from them; one more
-  /// for the eddy stress and for the Shepard filter), plus dx.
+  /// times the chain of neighbour sums one step makes (per evaluation of the rates, of which the
+  /// scheme makes evaluations_per_step(): the fluid's sums, the treatments' reach behind their
+  /// virtual particles (BoundaryTreatment::virtual_depth) and the eddy stress's sum; one more for
+  /// the Shepard filter), plus dx.
   Real halo_width() const;
   /// Collective: every rank's own particles into `whole` on rank 0 (null elsewhere), a
   /// simulation of the same case as laid (its particles in id order, never initialized): their

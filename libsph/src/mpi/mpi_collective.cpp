@@ -145,18 +145,30 @@ class MpiWorld final : public Collective {
 
 }  // namespace
 
-MpiSession::MpiSession(int& argc, char**& argv) {
+MpiSession::MpiSession(int& /*argc*/, char**& /*argv*/) {
+  // Once per process, however many sessions it makes (a test that runs several cases in one
+  // process), ended at its exit: MPI cannot start again once finalized. The command line is not
+  // handed to MPI (mpirun passes what it needs through the environment), so an argv without its
+  // terminating null, as a caller may build one, is never read past its end.
+  int started = 0;
+  MPI_Initialized(&started);
+  if (started) return;
   int provided = 0;
-  check(MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
+  check(MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided), "MPI_Init_thread");
   if (provided < MPI_THREAD_FUNNELED) {
     MPI_Finalize();
     throw std::runtime_error("MPI does not give MPI_THREAD_FUNNELED, which the OpenMP threads of a rank need");
   }
   // An error in a call returns a code (turned into an exception above) instead of ending the job.
   MPI_Comm_set_errhandler(MPI_COMM_WORLD, MPI_ERRORS_RETURN);
+  std::atexit([] {
+    int finished = 0;
+    MPI_Finalized(&finished);
+    if (!finished) MPI_Finalize();
+  });
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() = default;
 
 bool MpiSession::parallel() const {
   int size = 1;

@@ -100,6 +100,13 @@ class BoundaryTreatment {
   /// particles keep no state beyond their fields, so a rank may hold any of them as its own or
   /// as a halo copy.
   virtual bool runs_distributed() const { return true; }
+  /// How many neighbour sums deep update_virtual() reaches into the fluid: 0 where a virtual
+  /// particle's fields come from its own state (an EOS of its own density, or not in the sums at
+  /// all), 1 where they are taken from its fluid neighbours, 2 where from particles that were
+  /// themselves filled from the fluid. A distributed run's halo is that deep plus one for the
+  /// fluid's own sums, per evaluation (Simulation::halo_width); too low a figure would make
+  /// the ranks' results part from one process's, which the MPI tests compare.
+  virtual int virtual_depth() const = 0;
   /// Once, after every particle is laid and the fluid has its initial state.
   virtual void initialize(StageContext<D>& /*ctx*/) {}
   virtual void update_virtual(StageContext<D>& /*ctx*/) {}

@@ -31,6 +31,7 @@ class DynamicBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::dynamic; }
+  int virtual_depth() const override { return 0; }  // an EOS of each particle's own density, evolved by continuity
   bool evolves_density() const override { return true; }
   void initialize(StageContext<D>& ctx) override;
   void update_virtual(StageContext<D>& ctx) override;

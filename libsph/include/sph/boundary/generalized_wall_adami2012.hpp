@@ -37,6 +37,7 @@ class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
+  int virtual_depth() const override { return 1; }  // pressure and velocity extrapolated from the fluid (eq 27)
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
   void add_fluid_forces(StageContext<D>& ctx) override;

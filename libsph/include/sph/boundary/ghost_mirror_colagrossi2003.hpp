@@ -50,6 +50,7 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
+  int virtual_depth() const override { return 1; }  // each image from its fluid particle
   /// Never: a fluid particle in tension and its own image (p_g = p_i) would draw each other
   /// together across the wall; in the dam break particles crossed with the tension in the mirror
   /// pairs and none without (studies/near_wall/results.md, "Keeping the fluid out of the

@@ -20,6 +20,7 @@ class RepulsiveLJBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind) const override { return false; }
+  int virtual_depth() const override { return 0; }  // not in the sums; the force reads positions
   void add_fluid_forces(StageContext<D>& ctx) override;
 
  private:
