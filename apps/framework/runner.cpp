@@ -21,6 +21,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <sstream>
+#include <stdexcept>
 #include <utility>
 
 namespace sph::app {
@@ -129,6 +130,7 @@ class Run {
     // Over several ranks rank 0 alone writes, from the whole run gathered into a simulation of
     // the case as laid (Simulation::gather); every rank steps its own region.
     if (ranks_ && root_) whole_ = def_.build(params_);
+    distribute();
     on_root([&] { prepare_folder(); });
     std::vector<std::string> header{"t"};
     for (const auto& p : probes_def_) header.push_back(p.name);
@@ -143,7 +145,6 @@ class Run {
     if (opt_.restart) {
       restore();
     } else {
-      if (ranks_) sim_->distribute(ranks_);
       sim_->initialize();
       if (def_.prepare) def_.prepare(*sim_, params_);
     }
@@ -307,7 +308,6 @@ class Run {
     } catch (const std::runtime_error& e) {
       throw CaseError("--restart '" + dir_.string() + "': " + e.what());
     }
-    if (ranks_) sim_->distribute(ranks_);
     sim_->initialize(true);
     const double t = meta.time;
     if (fs::exists(dir_ / "probes.csv")) {
@@ -368,6 +368,17 @@ class Run {
     std::snprintf(name, sizeof name, "snapshots/step_%09lld.h5", sim_->step_count());
     io::write_snapshot<D>(dir_ / name, view().particles(), sim_->time(), sim_->step_count());
     xdmf_.add(name, sim_->time(), view().particles().size());
+  }
+
+  /// Over several ranks: the run split among them. A treatment that does not run so is the
+  /// case's input (exit 2, one message), found by every rank alike.
+  void distribute() {
+    if (!ranks_) return;
+    try {
+      sim_->distribute(ranks_);
+    } catch (const std::invalid_argument& e) {
+      throw CaseError(std::string(e.what()) + " (" + std::to_string(ranks_->size()) + " ranks here)");
+    }
   }
 
   /// A distributed run's whole state on rank 0 (whole_), once per step whatever asks for it.
