@@ -45,12 +45,12 @@ CaseDefinition<2> dam_break_obstacle_case() {
   // obstacle into the fluid under the face, so each probe reads probe_offset dx inside the fluid.
   const double s = std::sqrt(0.5);
   def.defaults.probes = {{"P1", {2.875, 0.125}, {-s, -s}}, {"P2", {2.75, 0.25}, {-s, -s}}};
-  // 37 fluid particles entered the walls with generalized_wall at the default dx without its
-  // contact spring, none with it (docs/boundary_treatments.md, *The sweep*).
+  // generalized_wall with its contact spring, as in the other cases: without it fluid entered the
+  // walls at the default dx (docs/boundary_treatments.md, *The sweep*).
   def.derive = [](ParameterSet& p) { derive_wall_contact(p); };
   // ghost_mirror makes no image where two walls meet at other than a right angle, and the
-  // obstacle's toe meets the floor at 45 degrees: fluid went through the floor there at t =
-  // 0.46-0.49 s, with and without its image contact (docs/boundary_treatments.md, *The sweep*).
+  // obstacle's toe meets the floor at 45 degrees: fluid went through the floor there, with and
+  // without its image contact (docs/boundary_treatments.md, *The sweep*).
   def.defaults.unsupported_boundaries = {"ghost_mirror"};
   def.defaults.unsupported_why = "which makes no image in the obstacle's 45-degree corner at its toe";
   def.declare = [](ParameterSet& p) {

@@ -62,7 +62,7 @@ CaseDefinition<2> water_entry_case() {
   def.defaults.treatment = coupling::body_treatment_options();
   def.defaults.probes = {};
   def.derive = [](ParameterSet& p) {
-    derive_wall_contact(p);  // a fluid particle entered the cylinder without it (docs/boundary_treatments.md)
+    derive_wall_contact(p);  // fluid entered the cylinder without it (docs/boundary_treatments.md)
   };
   def.declare = [](ParameterSet& p) {
     p.declare_real("water.length", 2.0, "m", "length of the water (and of the tank)", 0.01, 1e3);
