@@ -91,14 +91,6 @@ void Simulation<D>::global_maxima(Real& v2, Real& a2) const {
 }
 
 template <int D>
-bool Simulation<D>::any_rank(bool mine) const {
-  if (!ranks_) return mine;
-  std::vector<double> m = {mine ? 1.0 : 0.0};
-  ranks_->max(m);
-  return m[0] > 0;
-}
-
-template <int D>
 void Simulation<D>::rebalance(bool first) {
   // The work of a particle as the list's split counts it: a fluid particle's pairs, one for the
   // others. Before the first list: the fluid's pairs in a full support, about (2h/dx)^D pi-ish.
@@ -133,6 +125,7 @@ namespace detail {
 struct RecordLayout {
   std::map<std::string, std::vector<double>> arrays;  // the scheme's, as saved on this rank
   std::vector<std::string> names;
+  std::vector<const std::vector<double>*> values;     // arrays[names[a]], looked up once
   std::vector<std::size_t> widths;
   std::size_t extra = 0;  // doubles per record for them
   bool carried = false;   // the rates the step starts from travel too
@@ -169,9 +162,10 @@ detail::RecordLayout Simulation<D>::record_layout() const {
     widths.push_back(n > 0 && a.size() % n == 0 ? double(a.size() / n) : 0.0);
   }
   ranks_->max(widths);
-  for (double k : widths) {
-    L.widths.push_back(static_cast<std::size_t>(k));
-    L.extra += static_cast<std::size_t>(k);
+  for (std::size_t a = 0; a < widths.size(); ++a) {
+    L.widths.push_back(static_cast<std::size_t>(widths[a]));
+    L.extra += L.widths.back();
+    L.values.push_back(&L.arrays.at(L.names[a]));
   }
   L.carried = carries_rates() && accel_.size() == n && drho_.size() == n;
   return L;
@@ -204,7 +198,7 @@ void Simulation<D>::pack(std::size_t i, bool owned, const detail::RecordLayout& 
   w.put(flags ? inside_recent_[id] : std::uint8_t(0));
   for (std::size_t a = 0; a < L.names.size(); ++a) {
     const std::size_t k = L.widths[a];
-    const auto& values = L.arrays.at(L.names[a]);
+    const auto& values = *L.values[a];
     for (std::size_t c = 0; c < k; ++c) w.put(values.size() == n * k ? values[i * k + c] : 0.0);
   }
 }
@@ -297,7 +291,7 @@ void Simulation<D>::exchange(bool first) {
   std::vector<Vec<D>> accel;
   std::vector<Real> drho;
   std::vector<std::uint8_t> halo;
-  std::map<std::string, std::vector<double>> moved;
+  std::vector<std::vector<double>> moved(L.names.size());  // the scheme's arrays of the new set
   auto add = [&](const Vec<D>& x, const Vec<D>& v, Real rho, Real p, Real m, Kind kind, std::int32_t body,
                  std::uint32_t id, const Vec<D>& normal, const Vec<D>& x_body, const Vec<D>& normal_body,
                  const Vec<D>& v_wall, const Vec<D>& a, Real r, bool copy) {
@@ -317,8 +311,8 @@ void Simulation<D>::exchange(bool first) {
         copy);
     for (std::size_t a = 0; a < L.names.size(); ++a) {
       const std::size_t w = L.widths[a];
-      const auto& values = L.arrays.at(L.names[a]);
-      for (std::size_t c = 0; c < w; ++c) moved[L.names[a]].push_back(values.size() == n * w ? values[i * w + c] : 0.0);
+      const auto& values = *L.values[a];
+      for (std::size_t c = 0; c < w; ++c) moved[a].push_back(values.size() == n * w ? values[i * w + c] : 0.0);
     }
   };
   auto arrived = [&](bool owned_pass) {
@@ -329,7 +323,7 @@ void Simulation<D>::exchange(bool first) {
             q.drho, !q.owned);
         std::size_t k = 0;
         for (std::size_t a = 0; a < L.names.size(); ++a)
-          for (std::size_t c = 0; c < L.widths[a]; ++c) moved[L.names[a]].push_back(extra_value(q.extra, k++));
+          for (std::size_t c = 0; c < L.widths[a]; ++c) moved[a].push_back(extra_value(q.extra, k++));
         if (q.owned && (q.inside != 0 || q.recent != 0)) {
           if (inside_body_.size() <= q.id) {
             inside_body_.resize(q.id + 1, 0);
@@ -359,9 +353,8 @@ void Simulation<D>::exchange(bool first) {
   volume_.resize(m);
   wall_force_.assign(m, Vec<D>::Zero());
   auto arrays = L.arrays;
-  for (auto& [name, values] : moved) arrays[name] = std::move(values);
   for (std::size_t a = 0; a < L.names.size(); ++a)
-    if (L.widths[a] > 0 && !moved.count(L.names[a])) arrays[L.names[a]].clear();
+    if (L.widths[a] > 0) arrays[L.names[a]] = std::move(moved[a]);
   scheme_->restore(arrays, m);
   x_ref_.clear();
 }
@@ -434,7 +427,6 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   template std::size_t Simulation<D>::owned_count() const;                         \
   template Real Simulation<D>::halo_width() const;                                 \
   template void Simulation<D>::global_maxima(Real&, Real&) const;                  \
-  template bool Simulation<D>::any_rank(bool) const;                               \
   template void Simulation<D>::rebalance(bool);                                    \
   template void Simulation<D>::exchange(bool);                                     \
   template detail::RecordLayout Simulation<D>::record_layout() const;              \

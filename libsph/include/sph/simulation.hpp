@@ -283,7 +283,6 @@ class Simulation {
   void rebalance(bool first);  // the decomposition cut anew where the work has drifted apart
   /// The largest of the fluid's |v|^2 and |a|^2 over the ranks (in place).
   void global_maxima(Real& v2, Real& a2) const;
-  bool any_rank(bool mine) const;  // true on every rank if it is true on one
   // A particle's record for another rank (simulation_distribution.cpp).
   detail::RecordLayout record_layout() const;
   void pack(std::size_t i, bool owned, const detail::RecordLayout& layout, std::vector<std::byte>& out) const;
