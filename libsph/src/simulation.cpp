@@ -250,6 +250,8 @@ void Simulation<D>::build_neighbour_list(bool permute) {
       // flags and the rates the step starts from follow the particles.
       std::vector<std::uint8_t> scratch;
       reorder(halo_, order, scratch);
+      std::vector<std::int32_t> owners;
+      if (halo_owner_.size() == order.size()) reorder(halo_owner_, order, owners);
       if (accel_.size() == order.size()) reorder(accel_, order, permute_scratch_.vec);
       if (drho_.size() == order.size()) reorder(drho_, order, permute_scratch_.real);
     }
@@ -294,6 +296,9 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   });
   for (auto& b : boundaries_) b.fluid_neighbours.build(b.members, grid_, particles_.kind, split_);
   ++builds_;
+  // A build (perhaps a reorder, a new x_ref_) within a distributed step leaves the halo's routes
+  // and its reference behind: the next step makes the halo afresh (Simulation::step).
+  halo_routed_ = false;
 }
 
 template <int D>

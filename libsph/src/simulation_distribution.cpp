@@ -1,6 +1,6 @@
 // Simulation over several ranks (Simulation::distribute, docs/parallel.md): the particles each
-// rank owns, the halo of copies it holds of the others', and the exchange that makes both afresh
-// at the start of every step.
+// rank owns, the halo of copies it holds of the others', the exchange that makes both afresh, and
+// the refresh that renews the copies in their places while the neighbour list holds.
 //
 // Why a deep halo, made once per step: a step chains a few neighbour sums (a treatment fills its
 // virtual particles from the fluid, the fluid sums over them and over itself, a predictor's second
@@ -78,7 +78,11 @@ Real Simulation<D>::halo_width() const {
   for (const auto& b : boundaries_) reach = std::max(reach, b.treatment->virtual_depth());
   const int per_evaluation = 1 + reach + (settings_.turbulence != Turbulence::off ? 1 : 0);
   const int depth = scheme_->evaluations_per_step() * per_evaluation + (settings_.shepard_interval > 0 ? 1 : 0);
-  return Real(depth) * kernel_.support_radius() + settings_.dx;
+  // A kept halo (halo_holds): an own particle and a particle of another rank each move up to
+  // half a skin s after the halo was made, so two that were W + 2s apart then are W + s apart now;
+  // twice the skin leaves a skin's room for a step that goes past its look-ahead.
+  const Real kept = keeps_neighbour_list() ? 2 * settings_.neighbour_skin * kernel_.support_radius() : Real(0);
+  return Real(depth) * kernel_.support_radius() + settings_.dx + kept;
 }
 
 template <int D>
@@ -291,6 +295,7 @@ void Simulation<D>::exchange(bool first) {
   std::vector<Vec<D>> accel;
   std::vector<Real> drho;
   std::vector<std::uint8_t> halo;
+  std::vector<std::int32_t> owners;
   std::vector<std::vector<double>> moved(L.names.size());  // the scheme's arrays of the new set
   auto add = [&](const Vec<D>& x, const Vec<D>& v, Real rho, Real p, Real m, Kind kind, std::int32_t body,
                  std::uint32_t id, const Vec<D>& normal, const Vec<D>& x_body, const Vec<D>& normal_body,
@@ -304,6 +309,8 @@ void Simulation<D>::exchange(bool first) {
     accel.push_back(a);
     drho.push_back(r);
     halo.push_back(copy ? 1 : 0);
+    // Every rank cuts space alike, so a copy's owner is where its position lies.
+    owners.push_back(copy ? decomposition_.owner(x) : me);
   };
   auto keep = [&](std::size_t i, bool copy) {
     add(P.x[i], P.v[i], P.rho[i], P.p[i], P.m[i], P.kind[i], P.body[i], P.id[i], P.normal[i], P.x_body[i],
@@ -341,6 +348,8 @@ void Simulation<D>::exchange(bool first) {
 
   particles_ = std::move(Q);
   halo_ = std::move(halo);
+  halo_owner_ = std::move(owners);
+  halo_routed_ = false;
   const std::size_t m = particles_.size();
   if (L.carried) {
     accel_ = std::move(accel);
@@ -360,6 +369,134 @@ void Simulation<D>::exchange(bool first) {
 }
 
 template <int D>
+bool Simulation<D>::halo_holds() const {
+  // The list's test (neighbour_list_holds) made over every rank's particles and one whole step
+  // ahead: the copies stay right for as long as no particle anywhere has moved half a skin since
+  // the halo was made (halo_width), and a step evaluates rates up to its end. Copies are included:
+  // the list is built over them too.
+  if (!keeps_neighbour_list()) return false;  // alike on every rank: the settings and treatments are
+  const auto& P = particles_;
+  const std::size_t n = P.size();
+  const bool usable = halo_routed_ && x_ref_.size() == n;
+  Real d2max = 0, v2max = 0, v2fluid = 0;
+  if (usable) {
+#pragma omp parallel reduction(max : d2max, v2max, v2fluid)
+    for (auto [i, end] = split_.range(n); i < end; ++i) {
+      d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
+      const bool fluid = P.kind[i] == Kind::fluid;
+      const Real v2 = fluid ? P.v[i].squaredNorm() : P.v_wall[i].squaredNorm();
+      v2max = std::max(v2max, v2);
+      if (fluid) v2fluid = std::max(v2fluid, v2);
+    }
+  }
+  std::vector<double> m = {usable ? 0.0 : 1.0, double(d2max), double(v2max), double(v2fluid)};
+  ranks_->max(m);
+  if (m[0] > 0) return false;
+  const double half_skin = 0.5 * double(settings_.neighbour_skin * kernel_.support_radius());
+  const double dt = settings_.adaptive_dt ? sound_dt(std::sqrt(m[3])) : settings_.dt;
+  return std::sqrt(m[1]) + dt * std::sqrt(m[2]) <= half_skin;
+}
+
+template <int D>
+void Simulation<D>::route_halo() {
+  // Each copy's owner is known (halo_owner_); the owner is told, by id, which of its particles
+  // this rank holds and in which order, so that a refresh needs no ids and no search.
+  const int me = ranks_->rank(), size = ranks_->size();
+  const auto& P = particles_;
+  const std::size_t n = P.size();
+  std::vector<std::vector<std::byte>> ask(static_cast<std::size_t>(size));
+  halo_recv_.assign(static_cast<std::size_t>(size), {});
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!is_halo(i)) continue;
+    const int owner = halo_owner_[i];
+    if (owner < 0 || owner >= size || owner == me)
+      throw std::logic_error("Simulation: halo copy of particle id " + std::to_string(P.id[i]) + " has no owner");
+    halo_recv_[static_cast<std::size_t>(owner)].push_back(static_cast<std::uint32_t>(i));
+    Writer{ask[static_cast<std::size_t>(owner)]}.put(P.id[i]);
+  }
+  const auto asked = ranks_->exchange(ask);
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> own;  // (id, index), by id
+  own.reserve(owned_count());
+  for (std::size_t i = 0; i < n; ++i)
+    if (!is_halo(i)) own.emplace_back(P.id[i], static_cast<std::uint32_t>(i));
+  std::sort(own.begin(), own.end());
+  halo_send_.assign(static_cast<std::size_t>(size), {});
+  for (int q = 0; q < size; ++q) {
+    const auto& bytes = asked[static_cast<std::size_t>(q)];
+    auto& send = halo_send_[static_cast<std::size_t>(q)];
+    send.reserve(bytes.size() / sizeof(std::uint32_t));
+    for (Reader r{bytes.data()}; r.at < bytes.data() + bytes.size();) {
+      const auto id = r.get<std::uint32_t>();
+      const auto it = std::lower_bound(own.begin(), own.end(), std::make_pair(id, std::uint32_t(0)));
+      if (it == own.end() || it->first != id)
+        throw std::logic_error("Simulation: rank " + std::to_string(q) + " holds a copy of particle id " +
+                               std::to_string(id) + ", which rank " + std::to_string(me) + " does not own");
+      send.push_back(it->second);
+    }
+  }
+  halo_routed_ = true;
+}
+
+template <int D>
+void Simulation<D>::refresh_halo() {
+  // The owners' records into the copies' places, along the routes: every copy is overwritten
+  // (also those the last step got wrong at the halo's edge), and nothing else changes.
+  const int size = ranks_->size();
+  auto& P = particles_;
+  const std::size_t n = P.size();
+  const detail::RecordLayout L = record_layout();
+  std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(size));
+  for (int q = 0; q < size; ++q) {
+    auto& out = to[static_cast<std::size_t>(q)];
+    const auto& send = halo_send_[static_cast<std::size_t>(q)];
+    out.reserve(send.size() * L.bytes<D>());
+    for (std::uint32_t i : send) pack(i, false, L, out);
+  }
+  const auto from = ranks_->exchange(to);
+  auto arrays = L.arrays;
+  std::vector<std::vector<double>*> extra(L.names.size(), nullptr);
+  bool any_extra = false;
+  for (std::size_t a = 0; a < L.names.size(); ++a) {
+    auto& values = arrays[L.names[a]];
+    if (L.widths[a] > 0 && values.size() == n * L.widths[a]) {
+      extra[a] = &values;
+      any_extra = true;
+    }
+  }
+  for (int src = 0; src < size; ++src) {
+    const auto& places = halo_recv_[static_cast<std::size_t>(src)];
+    std::size_t k = 0;
+    unpack(from[static_cast<std::size_t>(src)], L, [&](const detail::Record<D>& q) {
+      if (k >= places.size() || P.id[places[k]] != q.id)
+        throw std::logic_error("Simulation: rank " + std::to_string(src) + " sent particle id " + std::to_string(q.id) +
+                               " off its route");
+      const std::size_t i = places[k++];
+      P.x[i] = q.x;
+      P.v[i] = q.v;
+      P.normal[i] = q.normal;
+      P.x_body[i] = q.x_body;
+      P.normal_body[i] = q.normal_body;
+      P.v_wall[i] = q.v_wall;
+      P.rho[i] = q.rho;
+      P.p[i] = q.p;
+      P.m[i] = q.m;
+      if (L.carried) {
+        accel_[i] = q.accel;
+        drho_[i] = q.drho;
+      }
+      std::size_t c = 0;
+      for (std::size_t a = 0; a < L.names.size(); ++a)
+        for (std::size_t w = 0; w < L.widths[a]; ++w, ++c)
+          if (extra[a]) (*extra[a])[i * L.widths[a] + w] = extra_value(q.extra, c);
+    });
+    if (k != places.size())
+      throw std::logic_error("Simulation: rank " + std::to_string(src) + " sent " + std::to_string(k) + " of " +
+                             std::to_string(places.size()) + " copies");
+  }
+  if (any_extra) scheme_->restore(arrays, n);
+}
+
+template <int D>
 void Simulation<D>::gather(Simulation<D>* whole) const {
   // Every rank's own particles to rank 0, each into its place (its id) in `whole`, with what a
   // checkpoint keeps of it; then the clock, the bodies and what the drivers keep.
@@ -367,6 +504,7 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   if (!ranks_) throw std::logic_error("Simulation::gather: not a distributed run");
   const detail::RecordLayout L = record_layout();
   std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(size));
+  to[0].reserve(owned_count() * L.bytes<D>());
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (!is_halo(i)) pack(i, true, L, to[0]);
   const auto from = ranks_->exchange(to);
@@ -429,6 +567,9 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   template void Simulation<D>::global_maxima(Real&, Real&) const;                  \
   template void Simulation<D>::rebalance(bool);                                    \
   template void Simulation<D>::exchange(bool);                                     \
+  template bool Simulation<D>::halo_holds() const;                                 \
+  template void Simulation<D>::route_halo();                                       \
+  template void Simulation<D>::refresh_halo();                                     \
   template detail::RecordLayout Simulation<D>::record_layout() const;              \
   template void Simulation<D>::pack(std::size_t, bool, const detail::RecordLayout&, std::vector<std::byte>&) const; \
   template void Simulation<D>::unpack(const std::vector<std::byte>&, const detail::RecordLayout&,          \

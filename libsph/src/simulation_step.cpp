@@ -67,14 +67,20 @@ template <int D>
 void Simulation<D>::step() {
   if (!initialized_) throw std::logic_error("Simulation::step before initialize");
   if (ranks_) {
-    // Each particle to the rank whose region holds it now, the halo afresh, and the list of
-    // the new set; the rates the step starts from came with the particles.
-    {
-      PhaseTimer timer(phase_times_, Phase::exchange);
+    // Where every rank's list and halo hold through this step, the copies afresh from their
+    // owners. Else each particle to the rank whose region holds it now, the halo afresh, and
+    // the list of the new set. The rates the step starts from come with the records.
+    std::optional<PhaseTimer> timer(std::in_place, phase_times_, Phase::exchange);
+    if (halo_holds()) {
+      refresh_halo();
+    } else {
       exchange(false);
+      timer.emplace(phase_times_, Phase::neighbours);
+      build_neighbour_list(settings_.reorder_interval > 0);
+      timer.emplace(phase_times_, Phase::exchange);
+      route_halo();
     }
-    PhaseTimer timer(phase_times_, Phase::neighbours);
-    build_neighbour_list(settings_.reorder_interval > 0);
+    timer.reset();
     fingerprint_ = state_fingerprint();
   }
   refresh_carried_rates();

@@ -152,8 +152,10 @@ class Simulation {
   /// Spreads the run over the ranks of `ranks` (docs/parallel.md): call on every rank, with the
   /// same case laid on each, before initialize(). initialize() then cuts space among the ranks
   /// (Decomposition) and each keeps the particles in its region plus, as halo copies, those of
-  /// the others within halo_width(); each step starts by sending every particle that left its
-  /// rank's region to its new owner and by making the halo afresh. The halo is deep enough that
+  /// the others within halo_width(). Where the neighbour list is kept (a skin), the ranks keep
+  /// their particles and the halo's routes as long as the list holds on every rank, and a step
+  /// starts by refreshing the copies from their owners; where it does not hold, by sending every
+  /// particle that left its rank's region to its new owner and making the halo afresh. The halo is deep enough that
   /// everything a step computes for a rank's own particles depends only on particles it holds,
   /// so the run gives what one process gives, to the round-off of the sums' order. Reductions
   /// (the time step, the bodies' loads, the crossing counts, a failure) are made over the ranks.
@@ -171,7 +173,8 @@ class Simulation {
   /// times the chain of neighbour sums one step makes (per evaluation of the rates, of which the
   /// scheme makes evaluations_per_step(): the fluid's sums, the treatments' reach behind their
   /// virtual particles (BoundaryTreatment::virtual_depth) and the eddy stress's sum; one more for
-  /// the Shepard filter), plus dx.
+  /// the Shepard filter), plus dx; where the list is kept, plus twice its skin (a copy is held
+  /// while the list holds: every particle within half a skin of where the halo was made).
   Real halo_width() const;
   /// Collective: every rank's own particles into `whole` on rank 0 (null elsewhere), a
   /// simulation of the same case as laid (its particles in id order, never initialized): their
@@ -280,6 +283,14 @@ class Simulation {
   /// Distributed run: every particle to the rank whose region holds it, the halo made afresh
   /// (simulation_distribution.cpp); `first`: at initialize, where every rank holds every particle.
   void exchange(bool first);
+  /// Collective: whether every rank's list and halo hold through the coming step (each
+  /// particle within half a skin of where the halo was made, |v| dt ahead).
+  bool halo_holds() const;
+  /// After exchange and the list's build: each rank asks the owner of each of its copies for it
+  /// (by id), so that refresh_halo() sends each owner's particles into the copies' places.
+  void route_halo();
+  /// The copies' records afresh from their owners, into their places (no migration, no build).
+  void refresh_halo();
   void rebalance(bool first);  // the decomposition cut anew where the work has drifted apart
   /// The largest of the fluid's |v|^2 and |a|^2 over the ranks (in place).
   void global_maxima(Real& v2, Real& a2) const;
@@ -325,6 +336,11 @@ class Simulation {
   std::shared_ptr<Collective> ranks_;
   Decomposition<D> decomposition_;
   std::vector<std::uint8_t> halo_;
+  std::vector<std::int32_t> halo_owner_;  // each particle's owner at the exchange (this rank for its own)
+  // The halo's routes (route_halo): by rank, this rank's own particles whose records it sends
+  // there, and the places of the copies it receives from there, both in the receiver's order.
+  std::vector<std::vector<std::uint32_t>> halo_send_, halo_recv_;
+  bool halo_routed_ = false;  // the routes and x_ref_ are those of the last exchange
   long long cut_step_ = 0;
 
   double time_ = 0, dt_ = 0;
