@@ -291,8 +291,19 @@ void Simulation<D>::build_neighbour_list(bool permute) {
   grid_.build_list(particles_.x);
   // The work of a fluid particle in the pair sums grows with its neighbours; a wall particle's
   // is a few array updates.
+  // Over several ranks the copies far from this rank's region are read, not summed.
+  rates_skipped_.clear();
+  if (ranks_) {
+    const int me = ranks_->rank();
+    const Real near = rates_width();
+    rates_skipped_.resize(n);
+#pragma omp parallel
+    for (auto [i, end] = split_.range(n); i < end; ++i)
+      rates_skipped_[i] = is_halo(i) && !decomposition_.near(me, particles_.x[i], near);
+  }
   split_.balance(particles_.size(), omp_get_max_threads(), [this](std::size_t i) {
-    return particles_.kind[i] == Kind::fluid ? 2 + grid_.neighbours(i).size() : std::size_t(1);
+    const bool summed = particles_.kind[i] == Kind::fluid && (rates_skipped_.empty() || !rates_skipped_[i]);
+    return summed ? 2 + grid_.neighbours(i).size() : std::size_t(1);
   });
   for (auto& b : boundaries_) b.fluid_neighbours.build(b.members, grid_, particles_.kind, split_);
   ++builds_;

@@ -70,17 +70,39 @@ std::size_t Simulation<D>::owned_count() const {
   return particles_.size() - static_cast<std::size_t>(std::count(halo_.begin(), halo_.end(), std::uint8_t(1)));
 }
 
+namespace {
+
+/// Supports of the chain of neighbour sums in one evaluation of the rates: the fluid's sums over
+/// its neighbours, the deepest treatment's reach into the fluid behind its virtual particles,
+/// and the eddy stress's own sum.
+template <int D>
+int per_evaluation(const std::vector<Boundary<D>>& boundaries, const Settings<D>& settings) {
+  int reach = 0;
+  for (const auto& b : boundaries) reach = std::max(reach, b.treatment->virtual_depth());
+  return 1 + reach + (settings.turbulence != Turbulence::off ? 1 : 0);
+}
+
+}  // namespace
+
 template <int D>
 Real Simulation<D>::halo_width() const {
-  // Per evaluation: the fluid's sums over its neighbours, the deepest treatment's reach into
-  // the fluid behind its virtual particles, and the eddy stress's own sum.
-  int reach = 0;
-  for (const auto& b : boundaries_) reach = std::max(reach, b.treatment->virtual_depth());
-  const int per_evaluation = 1 + reach + (settings_.turbulence != Turbulence::off ? 1 : 0);
-  const int depth = scheme_->evaluations_per_step() * per_evaluation + (settings_.shepard_interval > 0 ? 1 : 0);
+  const int depth = scheme_->evaluations_per_step() * per_evaluation(boundaries_, settings_) +
+                    (settings_.shepard_interval > 0 ? 1 : 0);
   // A kept halo (halo_holds): an own particle and a particle of another rank each move up to
   // half a skin s after the halo was made, so two that were W + 2s apart then are W + s apart now;
   // twice the skin leaves a skin's room for a step that goes past its look-ahead.
+  const Real kept = keeps_neighbour_list() ? 2 * settings_.neighbour_skin * kernel_.support_radius() : Real(0);
+  return Real(depth) * kernel_.support_radius() + settings_.dx + kept;
+}
+
+template <int D>
+Real Simulation<D>::rates_width() const {
+  // The last evaluation's rates are read only at this rank's own particles (its copies' come
+  // from their owners at the next step); each earlier one's out to the chains still ahead; the
+  // Shepard filter reads the densities, and so the rates, of the neighbours; a body's load pairs
+  // its particles with their fluid neighbours' corrected gradients.
+  const int depth = (scheme_->evaluations_per_step() - 1) * per_evaluation(boundaries_, settings_) +
+                    (settings_.shepard_interval > 0 ? 1 : 0) + 1;
   const Real kept = keeps_neighbour_list() ? 2 * settings_.neighbour_skin * kernel_.support_radius() : Real(0);
   return Real(depth) * kernel_.support_radius() + settings_.dx + kept;
 }
@@ -564,6 +586,7 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   template void Simulation<D>::distribute(std::shared_ptr<Collective>);            \
   template std::size_t Simulation<D>::owned_count() const;                         \
   template Real Simulation<D>::halo_width() const;                                 \
+  template Real Simulation<D>::rates_width() const;                                \
   template void Simulation<D>::global_maxima(Real&, Real&) const;                  \
   template void Simulation<D>::rebalance(bool);                                    \
   template void Simulation<D>::exchange(bool);                                     \

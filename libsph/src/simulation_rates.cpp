@@ -63,7 +63,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
                 const std::vector<std::uint8_t>& in_sums,
                 const std::vector<Real>& p_rho2, const std::vector<Real>& volume,
                 std::vector<Mat<D>>& kgc, std::vector<Vec<D>>& accel, std::vector<Real>& drho,
-                const std::vector<Mat<D>>& tau_rho2) {
+                const std::vector<Mat<D>>& tau_rho2, const std::vector<std::uint8_t>& skipped) {
   const std::size_t n = P.size();
   const Real h = kernel.h();
   const PairConstants k = fluid_pair_constants(settings, kernel);
@@ -98,7 +98,7 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
         recorded = true;
       }
       for (std::size_t i = first; i < last; ++i) {
-        if (P.kind[i] != Kind::fluid) continue;
+        if (P.kind[i] != Kind::fluid || (!skipped.empty() && skipped[i])) continue;
         const Vec<D> xi = P.x[i], vi = P.v[i];
         // The neighbours in the sums and inside the support (the list may hold a Verlet skin
         // beyond it), kept without a branch per candidate as in the list's build.
@@ -208,11 +208,11 @@ void Simulation<D>::fluid_rates() {
   if (kernel_.type() == KernelType::wendland_c2)
     fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, turbulence, settings_.diffusion, particles_, grid_, kernel_,
                                                 settings_, split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_,
-                                                accel_, drho_, tau_rho2_);
+                                                accel_, drho_, tau_rho2_, rates_skipped_);
   else
     fluid_sums_kgc<D, KernelType::cubic_spline>(kgc, turbulence, settings_.diffusion, particles_, grid_, kernel_,
                                                  settings_, split_, fluid_chunks_, in_sums_, p_rho2_, volume_, kgc_,
-                                                 accel_, drho_, tau_rho2_);
+                                                 accel_, drho_, tau_rho2_, rates_skipped_);
 }
 
 template <int D>

@@ -176,6 +176,11 @@ class Simulation {
   /// the Shepard filter), plus dx; where the list is kept, plus twice its skin (a copy is held
   /// while the list holds: every particle within half a skin of where the halo was made).
   Real halo_width() const;
+  /// How far from its region a rank computes the fluid's rates of its copies: as far as the
+  /// step's chain reads rates of particles other than its own (an earlier evaluation's, the
+  /// Shepard filter's densities), plus a support for the loads' corrected gradients. Beyond it a
+  /// copy is read, never summed (its rates come with its record at the next step).
+  Real rates_width() const;
   /// Collective: every rank's own particles into `whole` on rank 0 (null elsewhere), a
   /// simulation of the same case as laid (its particles in id order, never initialized): their
   /// fields, the rates and the scheme's state a checkpoint keeps, the crossing flags, the clock,
@@ -336,7 +341,8 @@ class Simulation {
   std::shared_ptr<Collective> ranks_;
   Decomposition<D> decomposition_;
   std::vector<std::uint8_t> halo_;
-  std::vector<std::int32_t> halo_owner_;  // each particle's owner at the exchange (this rank for its own)
+  std::vector<std::int32_t> halo_owner_;
+  std::vector<std::uint8_t> rates_skipped_;  // a copy beyond rates_width(), at the last build  // each particle's owner at the exchange (this rank for its own)
   // The halo's routes (route_halo): by rank, this rank's own particles whose records it sends
   // there, and the places of the copies it receives from there, both in the receiver's order.
   std::vector<std::vector<std::uint32_t>> halo_send_, halo_recv_;
