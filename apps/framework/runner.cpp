@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -231,6 +232,7 @@ class Run {
     checkpoint();
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     const std::size_t ever_entered = sim_->ever_entered();  // collective
+    const auto per_rank = rank_costs(output_seconds);       // collective
     if (!root_) return 0;
     const auto& whole = view();
     std::fprintf(stderr, "\n[%s] done: t = %.4f s, %lld steps in %.1f s wall (%.0f steps/s), %zu fluid particles ever inside a solid\n",
@@ -249,6 +251,23 @@ class Run {
     for (std::size_t k = 0; k < sim_->phase_times().seconds.size(); ++k)
       summary << phase_names[k] << " = " << sim_->phase_times().seconds[k] << "\n";
     summary << "output = " << output_seconds << "\n";
+    if (!per_rank.empty()) {
+      // Where a distributed run's time goes, rank by rank: a rank that waits for another shows
+      // the wait in the phase that ends in a reduction (exchange, crossings, output).
+      auto row = [&](std::string_view key, std::size_t k) {
+        summary << key << " = [";
+        for (std::size_t r = 0; r < per_rank.size(); ++r) summary << (r ? ", " : "") << per_rank[r][k];
+        summary << "]\n";
+      };
+      summary << "\n# each rank's own particles, its halo's copies and its lists built, at the end\n[ranks]\n";
+      row("owned", 0);
+      row("halo", 1);
+      row("neighbour_builds", 2);
+      summary << "\n# each rank's wall seconds in each phase, this leg\n[ranks.phases]\n";
+      const std::size_t phases = sim_->phase_times().seconds.size();
+      for (std::size_t k = 0; k < phases; ++k) row(phase_names[k], 3 + k);
+      row("output", 3 + phases);
+    }
     io::write_text_atomically(dir_ / "summary.toml", summary.str());
     if (def_.report) def_.report(params_, dir_);
     if (def_.figures && params_.boolean("output.figures")) def_.figures(params_, dir_);
@@ -329,7 +348,7 @@ class Run {
   }
 
   void sample() {
-    gather();
+    gather(false);
     if (!root_) {
       sim_->reset_entered();
       return;
@@ -381,11 +400,39 @@ class Run {
     }
   }
 
-  /// A distributed run's whole state on rank 0 (whole_), once per step whatever asks for it.
-  void gather() {
+  /// Collective: each rank's own particles, halo copies, list builds, phase seconds and output
+  /// seconds, on rank 0 (empty elsewhere and on one process).
+  std::vector<std::vector<double>> rank_costs(double output_seconds) const {
+    if (!ranks_) return {};
+    const std::size_t owned = sim_->owned_count();
+    std::vector<double> mine = {double(owned), double(sim_->particles().size() - owned), double(sim_->neighbour_builds())};
+    for (double s : sim_->phase_times().seconds) mine.push_back(s);
+    mine.push_back(output_seconds);
+    std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(ranks_->size()));
+    to[0].resize(mine.size() * sizeof(double));
+    std::memcpy(to[0].data(), mine.data(), to[0].size());
+    const auto from = ranks_->exchange(to);
+    if (!root_) return {};
+    std::vector<std::vector<double>> all;
+    for (const auto& bytes : from) {
+      std::vector<double> v(bytes.size() / sizeof(double));
+      std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+      all.push_back(std::move(v));
+    }
+    return all;
+  }
+
+  /// A distributed run's whole state on rank 0 (whole_), once per step whatever asks for it:
+  /// every field (`all`: snapshots, checkpoints), or what a sample reads (gather_state).
+  void gather(bool all = true) {
     if (!ranks_ || gathered_step_ == sim_->step_count()) return;
-    sim_->gather(whole_.get());
-    gathered_step_ = sim_->step_count();
+    if (all) {
+      sim_->gather(whole_.get());
+      gathered_step_ = sim_->step_count();
+    } else if (state_step_ != sim_->step_count()) {
+      sim_->gather_state(whole_.get());
+      state_step_ = sim_->step_count();
+    }
   }
   const Simulation<D>& view() const { return whole_ ? *whole_ : *sim_; }
 
@@ -438,7 +485,7 @@ class Run {
   std::shared_ptr<Collective> ranks_;
   bool root_ = true;
   std::unique_ptr<Simulation<D>> whole_;  // rank 0 of a distributed run: the whole state, gathered
-  long long gathered_step_ = -1;
+  long long gathered_step_ = -1, state_step_ = -1;
 };
 
 }  // namespace

@@ -582,6 +582,59 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   whole->builds_ = builds_;
 }
 
+template <int D>
+void Simulation<D>::gather_state(Simulation<D>* whole) const {
+  if (!ranks_) throw std::logic_error("Simulation::gather_state: not a distributed run");
+  constexpr std::size_t size = sizeof(std::uint32_t) + 2 * sizeof(Vec<D>) + 2 * sizeof(Real);
+  const auto& P = particles_;
+  std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(ranks_->size()));
+  auto& out = to[0];
+  out.resize(owned_count() * size);
+  std::byte* at = out.data();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (is_halo(i)) continue;
+    std::memcpy(at, &P.id[i], sizeof(std::uint32_t));
+    std::memcpy(at += sizeof(std::uint32_t), &P.x[i], sizeof(Vec<D>));
+    std::memcpy(at += sizeof(Vec<D>), &P.v[i], sizeof(Vec<D>));
+    std::memcpy(at += sizeof(Vec<D>), &P.rho[i], sizeof(Real));
+    std::memcpy(at += sizeof(Real), &P.p[i], sizeof(Real));
+    at += sizeof(Real);
+  }
+  const auto from = ranks_->exchange(to);
+  if (ranks_->rank() != 0) return;
+  if (!whole) throw std::invalid_argument("Simulation::gather_state: rank 0 needs the simulation to gather into");
+  auto& W = whole->particles_;
+  const std::size_t N = W.size();
+  std::size_t count = 0;
+  for (const auto& bytes : from) {
+    if (bytes.size() % size != 0) throw std::logic_error("Simulation::gather_state: a record of another size arrived");
+    for (const std::byte* r = bytes.data(); r < bytes.data() + bytes.size(); ++count) {
+      std::uint32_t i;
+      std::memcpy(&i, r, sizeof(std::uint32_t));
+      if (i >= N || W.id[i] != i)
+        throw std::logic_error("Simulation::gather_state: particle id " + std::to_string(i) + " has no place in the whole set");
+      std::memcpy(static_cast<void*>(&W.x[i]), r += sizeof(std::uint32_t), sizeof(Vec<D>));
+      std::memcpy(static_cast<void*>(&W.v[i]), r += sizeof(Vec<D>), sizeof(Vec<D>));
+      std::memcpy(&W.rho[i], r += sizeof(Vec<D>), sizeof(Real));
+      std::memcpy(&W.p[i], r += sizeof(Real), sizeof(Real));
+      r += sizeof(Real);
+    }
+  }
+  if (count != N)
+    throw std::logic_error("Simulation::gather_state: " + std::to_string(count) + " particles came for a whole set of " +
+                           std::to_string(N));
+  whole->time_ = time_;
+  whole->step_ = step_;
+  whole->dt_ = dt_;
+  for (std::size_t b = 0; b < boundaries_.size(); ++b) {
+    whole->boundaries_[b].pose = boundaries_[b].pose;
+    whole->boundaries_[b].initial_pose = boundaries_[b].initial_pose;
+    whole->boundaries_[b].load = boundaries_[b].load;
+  }
+  for (std::size_t k = 0; k < drivers_.size() && k < whole->drivers_.size(); ++k)
+    whole->drivers_[k]->restore_state(drivers_[k]->state());
+}
+
 #define SPH_DISTRIBUTION(D)                                                        \
   template void Simulation<D>::distribute(std::shared_ptr<Collective>);            \
   template std::size_t Simulation<D>::owned_count() const;                         \
@@ -597,7 +650,8 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   template void Simulation<D>::pack(std::size_t, bool, const detail::RecordLayout&, std::vector<std::byte>&) const; \
   template void Simulation<D>::unpack(const std::vector<std::byte>&, const detail::RecordLayout&,          \
                                       const std::function<void(const detail::Record<D>&)>&) const;         \
-  template void Simulation<D>::gather(Simulation<D>*) const;
+  template void Simulation<D>::gather(Simulation<D>*) const;                        \
+  template void Simulation<D>::gather_state(Simulation<D>*) const;
 SPH_DISTRIBUTION(2)
 SPH_DISTRIBUTION(3)
 #undef SPH_DISTRIBUTION

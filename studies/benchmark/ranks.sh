@@ -22,8 +22,9 @@ echo "load before: $(cut -d' ' -f1-3 /proc/loadavg)"
 summary() {  # out-dir: steps and phases of rank 0's summary
   local s=$1/summary.toml
   [ -f "$s" ] || { echo "(no summary)"; return; }
-  awk -F' = ' '/^steps =/{st=$2} /^neighbour_builds =/{nb=$2} /^\[phases\]/{p=1; next}
-    p && NF==2 {printf "%s %.1f, ", $1, $2} END {printf "| steps %s, list builds %s\n", st, nb}' "$s"
+  awk -F' = ' '/^steps =/{st=$2} /^neighbour_builds =/ && !nb {nb=$2} /^\[/{p=($0=="[phases]"); next}
+    p && NF==2 {printf "%s %.1f, ", $1, $2} /^halo =/{halo=$2} /^owned =/{own=$2}
+    END {printf "| steps %s, list builds %s", st, nb; if (own) printf ", owned %s, halo %s", own, halo}' "$s"
 }
 for r in $(seq "$RUNS"); do
   for c in $CASES; do

@@ -187,6 +187,10 @@ class Simulation {
   /// the bodies' poses and loads and what their drivers keep. What is written of a distributed
   /// run (probes, series, snapshots, checkpoints) is written from it, as on one process.
   void gather(Simulation<D>* whole) const;
+  /// Collective, as gather() but of what a sample reads and a step changes: every particle's
+  /// position, velocity, density and pressure, the clock and the bodies (the rest of `whole`'s
+  /// fields stay as they were, so snapshots and checkpoints take gather()).
+  void gather_state(Simulation<D>* whole) const;
 
   /// Prepares the first step (neighbours, pressures, treatments' initial state). Call once after
   /// the particles are laid, or with restarted = true after the particles were read from a
