@@ -114,4 +114,6 @@ if(SPH_MPI)
   sph_mpi_app_test("dam_break app bad input on 2 ranks" dam_break bad --set dx=-1)
   sph_mpi_app_test("water_entry app 2 ranks against 1" water_entry ranks --set dx=0.02 --set body.diameter=0.11
                    --set end_time=0.1)
+  # A program of one's own: the floating box example, its body across the ranks' plane.
+  sph_mpi_app_test("floating_box example 2 ranks against 1" floating_box example --dx 0.02 --end 0.3)
 endif()

@@ -44,6 +44,11 @@ int main(int argc, char** argv) {
     // --help prints and exits 0; a bad option or value exits 2 with CLI11's message.
     return cli.exit(e) == 0 ? 0 : 2;
   }
+  // Over the ranks mpirun (or srun) started, if any: the run is split among them
+  // (Simulation::distribute) and rank 0 speaks and writes for it.
+  const auto ranks = sph::launched_ranks();
+  const bool root = !ranks || ranks->rank() == 0;
+  if (!root && (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))) return 1;
   using sph::Real;
   using sph::Vec;
   const double length = 1.0, height = 0.6, depth = 0.3, width = 0.2, tall = 0.1, angle = 0.2;
@@ -86,12 +91,15 @@ int main(int argc, char** argv) {
   // 4. The water, then run.
   sph::fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
   sph::set_hydrostatic<2>(sim.particles(), s, Real(depth));
-  sim.initialize();
-  std::ofstream csv(out);
-  csv << "t,x,y,angle,fx,fy,torque\n";
   const double water_area = double(sim.particles().count(sph::Kind::fluid)) * dx * dx;
-  std::fprintf(stderr, "floating_box: %zu particles, box %.0f kg/m^3, mass %.3f kg/m, to t = %.2f s\n",
-               sim.particles().size(), density, mass, end);
+  std::fprintf(stderr, "floating_box: %zu particles, box %.0f kg/m^3, mass %.3f kg/m, to t = %.2f s, %d rank(s)\n",
+               sim.particles().size(), density, mass, end, ranks ? ranks->size() : 1);
+  if (ranks) sim.distribute(ranks);
+  sim.initialize();
+  std::ofstream csv;
+  if (root) csv.open(out);
+  csv.precision(12);
+  csv << "t,x,y,angle,fx,fy,torque\n";
   double next = 0, mean_y = 0;
   int samples = 0;
   while (sim.time() < end) {

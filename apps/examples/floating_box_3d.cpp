@@ -73,6 +73,11 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? 0 : 2;
   }
   if (threads > 0) omp_set_num_threads(threads);
+  // Over the ranks mpirun (or srun) started, if any: the run is split among them
+  // (Simulation::distribute) and rank 0 speaks and writes for it.
+  const auto ranks = sph::launched_ranks();
+  const bool root = !ranks || ranks->rank() == 0;
+  if (!root && (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))) return 1;
   using sph::Real;
   using sph::Vec;
   // 0.55 m high: tilted by 0.2 rad and released dx above the water the cube's top edge is at
@@ -118,12 +123,16 @@ int main(int argc, char** argv) {
   sph::fill_box<3>(sim.particles(), s, Vec<3>(0, 0, 0), Vec<3>(Real(length), Real(width), Real(depth)),
                    {&tank, &solid});
   sph::set_hydrostatic<3>(sim.particles(), s, Real(depth));
-  sim.initialize();
-  std::ofstream csv(out);
-  csv << "t,x,y,z,tilt,fx,fy,fz,tx,ty,tz\n";
   const double water_volume = double(sim.particles().count(sph::Kind::fluid)) * dx * dx * dx;
-  std::fprintf(stderr, "floating_box_3d: %zu particles (%zu fluid), cube %.0f kg/m^3, mass %.3f kg, to t = %.2f s\n",
-               sim.particles().size(), sim.particles().count(sph::Kind::fluid), density, mass, end);
+  std::fprintf(stderr, "floating_box_3d: %zu particles (%zu fluid), cube %.0f kg/m^3, mass %.3f kg, to t = %.2f s, %d rank(s)\n",
+               sim.particles().size(), sim.particles().count(sph::Kind::fluid), density, mass, end,
+               ranks ? ranks->size() : 1);
+  if (ranks) sim.distribute(ranks);
+  sim.initialize();
+  std::ofstream csv;
+  if (root) csv.open(out);
+  csv.precision(12);
+  csv << "t,x,y,z,tilt,fx,fy,fz,tx,ty,tz\n";
   // The tilt: the angle between the cube's z axis and the vertical (any rotation about a
   // horizontal axis shows in it).
   auto tilt_of = [](const sph::RigidPose<3>& p) { return std::acos(std::min(Real(1), std::abs(p.rotation(2, 2)))); };
@@ -166,6 +175,7 @@ int main(int argc, char** argv) {
               "mass/(rho0 a^2) %.4f m; difference %.4f m = %.2f dx = %.3f a\n",
               mean_z, mean_tilt, draught, archimedes, draught - archimedes, (draught - archimedes) / dx,
               (draught - archimedes) / edge);
-  std::printf("fluid particles ever inside the cube or the tank: %lld\n", static_cast<long long>(sim.entered()));
+  const auto entered = sim.entered();  // over every rank
+  std::printf("fluid particles ever inside the cube or the tank: %lld\n", static_cast<long long>(entered));
   return 0;
 }

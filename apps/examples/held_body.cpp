@@ -77,6 +77,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "held_body: %s\n", e.what());
     return 2;
   }
+  // Over the ranks mpirun (or srun) started, if any: the run is split among them
+  // (Simulation::distribute) and rank 0 speaks and writes for it.
+  const auto ranks = launched_ranks();
+  const bool root = !ranks || ranks->rank() == 0;
+  if (!root && (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr))) return 1;
   const double length = 1.0, depth = 0.3, height = 0.5, r = 0.1, xc = 0.5, yc = 0.15;
   Settings<2> s;
   s.dx = Real(dx);
@@ -94,6 +99,7 @@ int main(int argc, char** argv) {
   auto run = [&](const auto& each) {
     fill_box<2>(sim.particles(), s, Vec<2>(0, 0), Vec<2>(Real(length), Real(depth)), {&tank, &solid});
     set_hydrostatic<2>(sim.particles(), s, Real(depth));
+    if (ranks) sim.distribute(ranks);
     sim.initialize();
     while (sim.time() < end) {
       sim.step();

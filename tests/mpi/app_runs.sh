@@ -9,6 +9,8 @@
 #   kill     2 ranks killed with SIGKILL after their first checkpoint, resumed with --restart on 2
 #            ranks: ends as the uninterrupted 2-rank run does
 #   bad      bad input on 2 ranks: exit 2 and the message once
+#   example  a program of one's own (apps/examples, sph::launched_ranks) on 1 and 2 ranks, its
+#            arguments as given and --out its CSV file: the CSVs agree as in `ranks`
 set -u
 mpiexec=$1 app=$2 work=$3 scenario=$4; shift 4
 here=$(cd "$(dirname "$0")" && pwd)
@@ -31,6 +33,14 @@ restart() {  # ranks dir args...
 sets=(); for a in "$@"; do [ "$a" = --set ] || sets+=(--set "$a"); done
 compare() { /usr/bin/python3 "$here/compare_runs.py" "$@" || exit 1; }
 case $scenario in
+  example)
+    mkdir -p "$work/one" "$work/two"
+    "$app" --out "$work/one/example.csv" "$@" >"$work/one.log" 2>&1 || { echo "1 rank exited $?"; tail -n 5 "$work/one.log"; exit 1; }
+    "${mpi[@]}" -np 2 "$app" --out "$work/two/example.csv" "$@" >"$work/two.log" 2>&1 ||
+      { echo "2 ranks exited $?"; tail -n 5 "$work/two.log"; exit 1; }
+    grep -q "2 rank(s)" "$work/two.log" || { echo "the 2-rank run did not run over 2 ranks:"; head -n 3 "$work/two.log"; exit 1; }
+    compare "$work/one" "$work/two"
+    ;;
   ranks)
     run 1 "$work/one" "${sets[@]}"
     run 2 "$work/two" "${sets[@]}"

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Two output folders of one case (tests/mpi/app_runs.sh): the same rows in every CSV file both
 have (probes.csv within TOL_PA pascal, the others within TOL_REL of each column's largest value),
-and final checkpoints whose particles agree by id within TOL_M in position.
+and final checkpoints (where the runs write them) whose particles agree by id within TOL_M in
+position.
 
 Why these bounds: the runs differ only in the order each particle's neighbours are summed (a
 rank holds its halo in another order than one process holds the whole), so they part at round-off,
@@ -49,6 +50,8 @@ def main(a, b):
         worst = int(np.argmax(ratio))
         print(f"{name}: {len(ta)} rows, largest difference {d[worst]:.3e} in '{ha[worst]}' (bound {bound[worst]:.3e})")
         ok &= bool((d <= bound).all())
+    if not os.path.exists(f"{a}/checkpoint.h5") and not os.path.exists(f"{b}/checkpoint.h5"):
+        return 0 if ok else 1  # a program of one's own that writes no checkpoint
     with h5py.File(f"{a}/checkpoint.h5") as fa, h5py.File(f"{b}/checkpoint.h5") as fb:
         ia, ib = fa["id"][:], fb["id"][:]
         xa, xb = fa["x"][:], fb["x"][:]

@@ -7,6 +7,7 @@
 /// Every call is collective: every rank makes it, in the same order, from the thread that
 /// started the process (MPI_THREAD_FUNNELED), never inside an OpenMP region.
 #include <cstddef>
+#include <memory>
 #include <span>
 #include <string>
 #include <vector>
@@ -40,5 +41,12 @@ class SingleProcess final : public Collective {
   std::vector<std::vector<std::byte>> exchange(const std::vector<std::vector<std::byte>>& to) override { return to; }
   std::string broadcast(const std::string& text, int) override { return text; }
 };
+
+/// The ranks this process was started on (docs/parallel.md), for a program of one's own (the
+/// examples, the Python module; the case apps do the same): MPI_COMM_WORLD where the library was
+/// built with -DSPH_MPI=ON and mpirun or srun started more than one rank (MPI then started on
+/// the first call, for the process's lifetime); else null, one process. Hand it to
+/// Simulation::distribute before initialize, and write output from rank 0 only.
+std::shared_ptr<Collective> launched_ranks();
 
 }  // namespace sph
