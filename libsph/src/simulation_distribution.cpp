@@ -7,7 +7,7 @@
 // evaluation sums over what the first gave, a Shepard filter over the result). A rank that holds
 // every particle within that chain's reach of its region computes its own particles exactly as
 // one process does, copies included, and needs one exchange per step, not one per sum; the copies
-// near the halo's edge come out wrong and are dropped at the next exchange. A particle's record
+// near the halo's edge come out wrong and are overwritten at the next step. A particle's record
 // carries all it has (its fields, the rates a scheme carries into the next step, the scheme's own
 // per-particle state, its wall-crossing flags), so the treatments and the schemes need not know.
 #include <sph/simulation.hpp>
