@@ -116,4 +116,13 @@ if(SPH_MPI)
                    --set end_time=0.1)
   # A program of one's own: the floating box example, its body across the ranks' plane.
   sph_mpi_app_test("floating_box example 2 ranks against 1" floating_box example --dx 0.02 --end 0.3)
+  # The Python module: sph.run over the ranks mpirun starts.
+  if(TARGET sph_python)
+    add_test(NAME "mpi: python sph.run 2 ranks against 1" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/app_runs.sh
+             ${SPH_MPIEXEC} ${SPH_PYTHON_INTERPRETER} ${CMAKE_CURRENT_BINARY_DIR}/mpi_runs/python python
+             ${CMAKE_CURRENT_SOURCE_DIR}/mpi/python_run.py)
+    set_tests_properties("mpi: python sph.run 2 ranks against 1" PROPERTIES LABELS mpi PROCESSORS 2
+                         PASS_REGULAR_EXPRESSION "\nok\n" TIMEOUT 900
+                         ENVIRONMENT "PYTHONPATH=${SPH_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endif()
 endif()

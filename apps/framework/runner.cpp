@@ -220,11 +220,12 @@ class Run {
                        view().particles().size(), clock_text(eta).c_str(), isatty(2) ? "   \r" : "\n");
         std::fflush(stderr);
       }
-      if (control_ && control_->stop && control_->stop()) {
+      if (stop_requested()) {
         if (last_snapshot_step_ != sim_->step_count()) snapshot();
         checkpoint();
-        std::fprintf(stderr, "\n[%s] stopped at t = %.4f s (step %lld); --restart %s continues it\n",
-                     def_.name.c_str(), sim_->time(), sim_->step_count(), dir_.string().c_str());
+        if (root_)
+          std::fprintf(stderr, "\n[%s] stopped at t = %.4f s (step %lld); --restart %s continues it\n",
+                       def_.name.c_str(), sim_->time(), sim_->step_count(), dir_.string().c_str());
         return 130;
       }
     }
@@ -259,11 +260,11 @@ class Run {
         for (std::size_t r = 0; r < per_rank.size(); ++r) summary << (r ? ", " : "") << per_rank[r][k];
         summary << "]\n";
       };
-      summary << "\n# each rank's own particles, its halo's copies and its lists built, at the end\n[ranks]\n";
+      summary << "\n# each rank's own particles, its halo's copies and its lists built, at the end\n[per_rank]\n";
       row("owned", 0);
       row("halo", 1);
       row("neighbour_builds", 2);
-      summary << "\n# each rank's wall seconds in each phase, this leg\n[ranks.phases]\n";
+      summary << "\n# each rank's wall seconds in each phase, this leg\n[per_rank.phases]\n";
       const std::size_t phases = sim_->phase_times().seconds.size();
       for (std::size_t k = 0; k < phases; ++k) row(phase_names[k], 3 + k);
       row("output", 3 + phases);
@@ -398,6 +399,15 @@ class Run {
     } catch (const std::invalid_argument& e) {
       throw CaseError(std::string(e.what()) + " (" + std::to_string(ranks_->size()) + " ranks here)");
     }
+  }
+
+  /// Whether the caller asked the run to stop (Ctrl-C in Python): over several ranks, if any rank
+  /// was asked, decided by all together (the stop writes a checkpoint, a collective).
+  bool stop_requested() {
+    if (!control_ || !control_->stop) return false;
+    std::vector<double> asked = {control_->stop() ? 1.0 : 0.0};
+    if (ranks_) ranks_->max(asked);
+    return asked[0] > 0;
   }
 
   /// Collective: each rank's own particles, halo copies, list builds, phase seconds and output

@@ -51,7 +51,7 @@ def archimedes_centre(sim, density):
 
 def run(sim, box, end=2.0, csv=None):
     """Steps to `end`, sampling every 0.01 s as floating_box.cpp does; returns the rows
-    (t, x, y, angle, fx, fy, torque) and writes them to `csv` (printed as C++'s ostream does, %g)."""
+    (t, x, y, angle, fx, fy, torque) and writes them to `csv` (printed as the C++ example does, %.12g)."""
     rows = []
     sim.initialize()
     t_next = 0.0
@@ -66,7 +66,7 @@ def run(sim, box, end=2.0, csv=None):
         with open(csv, "w") as f:
             f.write("t,x,y,angle,fx,fy,torque\n")
             for r in rows:
-                f.write(",".join("%g" % v for v in r) + "\n")
+                f.write(",".join("%.12g" % v for v in r) + "\n")
     return rows
 
 

@@ -35,7 +35,7 @@ __all__ = [
     "CaseError", "SimulationError", "run", "Result", "Series", "cases", "case_keys", "case_help",
     "case_values", "Simulation2D", "Simulation3D", "Body", "box_tank", "polygon_tank", "polygon_solid",
     "circle_solid", "box_solid", "sphere_solid", "treatment_names", "treatment_options",
-    "body_treatment_options", "solver_keys", "set_threads", "threads",
+    "body_treatment_options", "solver_keys", "set_threads", "threads", "ranks",
 ]
 
 #: Bad input: an unknown key (with a did-you-mean), a wrong type, a value out of range, a missing
@@ -241,6 +241,16 @@ def run(case: str, case_file: Optional[os.PathLike] = None, *, out: Optional[os.
         error.result = result
         raise error
     return result
+
+
+def ranks() -> tuple:
+    """``(rank, size)`` of the job mpirun (or srun) started this interpreter in: ``(0, 1)`` on one
+    process. Under ``mpirun -np N python3 script.py`` every rank runs the script; ``sph.run``
+    then runs the case over all N (each rank calls it alike, rank 0 writes the files, and every
+    rank returns the same Result once they are written), and a script prints from rank 0 only
+    (docs/parallel.md). ``Simulation2D``/``Simulation3D`` run on one process and refuse a job of
+    several ranks."""
+    return tuple(_core.ranks())
 
 
 # The library -----------------------------------------------------------------------------------------

@@ -1,6 +1,10 @@
 #pragma once
 // The extension sph._core: sph.run's runner (run.cpp) and the library's classes (simulation.cpp).
+#include <sph/collective.hpp>
+
 #include <pybind11/pybind11.h>
+
+#include <memory>
 
 namespace sph::python {
 
@@ -8,6 +12,9 @@ namespace py = pybind11;
 
 void bind_run(py::module_& m);
 void bind_simulation(py::module_& m);
+
+/// The ranks mpirun (or srun) started this interpreter on, or null (run.cpp).
+std::shared_ptr<Collective> interpreter_ranks();
 
 /// Polls Python's signal handlers (Ctrl-C) from a loop that runs with the GIL released, at most
 /// every `interval` wall seconds: true once a handler raised; the exception is then kept and

@@ -12,7 +12,13 @@
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
 
+#include <sph/collective.hpp>
+
 #include <omp.h>
+
+#include <cstdlib>
+#include <iostream>
+#include <memory>
 
 #include <functional>
 #include <map>
@@ -154,7 +160,28 @@ py::dict case_values(const std::string& name, std::optional<std::string> case_fi
       definition(name));
 }
 
+/// The ranks mpirun (or srun) started this interpreter on, if it did (docs/parallel.md): MPI is
+/// started only where the launcher's environment names a job of several ranks, so a plain
+/// `python3` never starts it (nor the daemon a singleton MPI start spawns).
+std::shared_ptr<Collective> launched() {
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (!size) size = std::getenv("PMI_SIZE");
+  const bool launched = (size && std::atoi(size) > 1) || std::getenv("PMIX_RANK");
+  return launched ? launched_ranks() : nullptr;
+}
+
+}  // namespace
+
+std::shared_ptr<Collective> interpreter_ranks() {
+  static const std::shared_ptr<Collective> ranks = launched();
+  return ranks;
+}
+
+namespace {
+
 /// Runs a case as its app would; returns {"code", "dir", "failure"}. CaseError for bad input.
+/// Started by mpirun over several ranks, over all of them (every rank calls it alike; rank 0
+/// writes and speaks, and each returns once rank 0 has written everything).
 py::dict run_case(const std::string& name, std::optional<std::string> case_file, std::optional<std::string> out,
                   bool overwrite, std::optional<std::string> restart, int threads, const std::vector<std::string>& sets,
                   std::optional<py::function> progress) {
@@ -167,6 +194,8 @@ py::dict run_case(const std::string& name, std::optional<std::string> case_file,
   if (restart) opt.restart = *restart;
   opt.threads = threads;
   opt.sets = sets;
+  opt.ranks = interpreter_ranks();
+  const bool quiet = opt.ranks && opt.ranks->rank() != 0;
 
   SignalPoll poll;
   app::RunControl control;
@@ -201,11 +230,16 @@ py::dict run_case(const std::string& name, std::optional<std::string> case_file,
         std::exception_ptr failure;
         {
           py::gil_scoped_release release;
+          std::streambuf* const kept = std::cerr.rdbuf();
+          if (quiet) std::cerr.rdbuf(nullptr);
           try {
             code = app::run_case(d, std::move(params), opt, &control);
+            // Every rank returns once rank 0 has written the run's files (a Result reads them).
+            if (opt.ranks) opt.ranks->broadcast(std::string(), 0);
           } catch (...) {
             failure = std::current_exception();
           }
+          std::cerr.rdbuf(kept);
         }
         omp_set_num_threads(threads_before);
         if (failure) std::rethrow_exception(failure);
@@ -232,6 +266,10 @@ void bind_run(py::module_& m) {
   m.def("case_help", &case_help, py::arg("case"));
   m.def("case_values", &case_values, py::arg("case"), py::arg("case_file") = py::none(),
         py::arg("sets") = std::vector<std::string>{});
+  m.def("ranks", [] {
+    const auto r = interpreter_ranks();
+    return r ? py::make_tuple(r->rank(), r->size()) : py::make_tuple(0, 1);
+  });
   m.def("run_case", &run_case, py::arg("case"), py::arg("case_file"), py::arg("out"), py::arg("overwrite"),
         py::arg("restart"), py::arg("threads"), py::arg("sets"), py::arg("progress"));
 }

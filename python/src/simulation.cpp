@@ -94,6 +94,11 @@ class PySimulation {
  public:
   PySimulation(const std::vector<std::string>& sets, const std::optional<std::vector<double>>& lo,
                const std::optional<std::vector<double>>& hi) {
+    // Each rank would run the whole simulation and write the same files: refused, not repeated.
+    if (const auto ranks = interpreter_ranks())
+      throw py::value_error("sph.Simulation" + std::to_string(D) + "D runs on one process, and this interpreter is rank " +
+                            std::to_string(ranks->rank()) + " of " + std::to_string(ranks->size()) +
+                            ": run it without mpirun, or run a shipped case over the ranks with sph.run");
     app::SolverDefaults defaults;
     app::declare_solver_keys(keys_, D, defaults);
     for (const auto& s : sets) keys_.set_override(s);

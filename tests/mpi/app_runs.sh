@@ -9,6 +9,8 @@
 #   kill     2 ranks killed with SIGKILL after their first checkpoint, resumed with --restart on 2
 #            ranks: ends as the uninterrupted 2-rank run does
 #   bad      bad input on 2 ranks: exit 2 and the message once
+#   python   APP is the Python interpreter and the first argument a script (python_run.py) that
+#            runs a case into the folder it is given: on 1 and 2 ranks, compared as in `ranks`
 #   example  a program of one's own (apps/examples, sph::launched_ranks) on 1 and 2 ranks, its
 #            arguments as given and --out its CSV file: the CSVs agree as in `ranks`
 set -u
@@ -33,6 +35,14 @@ restart() {  # ranks dir args...
 sets=(); for a in "$@"; do [ "$a" = --set ] || sets+=(--set "$a"); done
 compare() { /usr/bin/python3 "$here/compare_runs.py" "$@" || exit 1; }
 case $scenario in
+  python)
+    script=$1; shift
+    "$app" "$script" "$work/one" "$@" >"$work/one.log" 2>&1 || { echo "1 rank exited $?"; tail -n 5 "$work/one.log"; exit 1; }
+    "${mpi[@]}" -np 2 "$app" "$script" "$work/two" "$@" >"$work/two.log" 2>&1 ||
+      { echo "2 ranks exited $?"; tail -n 5 "$work/two.log"; exit 1; }
+    grep -q "on 2 rank(s)" "$work/two.log" || { echo "the 2-rank run did not run over 2 ranks:"; tail -n 3 "$work/two.log"; exit 1; }
+    compare "$work/one" "$work/two"
+    ;;
   example)
     mkdir -p "$work/one" "$work/two"
     "$app" --out "$work/one/example.csv" "$@" >"$work/one.log" 2>&1 || { echo "1 rank exited $?"; tail -n 5 "$work/one.log"; exit 1; }
