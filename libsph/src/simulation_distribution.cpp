@@ -34,6 +34,15 @@ struct Writer {
     std::memcpy(out.data() + at, &value, sizeof(T));
   }
 };
+/// Writes into bytes already in place (a record's, sized once), with no growth per field.
+struct Cursor {
+  std::byte* at;
+  template <class T>
+  void put(const T& value) {
+    std::memcpy(at, &value, sizeof(T));
+    at += sizeof(T);
+  }
+};
 struct Reader {
   const std::byte* at;
   template <class T>
@@ -99,10 +108,15 @@ template <int D>
 Real Simulation<D>::rates_width() const {
   // The last evaluation's rates are read only at this rank's own particles (its copies' come
   // from their owners at the next step); each earlier one's out to the chains still ahead; the
-  // Shepard filter reads the densities, and so the rates, of the neighbours; a body's load pairs
-  // its particles with their fluid neighbours' corrected gradients.
+  // Shepard filter reads the densities, and so the rates, of the neighbours; a loaded body's or
+  // wall's reactions (body_reactions) pair its particles with their fluid neighbours' corrected
+  // gradients, which the fluid's sums make. Where nothing reads a copy's sums, none is summed.
+  bool loaded = false;
+  for (const auto& b : boundaries_) loaded = loaded || b.rigid || settings_.wall_loads;
+  const bool gradients_read = loaded && settings_.kernel_gradient_correction && settings_.kgc_walls;
   const int depth = (scheme_->evaluations_per_step() - 1) * per_evaluation(boundaries_, settings_) +
-                    (settings_.shepard_interval > 0 ? 1 : 0) + 1;
+                    (settings_.shepard_interval > 0 ? 1 : 0) + (gradients_read ? 1 : 0);
+  if (depth == 0) return Real(0);
   const Real kept = keeps_neighbour_list() ? 2 * settings_.neighbour_skin * kernel_.support_radius() : Real(0);
   return Real(depth) * kernel_.support_radius() + settings_.dx + kept;
 }
@@ -118,12 +132,16 @@ void Simulation<D>::global_maxima(Real& v2, Real& a2) const {
 
 template <int D>
 void Simulation<D>::rebalance(bool first) {
-  // The work of a particle as the list's split counts it: a fluid particle's pairs, one for the
-  // others. Before the first list: the fluid's pairs in a full support, about (2h/dx)^D pi-ish.
+  // The work of a particle in a step: a fluid particle's pairs in the sums, one for the others'
+  // updates, and for every particle its share of the list's builds, the entries it scans at a
+  // build times the builds per step so far (an entry of the list costs about a pair of the sums;
+  // the walls, most of the particles in 3D, are listed too). Before the first list: the fluid's
+  // pairs in a full support, about (2h/dx)^D pi-ish.
   const std::size_t n = particles_.size();
   const bool listed = grid_.size() == n;
   const Real reach = kernel_.support_radius() / settings_.dx;
   const double full = D == 2 ? 3.14 * reach * reach : 4.19 * reach * reach * reach;
+  const double builds_per_step = step_ > 0 ? std::min(1.0, double(builds_) / double(step_)) : 0.0;
   std::vector<Vec<D>> x;
   std::vector<double> w;
   x.reserve(n);
@@ -134,11 +152,13 @@ void Simulation<D>::rebalance(bool first) {
     if (first ? static_cast<int>(i % static_cast<std::size_t>(size)) != me : is_halo(i)) continue;
     x.push_back(particles_.x[i]);
     const bool fluid = particles_.kind[i] == Kind::fluid;
-    w.push_back(fluid ? 2.0 + (listed ? double(grid_.neighbours(i).size()) : full) : 1.0);
+    const double entries = listed ? double(grid_.neighbours(i).size()) : 0.0;
+    w.push_back((fluid ? 2.0 + (listed ? entries : full) : 1.0) + entries * builds_per_step);
   }
-  // Hysteresis: cut again only where the heaviest rank carries a tenth more than the mean;
-  // a cut moves particles between ranks, which costs an exchange of its own.
-  if (!first && Decomposition<D>::imbalance(w, *ranks_) <= 1.1) return;
+  // Hysteresis: a cut moves particles between ranks and costs about a step's work of its own (an
+  // exchange and a list), while an imbalance e costs e of every step until the next look
+  // (cut_interval steps): cut again where e exceeds the cut's share of those steps.
+  if (!first && Decomposition<D>::imbalance(w, *ranks_) <= 1.0 + 1.0 / double(cut_interval)) return;
   decomposition_.bisect(x, w, *ranks_);
   cut_step_ = step_;
 }
@@ -201,7 +221,9 @@ template <int D>
 void Simulation<D>::pack(std::size_t i, bool owned, const detail::RecordLayout& L, std::vector<std::byte>& out) const {
   const auto& P = particles_;
   const std::size_t n = P.size();
-  Writer w{out};
+  const std::size_t start = out.size();
+  out.resize(start + L.bytes<D>());
+  Cursor w{out.data() + start};
   w.put(std::uint8_t(owned ? 1 : 0));
   w.put(P.x[i]);
   w.put(P.v[i]);
@@ -227,6 +249,7 @@ void Simulation<D>::pack(std::size_t i, bool owned, const detail::RecordLayout& 
     const auto& values = *L.values[a];
     for (std::size_t c = 0; c < k; ++c) w.put(values.size() == n * k ? values[i * k + c] : 0.0);
   }
+  if (w.at != out.data() + out.size()) throw std::logic_error("Simulation: a particle record of the wrong size");
 }
 
 template <int D>
@@ -275,8 +298,7 @@ void Simulation<D>::exchange(bool first) {
   const int me = ranks_->rank(), size = ranks_->size();
   auto& P = particles_;
   const std::size_t n = P.size();
-  // Cut anew at the start and, every few steps, where the work has drifted apart.
-  constexpr long long cut_interval = 50;
+  // Cut anew at the start and, every cut_interval steps, where the work has drifted apart.
   if (first || step_ - cut_step_ >= cut_interval) rebalance(first);
   const detail::RecordLayout L = record_layout();
   const Real width = halo_width();

@@ -1,14 +1,19 @@
 #!/usr/bin/env python3
 """Strong and weak scaling of a distributed run, on paper (docs/scaling.md).
 
-    /usr/bin/python3 studies/scaling/model.py [--rate R] [--rebuild B] [--passes F] [--particles N]
+    /usr/bin/python3 studies/scaling/model.py [--rate R] [--rebuild B] [--passes F] [--summed S]
+                                              [--particles N]
 
 Each rank owns a cube of n = N / P particles, n^(1/3) spacings a side, inside the domain (26
 neighbouring ranks: the worst case; a rank at the tank's walls has fewer). Its step costs:
   compute   (n + summed + F (halo - summed)) (1 + B) / R
                                          the copies within the rates width (Simulation::
-                                         rates_width: one support, dx and two skins) are summed
-                                         like its own particles; the deeper ones of the halo
+                                         rates_width: S supports, dx and two skins; none where
+                                         S = 0) are summed like its own particles (S = 0 for
+                                         SPHERIC Test 2 with velocity Verlet: nothing reads a
+                                         copy's sums; 1 with a loaded body and KGC, whose
+                                         reactions read the corrected gradients the sums make);
+                                         the other copies of the halo
                                          (Simulation::halo_width) are read, and cost only the
                                          passes over every particle, a share F of a particle's
                                          step; B the share a list built every step would add to
@@ -33,11 +38,11 @@ DEPTH = 2               # velocity Verlet with generalized_wall: the fluid's sum
 SKIN = 0.1
 
 
-def deep(n, P, rate, rebuild, passes):
+def deep(n, P, rate, rebuild, passes, supports):
     L = n ** (1 / 3)
     w = DEPTH * SUPPORT + 1 + 2 * SKIN * SUPPORT
     halo = (L + 2 * w) ** 3 - L ** 3
-    ws = SUPPORT + 1 + 2 * SKIN * SUPPORT
+    ws = supports * SUPPORT + 1 + 2 * SKIN * SUPPORT if supports > 0 else 0.0
     summed = (L + 2 * ws) ** 3 - L ** 3
     compute = (n + summed + passes * (halo - summed)) * (1 + rebuild) / rate
     network = 26 * ALPHA + halo * RECORD / BETA + COLLECTIVES * math.ceil(math.log2(max(P, 2))) * ALPHA
@@ -58,10 +63,12 @@ def main():
     a.add_argument("--rate", type=float, default=2.2e6, help="particle-steps per second of one core (3D)")
     a.add_argument("--rebuild", type=float, default=0.0, help="share a list built every step adds")
     a.add_argument("--passes", type=float, default=0.1, help="a read copy's cost, a share of a particle's step")
+    a.add_argument("--summed", type=int, default=0, help="supports of the halo whose sums are made (rates_width)")
     a.add_argument("--particles", type=float, default=1e7)
     o = a.parse_args()
     N = o.particles
     print(f"strong scaling, N = {N:.0e} particles, {o.rate:.2e} particle-steps/s a core, rebuild +{o.rebuild:.0%}, "
+          f"{o.summed} supports summed, "
           f"a read copy {o.passes:.0%} of a particle")
     print("| ranks | particles a rank | deep halo / own | step [ms] compute + network | efficiency | "
           "thin halo / own | step [ms] | efficiency |")
@@ -69,7 +76,7 @@ def main():
     t1 = N / o.rate
     for P in (8, 64, 512):
         n = N / P
-        hd, cd, nd = deep(n, P, o.rate, o.rebuild, o.passes)
+        hd, cd, nd = deep(n, P, o.rate, o.rebuild, o.passes, o.summed)
         ht, ct, nt = thin(n, P, o.rate)
         print(f"| {P} | {n:.3g} | {hd:.2f} | {1e3 * cd:.1f} + {1e3 * nd:.2f} | {t1 / (P * (cd + nd)):.2f} | "
               f"{ht:.2f} | {1e3 * (ct + nt):.1f} | {t1 / (P * (ct + nt)):.2f} |")
@@ -78,7 +85,7 @@ def main():
     print("| particles a rank | deep halo / own | efficiency, 512 ranks | thin halo / own | efficiency, 512 ranks |")
     print("|---|---|---|---|---|")
     for n in (2e4, 2e5, 2e6):
-        hd, cd, nd = deep(n, 512, o.rate, o.rebuild, o.passes)
+        hd, cd, nd = deep(n, 512, o.rate, o.rebuild, o.passes, o.summed)
         ht, ct, nt = thin(n, 512, o.rate)
         print(f"| {n:.0e} | {hd:.2f} | {(n / o.rate) / (cd + nd):.2f} | {ht:.2f} | {(n / o.rate) / (ct + nt):.2f} |")
 

@@ -352,6 +352,7 @@ class Simulation {
   std::vector<std::vector<std::uint32_t>> halo_send_, halo_recv_;
   bool halo_routed_ = false;  // the routes and x_ref_ are those of the last exchange
   long long cut_step_ = 0;
+  static constexpr long long cut_interval = 50;  // steps between looks at the balance (rebalance)
 
   double time_ = 0, dt_ = 0;
   long long step_ = 0;
