@@ -14,7 +14,9 @@
 // its phases and its output time into summary.toml ([phases]). Not a test: nothing is asserted.
 // `--case floating_box_3d` is the 3D case, defined here: the tank of
 // apps/examples/floating_box_3d.cpp with its cube floating at rest (set body.edge=0 for still
-// water alone).
+// water alone). Under `mpirun -np N` (a build with -DSPH_MPI=ON) the case runs over the N ranks:
+// rank 0 prints, the particles are the ranks' own summed, the wall time the slowest rank's, and
+// a line per rank gives its own particles, its halo's copies and its seconds in each phase.
 #include "cases/dam_break_case.hpp"
 #include "cases/dam_break_obstacle_case.hpp"
 #include "cases/still_water_case.hpp"
@@ -26,6 +28,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <sph/collective.hpp>
 #include <sph/geometry.hpp>
 
 #include <omp.h>
@@ -55,11 +58,29 @@ std::string case_name(int argc, char** argv) {
 struct Run {
   int threads = 0;
   long long steps = 0;
-  std::size_t particles = 0, fluid = 0;
+  std::size_t particles = 0, fluid = 0;  // over every rank, each particle once
   double wall = 0, simulated = 0, neighbours = 0;
   long long builds = 0;  // neighbour lists built during the run
   sph::PhaseTimes phases;
+  // Over several ranks, rank by rank: own particles, halo copies, then the phases' seconds.
+  std::vector<std::vector<double>> ranks;
 };
+
+/// Every rank's values at rank 0, in rank order (empty elsewhere). Collective.
+std::vector<std::vector<double>> at_root(sph::Collective& ranks, const std::vector<double>& mine) {
+  std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(ranks.size()));
+  to[0].resize(mine.size() * sizeof(double));
+  std::memcpy(to[0].data(), mine.data(), to[0].size());
+  const auto from = ranks.exchange(to);
+  std::vector<std::vector<double>> all;
+  if (ranks.rank() != 0) return all;
+  for (const auto& bytes : from) {
+    std::vector<double> v(bytes.size() / sizeof(double));
+    std::memcpy(v.data(), bytes.data(), v.size() * sizeof(double));
+    all.push_back(std::move(v));
+  }
+  return all;
+}
 
 /// Times `steps` steps (or to the case's end) of sim on `threads` threads.
 template <int D>
@@ -77,19 +98,40 @@ Run time_run(sph::Simulation<D>& sim, const ParameterSet& params, int threads, l
     if (sim.failure()) throw std::runtime_error(*sim.failure());
   }
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.particles = sim.particles().size();
-  r.fluid = sim.particles().count(sph::Kind::fluid);
+  const auto& P = sim.particles();
+  std::size_t own = 0, fluid = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (sim.is_halo(i)) continue;
+    ++own;
+    if (P.kind[i] == sph::Kind::fluid) ++fluid;
+  }
+  r.particles = own;
+  r.fluid = fluid;
   r.simulated = sim.time();
   r.neighbours = sim.neighbours().mean_neighbours();
   r.builds = sim.neighbour_builds() - builds0;
   r.phases = sim.phase_times();
+  if (auto* ranks = sim.ranks()) {
+    std::vector<double> counts = {double(own), double(fluid)};
+    ranks->sum(counts);
+    std::vector<double> slowest = {r.wall};
+    ranks->max(slowest);
+    std::vector<double> mine = {double(own), double(P.size() - own)};
+    for (double s : r.phases.seconds) mine.push_back(s);
+    r.ranks = at_root(*ranks, mine);
+    r.particles = static_cast<std::size_t>(counts[0]);
+    r.fluid = static_cast<std::size_t>(counts[1]);
+    r.wall = slowest[0];
+  }
   return r;
 }
 
 /// A fresh simulation of the case, advanced untimed to simulated time `from` on all threads.
 template <int D>
-std::unique_ptr<sph::Simulation<D>> started(const CaseDefinition<D>& def, const ParameterSet& params, double from) {
+std::unique_ptr<sph::Simulation<D>> started(const CaseDefinition<D>& def, const ParameterSet& params, double from,
+                                            const std::shared_ptr<sph::Collective>& ranks) {
   auto sim = def.build(params);
+  if (ranks) sim->distribute(ranks);
   sim->initialize();
   while (sim->time() < from) {
     sim->step();
@@ -107,6 +149,14 @@ void print_run(const Run& r) {
                 100 * r.phases.seconds[k] / r.wall);
   const double other = r.wall - r.phases.total();
   std::printf("%-16s %10.3f %6.1f%%\n", "unaccounted", other, 100 * other / r.wall);
+  if (!r.ranks.empty()) std::printf("(phases of rank 0; the wall time is the slowest rank's)\n");
+  for (std::size_t q = 0; q < r.ranks.size(); ++q) {
+    const auto& v = r.ranks[q];
+    std::printf("rank %zu: own %.0f, halo %.0f;", q, v[0], v[1]);
+    for (std::size_t k = 0; k + 2 < v.size() && k < sph::phase_names.size(); ++k)
+      std::printf(" %s %.3f", std::string(sph::phase_names[k]).c_str(), v[k + 2]);
+    std::printf("\n");
+  }
   std::printf("particle_steps_per_second_threads%d=%.0f\n", r.threads, double(r.particles) * double(r.steps) / r.wall);
 }
 
@@ -174,7 +224,7 @@ CaseDefinition<3> floating_box_3d_case() {
 /// Times the case on each thread count and prints the summary (the dimension's part of main).
 template <int D>
 int bench(const CaseDefinition<D>& def, ParameterSet& params, CommandLine& cli, int argc, char** argv, long long& steps,
-          double& dx, bool& to_end, double& from) {
+          double& dx, bool& to_end, double& from, const std::shared_ptr<sph::Collective>& ranks) {
   if (auto rc = cli.parse(argc, argv, params)) return *rc;
   if (cli.app().count("--dx")) params.set_override("dx=" + std::to_string(dx));
   if (def.derive) def.derive(params);
@@ -187,13 +237,14 @@ int bench(const CaseDefinition<D>& def, ParameterSet& params, CommandLine& cli, 
               params.real("h_over_dx"), params.real("dx"), params.string("boundary").c_str(),
               params.boolean("kgc") ? "true" : "false");
   if (from > 0) std::printf("from=%g\n", from);
+  std::printf("ranks=%d\n", ranks ? ranks->size() : 1);
   std::vector<Run> runs;
   std::unique_ptr<sph::Simulation<D>> sim;
   for (int t : threads) {
     // From t = 0 each thread count times a fresh run; from a developed flow they share one.
     if (!sim || from == 0) {
       omp_set_num_threads(threads.back());
-      sim = started<D>(def, params, from);
+      sim = started<D>(def, params, from, ranks);
     }
     runs.push_back(time_run<D>(*sim, params, t, steps, to_end));
     print_run(runs.back());
@@ -219,6 +270,12 @@ int bench(const CaseDefinition<D>& def, ParameterSet& params, CommandLine& cli, 
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Over the ranks mpirun starts (a build with -DSPH_MPI=ON), rank 0 prints for them all: bad
+  // input is found by every rank alike, and a rank that fails alone ends the job through mpirun.
+  const auto ranks = sph::launched_ranks();
+  if (ranks && ranks->rank() != 0 &&
+      (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)))
+    return 1;
   return run_guarded([&]() -> int {
     const std::map<std::string, CaseDefinition<2> (*)()> cases = {{"dam_break", dam_break_case},
                                                                    {"dam_break_obstacle", dam_break_obstacle_case},
@@ -256,7 +313,7 @@ int main(int argc, char** argv) {
     if (name == case_3d) {
       const auto def = floating_box_3d_case();
       ParameterSet params = case_parameters(def);
-      return bench<3>(def, params, cli, argc, argv, steps, dx, to_end, from);
+      return bench<3>(def, params, cli, argc, argv, steps, dx, to_end, from, ranks);
     }
     const auto def = cases.at(name.empty() ? "dam_break" : name)();
     ParameterSet params = case_parameters(def);
@@ -269,6 +326,6 @@ int main(int argc, char** argv) {
       // DualSPHysics' Verlet scheme evaluates the rates once per step, as velocity Verlet does.
       params.set_override("time_scheme=velocity_verlet");
     }
-    return bench<2>(def, params, cli, argc, argv, steps, dx, to_end, from);
+    return bench<2>(def, params, cli, argc, argv, steps, dx, to_end, from, ranks);
   });
 }

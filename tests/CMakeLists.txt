@@ -102,8 +102,9 @@ if(SPH_MPI)
   # and from 1 on 2; SIGKILL and --restart on 2 ranks; a bad input's exit and message
   # (mpi/app_runs.sh; the bounds and why in mpi/compare_runs.py).
   function(sph_mpi_app_test name app scenario)
+    string(MAKE_C_IDENTIFIER "${name}" work)  # a folder of its own, so that tests may run at once
     add_test(NAME "mpi: ${name}" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/app_runs.sh ${SPH_MPIEXEC}
-             $<TARGET_FILE:${app}> ${CMAKE_CURRENT_BINARY_DIR}/mpi_runs/${app}_${scenario} ${scenario} ${ARGN})
+             $<TARGET_FILE:${app}> ${CMAKE_CURRENT_BINARY_DIR}/mpi_runs/${work} ${scenario} ${ARGN})
     set_tests_properties("mpi: ${name}" PROPERTIES LABELS mpi PROCESSORS 2 PASS_REGULAR_EXPRESSION "\nok\n"
                          TIMEOUT 900)
   endfunction()
@@ -114,6 +115,8 @@ if(SPH_MPI)
   sph_mpi_app_test("dam_break app bad input on 2 ranks" dam_break bad --set dx=-1)
   sph_mpi_app_test("water_entry app 2 ranks against 1" water_entry ranks --set dx=0.02 --set body.diameter=0.11
                    --set end_time=0.1)
+  sph_mpi_app_test("bench 2 ranks against 1" bench bench --steps 100)
+  sph_mpi_app_test("bench 3d body 2 ranks against 1" bench bench --case floating_box_3d --dx 0.04 --steps 30)
   # A program of one's own: the floating box example, its body across the ranks' plane.
   sph_mpi_app_test("floating_box example 2 ranks against 1" floating_box example --dx 0.02 --end 0.3)
   # The Python module: sph.run over the ranks mpirun starts.

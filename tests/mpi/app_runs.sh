@@ -11,6 +11,8 @@
 #   bad      bad input on 2 ranks: exit 2 and the message once
 #   python   APP is the Python interpreter and the first argument a script (python_run.py) that
 #            runs a case into the folder it is given: on 1 and 2 ranks, compared as in `ranks`
+#   bench    apps/bench on 1 and 2 ranks, its arguments as given: the same particles, steps and
+#            simulated time, and a line for each rank
 #   example  a program of one's own (apps/examples, sph::launched_ranks) on 1 and 2 ranks, its
 #            arguments as given and --out its CSV file: the CSVs agree as in `ranks`
 set -u
@@ -42,6 +44,20 @@ case $scenario in
       { echo "2 ranks exited $?"; tail -n 5 "$work/two.log"; exit 1; }
     grep -q "on 2 rank(s)" "$work/two.log" || { echo "the 2-rank run did not run over 2 ranks:"; tail -n 3 "$work/two.log"; exit 1; }
     compare "$work/one" "$work/two"
+    ;;
+  bench)
+    # The benchmark over the ranks: the same particles, once each, the same steps and simulated
+    # time (printed to 6 digits) as one process, and a line for each rank.
+    "$app" --threads 1 "$@" >"$work/one.log" 2>&1 || { echo "1 rank exited $?"; tail -n 5 "$work/one.log"; exit 1; }
+    "${mpi[@]}" -np 2 "$app" --threads 1 "$@" >"$work/two.log" 2>&1 ||
+      { echo "2 ranks exited $?"; tail -n 5 "$work/two.log"; exit 1; }
+    grep -qx "ranks=2" "$work/two.log" || { echo "the 2-rank run did not run over 2 ranks"; exit 1; }
+    [ "$(grep -c '^rank [01]: own' "$work/two.log")" = 2 ] || { echo "not a line for each rank:"; cat "$work/two.log"; exit 1; }
+    for key in particles steps simulated_time; do
+      a=$(grep "^$key=" "$work/one.log") b=$(grep "^$key=" "$work/two.log")
+      [ -n "$a" ] && [ "$a" = "$b" ] || { echo "$key: 1 rank '$a', 2 ranks '$b'"; exit 1; }
+      echo "$b on 1 and 2 ranks"
+    done
     ;;
   example)
     mkdir -p "$work/one" "$work/two"
