@@ -78,7 +78,7 @@ if(SPH_MPI)
   endfunction()
   # Before the impact (t = 0.5 s at 2000 steps) the runs part at round-off alone: 1e-8 m is
   # 2.5e-7 dx, and a neighbour missing from a halo moves a particle by more within a few steps.
-  foreach(treatment generalized_wall dynamic coupled_dynamic repulsive_lj)
+  foreach(treatment generalized_wall dynamic coupled_dynamic repulsive_lj ghost_mirror)
     foreach(scheme predictor_corrector velocity_verlet)
       sph_mpi_test("dam_break ${treatment} ${scheme} 2 ranks" 2 dam_break 2000 1e-8 dx=0.04
                    boundary=${treatment} time_scheme=${scheme})
@@ -113,6 +113,15 @@ if(SPH_MPI)
   sph_mpi_app_test("dam_break app restarts 2 to 1 and 1 to 2 ranks" dam_break restart ${SPH_MPI_DAM_BREAK})
   sph_mpi_app_test("dam_break app killed and resumed on 2 ranks" dam_break kill ${SPH_MPI_DAM_BREAK})
   sph_mpi_app_test("dam_break app bad input on 2 ranks" dam_break bad --set dx=-1)
+  # ghost_mirror's slots are each rank's own (BoundaryTreatment::slots_per_rank): the checkpoint
+  # is compared without them, and a body with them is refused over several ranks.
+  sph_mpi_app_test("dam_break ghost_mirror app 2 ranks against 1" dam_break ranks ${SPH_MPI_DAM_BREAK}
+                   --set boundary=ghost_mirror)
+  set_tests_properties("mpi: dam_break ghost_mirror app 2 ranks against 1" PROPERTIES ENVIRONMENT COMPARE_ARGS=--skip-kind=2)
+  sph_mpi_app_test("water_entry ghost_mirror body refused on 2 ranks" water_entry bad --set boundary=ghost_mirror
+                   --set dx=0.02)
+  set_tests_properties("mpi: water_entry ghost_mirror body refused on 2 ranks" PROPERTIES ENVIRONMENT
+                       "EXPECT=not yet on a body")
   sph_mpi_app_test("water_entry app 2 ranks against 1" water_entry ranks --set dx=0.02 --set body.diameter=0.11
                    --set end_time=0.1)
   sph_mpi_app_test("bench 2 ranks against 1" bench bench --steps 100)

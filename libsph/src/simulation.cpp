@@ -161,6 +161,7 @@ void Simulation<D>::advance_drivers(double t0, double dt, bool final) {
 template <int D>
 StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
   StageContext<D> ctx{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, b.fluid_neighbours, split_, t};
+  ctx.halo = halo_;
   if (b.rigid) {
     ctx.pose = &b.pose;
     ctx.initial_pose = &b.initial_pose;

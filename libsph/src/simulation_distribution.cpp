@@ -60,12 +60,22 @@ template <int D>
 void Simulation<D>::distribute(std::shared_ptr<Collective> ranks) {
   if (initialized_) throw std::logic_error("Simulation::distribute after initialize");
   if (!ranks) throw std::invalid_argument("Simulation::distribute: no ranks");
-  for (const auto& b : boundaries_)
+  for (const auto& b : boundaries_) {
     if (!b.treatment->runs_distributed())
       throw std::invalid_argument("boundary '" + b.name + "': the treatment '" + std::string(b.treatment->name()) +
                                   "' does not run over several ranks yet; run it on one process");
+    // Slots kept per rank on a moving body part from one process's run where the body crosses a
+    // rank's face (the water entry's cylinder: 2e-2 kg/m^3 within 30 steps), which is not
+    // understood yet: refused rather than run wrong.
+    if (b.rigid && b.treatment->slots_per_rank())
+      throw std::invalid_argument("body '" + b.name + "': the treatment '" + std::string(b.treatment->name()) +
+                                  "' runs over several ranks on fixed walls only, not yet on a body; run it on one "
+                                  "process");
+  }
   ranks_ = std::move(ranks);
   decomposition_ = Decomposition<D>(ranks_->size());
+  slot_boundary_.assign(boundaries_.size(), 0);
+  for (std::size_t b = 0; b < boundaries_.size(); ++b) slot_boundary_[b] = boundaries_[b].treatment->slots_per_rank() ? 1 : 0;
   // The crossing flags are kept by particle id, and a rank holds particles of any id.
   if (inside_body_.size() < particles_.size()) {
     inside_body_.resize(particles_.size(), 0);
@@ -75,8 +85,10 @@ void Simulation<D>::distribute(std::shared_ptr<Collective> ranks) {
 
 template <int D>
 std::size_t Simulation<D>::owned_count() const {
-  if (halo_.empty()) return particles_.size();
-  return particles_.size() - static_cast<std::size_t>(std::count(halo_.begin(), halo_.end(), std::uint8_t(1)));
+  if (halo_.empty() && slot_boundary_.empty()) return particles_.size();
+  std::size_t own = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i) own += is_own(i) ? 1 : 0;
+  return own;
 }
 
 namespace {
@@ -150,6 +162,7 @@ void Simulation<D>::rebalance(bool first) {
   for (std::size_t i = 0; i < n; ++i) {
     // At the first cut every rank holds every particle: each gives its share of them.
     if (first ? static_cast<int>(i % static_cast<std::size_t>(size)) != me : is_halo(i)) continue;
+    if (is_slot(i)) continue;  // every rank's own work, as its fluid near the walls
     x.push_back(particles_.x[i]);
     const bool fluid = particles_.kind[i] == Kind::fluid;
     const double entries = listed ? double(grid_.neighbours(i).size()) : 0.0;
@@ -310,6 +323,10 @@ void Simulation<D>::exchange(bool first) {
   std::vector<std::size_t> stay, copies;
   for (std::size_t i = 0; i < n; ++i) {
     if (is_halo(i)) continue;
+    if (is_slot(i)) {  // kept whole on every rank, never sent
+      stay.push_back(i);
+      continue;
+    }
     const int owner = decomposition_.owner(P.x[i]);
     if (owner == me) stay.push_back(i);
     else if (decomposition_.near(me, P.x[i], width)) copies.push_back(i);
@@ -550,7 +567,7 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   std::vector<std::vector<std::byte>> to(static_cast<std::size_t>(size));
   to[0].reserve(owned_count() * L.bytes<D>());
   for (std::size_t i = 0; i < particles_.size(); ++i)
-    if (!is_halo(i)) pack(i, true, L, to[0]);
+    if (is_own(i)) pack(i, true, L, to[0]);
   const auto from = ranks_->exchange(to);
   if (ranks_->rank() != 0) return;
   if (!whole) throw std::invalid_argument("Simulation::gather: rank 0 needs the simulation to gather into");
@@ -614,7 +631,7 @@ void Simulation<D>::gather_state(Simulation<D>* whole) const {
   out.resize(owned_count() * size);
   std::byte* at = out.data();
   for (std::size_t i = 0; i < P.size(); ++i) {
-    if (is_halo(i)) continue;
+    if (!is_own(i)) continue;
     std::memcpy(at, &P.id[i], sizeof(std::uint32_t));
     std::memcpy(at += sizeof(std::uint32_t), &P.x[i], sizeof(Vec<D>));
     std::memcpy(at += sizeof(Vec<D>), &P.v[i], sizeof(Vec<D>));

@@ -308,9 +308,13 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
     if (!in_sums_[j]) continue;
     // The fluid's p_i / rho_i^2 as fluid_sums put it into the pair (tension dropped if bit 1).
     const bool pushing = in_sums_[j] & 2;
+    // A slot every rank keeps (slots_per_rank) counts its pairs with this rank's own fluid: the
+    // copies' pairs are their owners' to count.
+    const bool own_fluid_only = is_slot(j);
     auto pi_rho2 = [&](std::uint32_t i) { return pushing ? std::max(p_rho2_[i], Real(0)) : p_rho2_[i]; };
     Vec<D> f = Vec<D>::Zero();
     for (std::uint32_t i : fluid.of(q)) {
+      if (own_fluid_only && is_halo(i)) continue;
       const Vec<D> xij = P.x[i] - P.x[j];
       const Real r2 = xij.squaredNorm();
       const Real F = kernel_.F(std::sqrt(r2));

@@ -8,7 +8,7 @@
 #            each ends as the uninterrupted 1-rank run does
 #   kill     2 ranks killed with SIGKILL after their first checkpoint, resumed with --restart on 2
 #            ranks: ends as the uninterrupted 2-rank run does
-#   bad      bad input on 2 ranks: exit 2 and the message once
+#   bad      bad input on 2 ranks: exit 2 and the message once (holding $EXPECT where it is set)
 #   python   APP is the Python interpreter and the first argument a script (python_run.py) that
 #            runs a case into the folder it is given: on 1 and 2 ranks, compared as in `ranks`
 #   bench    apps/bench on 1 and 2 ranks, its arguments as given: the same particles, steps and
@@ -35,7 +35,8 @@ restart() {  # ranks dir args...
   local rc=$?; [ $rc -eq 0 ] || { echo "restart on $ranks ranks ($dir) exited $rc:"; tail -n 5 "$dir.restart.log"; exit 1; }
 }
 sets=(); for a in "$@"; do [ "$a" = --set ] || sets+=(--set "$a"); done
-compare() { /usr/bin/python3 "$here/compare_runs.py" "$@" || exit 1; }
+# COMPARE_ARGS: more arguments for compare_runs.py (--skip-kind=2 for ghost_mirror's slots).
+compare() { /usr/bin/python3 "$here/compare_runs.py" "$@" ${COMPARE_ARGS:-} || exit 1; }
 case $scenario in
   python)
     script=$1; shift
@@ -99,6 +100,8 @@ case $scenario in
     n=$(grep -c "^error:" "$work/bad.log")
     cat "$work/bad.log"
     [ $rc -eq 2 ] && [ "$n" -eq 1 ] || { echo "expected exit 2 and one message, got exit $rc and $n"; exit 1; }
+    # EXPECT: a text the message must hold (the refusal's reason, not another error's).
+    [ -z "${EXPECT:-}" ] || grep -q "^error:.*$EXPECT" "$work/bad.log" || { echo "the message does not say '$EXPECT'"; exit 1; }
     ;;
   *) echo "unknown scenario $scenario"; exit 2 ;;
 esac

@@ -4,6 +4,12 @@ have (probes.csv within TOL_PA pascal, the others within TOL_REL of each column'
 and final checkpoints (where the runs write them) whose particles agree by id within TOL_M in
 position.
 
+    compare_runs.py A B [--skip-kind K]
+
+--skip-kind K leaves the checkpoint's particles of kind K (sph::Kind: 2 ghost) out of the
+comparison: ghost_mirror's slots, which each rank hands to the fluid it holds and of which rank
+0's are written, sit where their images are on each run (docs/parallel.md).
+
 Why these bounds: the runs differ only in the order each particle's neighbours are summed (a
 rank holds its halo in another order than one process holds the whole), so they part at round-off,
 about 1e-16 of a value, which the flow amplifies after the impact. The dam break at dx = 0.04 m
@@ -28,7 +34,7 @@ def table(path):
     return header, np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
 
 
-def main(a, b):
+def main(a, b, skip_kind=None):
     ok = True
     for path in sorted(glob.glob(f"{a}/*.csv")):
         name = os.path.basename(path)
@@ -58,12 +64,17 @@ def main(a, b):
         if len(ia) != len(ib):
             print(f"checkpoint: {len(ia)} against {len(ib)} particles")
             return 1
+        ka, kb = fa["kind"][:], fb["kind"][:]
         xa, xb = xa[np.argsort(ia)], xb[np.argsort(ib)]
-        d = np.abs(xa - xb).max()
-        print(f"checkpoint: {len(ia)} particles, largest position difference {d:.3e} m (bound {TOL_M} m)")
+        ka, kb = ka[np.argsort(ia)], kb[np.argsort(ib)]
+        keep = np.ones(len(ia), dtype=bool) if skip_kind is None else (ka != skip_kind) & (kb != skip_kind)
+        d = np.abs(xa[keep] - xb[keep]).max()
+        left = "" if skip_kind is None else f" ({int((~keep).sum())} of kind {skip_kind} left out)"
+        print(f"checkpoint: {int(keep.sum())} particles{left}, largest position difference {d:.3e} m (bound {TOL_M} m)")
         ok &= bool(d <= TOL_M)
     return 0 if ok else 1
 
 
 if __name__ == "__main__":
-    sys.exit(main(sys.argv[1], sys.argv[2]))
+    skip = [int(arg.split("=", 1)[1]) for arg in sys.argv[3:] if arg.startswith("--skip-kind=")]
+    sys.exit(main(sys.argv[1], sys.argv[2], skip[0] if skip else None))

@@ -166,7 +166,18 @@ class Simulation {
   /// Whether particle i is a copy of another rank's particle (its halo): read, never reported
   /// (probes, counts, output take this rank's own particles only).
   bool is_halo(std::size_t i) const { return !halo_.empty() && halo_[i] != 0; }
-  /// This rank's own particles (all of them on one process).
+  /// Whether this rank reports particle i (counts, gathers, output): its own particles, and of
+  /// the slots every rank keeps whole (BoundaryTreatment::slots_per_rank) rank 0's. Every
+  /// particle on one process.
+  bool is_own(std::size_t i) const {
+    return !is_halo(i) && (!is_slot(i) || !ranks_ || ranks_->rank() == 0);
+  }
+  /// Whether particle i is a slot of a treatment whose slots every rank keeps whole.
+  bool is_slot(std::size_t i) const {
+    return !slot_boundary_.empty() && particles_.kind[i] != Kind::fluid &&
+           slot_boundary_[static_cast<std::size_t>(particles_.body[i])] != 0;
+  }
+  /// This rank's own particles, as is_own counts them (all of them on one process).
   std::size_t owned_count() const;
   const Decomposition<D>& decomposition() const { return decomposition_; }
   /// How far from its region a rank holds copies of the others' particles: the support radius
@@ -346,6 +357,7 @@ class Simulation {
   Decomposition<D> decomposition_;
   std::vector<std::uint8_t> halo_;
   std::vector<std::int32_t> halo_owner_;
+  std::vector<std::uint8_t> slot_boundary_;  // by boundary: its slots kept whole on every rank (distribute)
   std::vector<std::uint8_t> rates_skipped_;  // a copy beyond rates_width(), at the last build  // each particle's owner at the exchange (this rank for its own)
   // The halo's routes (route_halo): by rank, this rank's own particles whose records it sends
   // there, and the places of the copies it receives from there, both in the receiver's order.

@@ -250,7 +250,7 @@ void GhostMirrorBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
     if (factor == 0) continue;
     const Vec<D> a = factor * xij;
     ctx.acceleration[i] += a;
-    ctx.wall_force[j] -= P.m[i] * a;
+    if (ctx.halo.empty() || !ctx.halo[i]) ctx.wall_force[j] -= P.m[i] * a;  // a copy's reaction is its owner's
   }
 }
 

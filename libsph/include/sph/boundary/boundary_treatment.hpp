@@ -55,6 +55,9 @@ struct StageContext {
   /// pose->to_lab(initial_pose->to_body(x)).
   const RigidPose<D>* pose = nullptr;
   const RigidPose<D>* initial_pose = nullptr;
+  /// Over several ranks, each particle's halo flag (1: a copy of another rank's particle), empty
+  /// on one process: a load counts the fluid this rank owns (BoundaryTreatment::slots_per_rank).
+  std::span<const std::uint8_t> halo = {};
 };
 
 /// Geometry of a solid (wall or body) in D dimensions: the signed distance to its surface,
@@ -100,6 +103,11 @@ class BoundaryTreatment {
   /// particles keep no state beyond their fields, so a rank may hold any of them as its own or
   /// as a halo copy.
   virtual bool runs_distributed() const { return true; }
+  /// Whether its particles are slots that each rank fills anew for the fluid it holds (its own
+  /// particles and its copies) rather than particles of a place: over several ranks every rank
+  /// then keeps the whole set of them, none is sent or copied, a load counts only their pairs
+  /// with the rank's own fluid (StageContext::halo), and rank 0's are the ones gathered.
+  virtual bool slots_per_rank() const { return false; }
   /// How many neighbour sums deep update_virtual() reaches into the fluid: 0 where a virtual
   /// particle's fields come from its own state (an EOS of its own density, or not in the sums at
   /// all), 1 where they are taken from its fluid neighbours, 2 where from particles that were

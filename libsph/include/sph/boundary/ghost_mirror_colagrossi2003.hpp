@@ -50,7 +50,10 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
-  int virtual_depth() const override { return 1; }  // each image from its fluid particle
+  // Each image from its fluid particle, which over several ranks may be a copy: an own particle's
+  // neighbour image mirrors fluid up to 2h sqrt(2) away beside a wall, and further at a corner
+  // (a point mirror of a particle up to 2h from both walls), so two supports.
+  int virtual_depth() const override { return 2; }
   /// Never: a fluid particle in tension and its own image (p_g = p_i) would draw each other
   /// together across the wall; in the dam break particles crossed with the tension in the mirror
   /// pairs and none without (studies/near_wall/results.md, "Keeping the fluid out of the
@@ -59,9 +62,9 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   void before_neighbour_search(StageContext<D>& ctx) override;
   /// On a body (see the class comment); on a fixed wall the slots reach s/2 beyond the support.
   bool searches_every_step(bool on_body) const override { return on_body; }
-  /// Not yet: its slots are a pool of the boundary's particles handed to fluid particles, which a
-  /// rank would have to share with the ranks its fluid particles go to.
-  bool runs_distributed() const override { return false; }
+  /// Its slots are a pool of the boundary's particles handed to fluid particles: over several
+  /// ranks each rank keeps the whole pool and hands it to the fluid it holds.
+  bool slots_per_rank() const override { return true; }
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
   void add_fluid_forces(StageContext<D>& ctx) override;
