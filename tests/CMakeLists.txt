@@ -89,6 +89,10 @@ if(SPH_MPI)
                time_scheme=velocity_verlet_ab2 turbulence=sps)
   # The cylinder straddles the ranks' plane (the tank's middle) as it enters the water.
   sph_mpi_test("water_entry body across the ranks 2 ranks" 2 water_entry 800 1e-8 dx=0.02 body.diameter=0.11)
+  # ghost_mirror's slots on the body and walls, kept per rank (a halo one support too thin parts
+  # the runs by 2e-2 kg/m^3 within 30 steps).
+  sph_mpi_test("water_entry ghost_mirror body across the ranks 2 ranks" 2 water_entry 800 1e-8 dx=0.02
+               body.diameter=0.11 boundary=ghost_mirror)
   sph_mpi_test("dam_break_3d 2 ranks" 2 dam_break_3d 300 1e-8 dx=0.1)
   # A rank that hangs or dies while the others wait: the job ends within SPH_RANK_TIMEOUT with
   # the message (hangs), or through mpirun with a failure (dies), never a silent hang (TIMEOUT).
@@ -114,14 +118,10 @@ if(SPH_MPI)
   sph_mpi_app_test("dam_break app killed and resumed on 2 ranks" dam_break kill ${SPH_MPI_DAM_BREAK})
   sph_mpi_app_test("dam_break app bad input on 2 ranks" dam_break bad --set dx=-1)
   # ghost_mirror's slots are each rank's own (BoundaryTreatment::slots_per_rank): the checkpoint
-  # is compared without them, and a body with them is refused over several ranks.
+  # is compared without them.
   sph_mpi_app_test("dam_break ghost_mirror app 2 ranks against 1" dam_break ranks ${SPH_MPI_DAM_BREAK}
                    --set boundary=ghost_mirror)
   set_tests_properties("mpi: dam_break ghost_mirror app 2 ranks against 1" PROPERTIES ENVIRONMENT COMPARE_ARGS=--skip-kind=2)
-  sph_mpi_app_test("water_entry ghost_mirror body refused on 2 ranks" water_entry bad --set boundary=ghost_mirror
-                   --set dx=0.02)
-  set_tests_properties("mpi: water_entry ghost_mirror body refused on 2 ranks" PROPERTIES ENVIRONMENT
-                       "EXPECT=not yet on a body")
   sph_mpi_app_test("water_entry app 2 ranks against 1" water_entry ranks --set dx=0.02 --set body.diameter=0.11
                    --set end_time=0.1)
   sph_mpi_app_test("bench 2 ranks against 1" bench bench --steps 100)

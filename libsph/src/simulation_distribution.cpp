@@ -60,18 +60,10 @@ template <int D>
 void Simulation<D>::distribute(std::shared_ptr<Collective> ranks) {
   if (initialized_) throw std::logic_error("Simulation::distribute after initialize");
   if (!ranks) throw std::invalid_argument("Simulation::distribute: no ranks");
-  for (const auto& b : boundaries_) {
+  for (const auto& b : boundaries_)
     if (!b.treatment->runs_distributed())
       throw std::invalid_argument("boundary '" + b.name + "': the treatment '" + std::string(b.treatment->name()) +
                                   "' does not run over several ranks yet; run it on one process");
-    // Slots kept per rank on a moving body part from one process's run where the body crosses a
-    // rank's face (the water entry's cylinder: 2e-2 kg/m^3 within 30 steps), which is not
-    // understood yet: refused rather than run wrong.
-    if (b.rigid && b.treatment->slots_per_rank())
-      throw std::invalid_argument("body '" + b.name + "': the treatment '" + std::string(b.treatment->name()) +
-                                  "' runs over several ranks on fixed walls only, not yet on a body; run it on one "
-                                  "process");
-  }
   ranks_ = std::move(ranks);
   decomposition_ = Decomposition<D>(ranks_->size());
   slot_boundary_.assign(boundaries_.size(), 0);

@@ -50,10 +50,10 @@ class GhostMirrorBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::ghost; }
-  // Each image from its fluid particle, which over several ranks may be a copy: an own particle's
-  // neighbour image mirrors fluid up to 2h sqrt(2) away beside a wall, and further at a corner
-  // (a point mirror of a particle up to 2h from both walls), so two supports.
-  int virtual_depth() const override { return 2; }
+  // Each image from its fluid particle, which over several ranks may be a copy: an image within
+  // 2h of a fluid particle mirrors one within 2h sqrt(2) of it, beside a wall (both within 2h of
+  // it) as at a corner (both within the 2h square at the corner), so one support deeper.
+  int virtual_depth() const override { return 1; }
   /// Never: a fluid particle in tension and its own image (p_g = p_i) would draw each other
   /// together across the wall; in the dam break particles crossed with the tension in the mirror
   /// pairs and none without (studies/near_wall/results.md, "Keeping the fluid out of the
