@@ -178,6 +178,23 @@ bool Simulation<D>::keeps_neighbour_list() const {
 }
 
 template <int D>
+typename Simulation<D>::Motion Simulation<D>::motion_since_build() const {
+  const auto& P = particles_;
+  const std::size_t n = P.size();
+  Real d2max = 0, v2max = 0, v2fluid = 0;
+#pragma omp parallel reduction(max : d2max, v2max, v2fluid)
+  for (auto [i, end] = split_.range(n); i < end; ++i) {
+    d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
+    // A wall or body particle moves with its wall (v_wall); its v may be a treatment's own.
+    const bool fluid = P.kind[i] == Kind::fluid;
+    const Real v2 = fluid ? P.v[i].squaredNorm() : P.v_wall[i].squaredNorm();
+    v2max = std::max(v2max, v2);
+    if (fluid) v2fluid = std::max(v2fluid, v2);
+  }
+  return {d2max, v2max, v2fluid};
+}
+
+template <int D>
 bool Simulation<D>::neighbour_list_holds(std::optional<Real> d2max_known) const {
   // A list built from x_ref with radius 2h + s holds every pair closer than 2h as long as no
   // particle is more than s/2 from where it was: |x_i - x_j|_ref <= |x_i - x_j| + d_i + d_j.
@@ -191,18 +208,7 @@ bool Simulation<D>::neighbour_list_holds(std::optional<Real> d2max_known) const 
   const Real half_skin = Real(0.5) * settings_.neighbour_skin * kernel_.support_radius();
   const double lookahead = scheme_->list_lookahead();
   if (d2max_known && lookahead == 0) return std::sqrt(*d2max_known) <= half_skin;
-  const auto& P = particles_;
-  const std::size_t n = P.size();
-  Real d2max = 0, v2max = 0, v2fluid = 0;
-#pragma omp parallel reduction(max : d2max, v2max, v2fluid)
-  for (auto [i, end] = split_.range(n); i < end; ++i) {
-    d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
-    // A wall or body particle moves with its wall (v_wall); its v may be a treatment's own.
-    const bool fluid = P.kind[i] == Kind::fluid;
-    const Real v2 = fluid ? P.v[i].squaredNorm() : P.v_wall[i].squaredNorm();
-    v2max = std::max(v2max, v2);
-    if (fluid) v2fluid = std::max(v2fluid, v2);
-  }
+  const auto [d2max, v2max, v2fluid] = motion_since_build();
   if (lookahead == 0) return std::sqrt(d2max) <= half_skin;
   const Real vmax = std::sqrt(v2max);
   const double dt = settings_.adaptive_dt ? sound_dt(std::sqrt(double(v2fluid))) : settings_.dt;

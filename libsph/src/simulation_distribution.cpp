@@ -431,17 +431,9 @@ bool Simulation<D>::halo_holds() const {
   const auto& P = particles_;
   const std::size_t n = P.size();
   const bool usable = halo_routed_ && x_ref_.size() == n;
-  Real d2max = 0, v2max = 0, v2fluid = 0;
-  if (usable) {
-#pragma omp parallel reduction(max : d2max, v2max, v2fluid)
-    for (auto [i, end] = split_.range(n); i < end; ++i) {
-      d2max = std::max(d2max, (P.x[i] - x_ref_[i]).squaredNorm());
-      const bool fluid = P.kind[i] == Kind::fluid;
-      const Real v2 = fluid ? P.v[i].squaredNorm() : P.v_wall[i].squaredNorm();
-      v2max = std::max(v2max, v2);
-      if (fluid) v2fluid = std::max(v2fluid, v2);
-    }
-  }
+  Motion moved;
+  if (usable) moved = motion_since_build();
+  const auto [d2max, v2max, v2fluid] = moved;
   std::vector<double> m = {usable ? 0.0 : 1.0, double(d2max), double(v2max), double(v2fluid)};
   ranks_->max(m);
   if (m[0] > 0) return false;
@@ -595,6 +587,17 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
   if (count != N)
     throw std::logic_error("Simulation::gather: " + std::to_string(count) + " particles came for a whole set of " +
                            std::to_string(N));
+  whole->accel_ = std::move(accel);
+  whole->drho_ = std::move(drho);
+  whole->set_crossing_flags(flags);
+  whole->scheme_->restore(arrays, N);
+  gather_clock_and_bodies(whole);
+  whole->phase_times_ = phase_times_;
+  whole->builds_ = builds_;
+}
+
+template <int D>
+void Simulation<D>::gather_clock_and_bodies(Simulation<D>* whole) const {
   whole->time_ = time_;
   whole->step_ = step_;
   whole->dt_ = dt_;
@@ -603,14 +606,8 @@ void Simulation<D>::gather(Simulation<D>* whole) const {
     whole->boundaries_[b].initial_pose = boundaries_[b].initial_pose;
     whole->boundaries_[b].load = boundaries_[b].load;
   }
-  whole->accel_ = std::move(accel);
-  whole->drho_ = std::move(drho);
-  whole->set_crossing_flags(flags);
-  whole->scheme_->restore(arrays, N);
   for (std::size_t k = 0; k < drivers_.size() && k < whole->drivers_.size(); ++k)
     whole->drivers_[k]->restore_state(drivers_[k]->state());
-  whole->phase_times_ = phase_times_;
-  whole->builds_ = builds_;
 }
 
 template <int D>
@@ -654,16 +651,7 @@ void Simulation<D>::gather_state(Simulation<D>* whole) const {
   if (count != N)
     throw std::logic_error("Simulation::gather_state: " + std::to_string(count) + " particles came for a whole set of " +
                            std::to_string(N));
-  whole->time_ = time_;
-  whole->step_ = step_;
-  whole->dt_ = dt_;
-  for (std::size_t b = 0; b < boundaries_.size(); ++b) {
-    whole->boundaries_[b].pose = boundaries_[b].pose;
-    whole->boundaries_[b].initial_pose = boundaries_[b].initial_pose;
-    whole->boundaries_[b].load = boundaries_[b].load;
-  }
-  for (std::size_t k = 0; k < drivers_.size() && k < whole->drivers_.size(); ++k)
-    whole->drivers_[k]->restore_state(drivers_[k]->state());
+  gather_clock_and_bodies(whole);
 }
 
 #define SPH_DISTRIBUTION(D)                                                        \
@@ -682,6 +670,7 @@ void Simulation<D>::gather_state(Simulation<D>* whole) const {
   template void Simulation<D>::unpack(const std::vector<std::byte>&, const detail::RecordLayout&,          \
                                       const std::function<void(const detail::Record<D>&)>&) const;         \
   template void Simulation<D>::gather(Simulation<D>*) const;                        \
+  template void Simulation<D>::gather_clock_and_bodies(Simulation<D>*) const;   \
   template void Simulation<D>::gather_state(Simulation<D>*) const;
 SPH_DISTRIBUTION(2)
 SPH_DISTRIBUTION(3)

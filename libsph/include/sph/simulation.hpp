@@ -202,6 +202,9 @@ class Simulation {
   /// position, velocity, density and pressure, the clock and the bodies (the rest of `whole`'s
   /// fields stay as they were, so snapshots and checkpoints take gather()).
   void gather_state(Simulation<D>* whole) const;
+  /// What gather and gather_state copy besides the particles: the clock, the bodies' poses and
+  /// loads, and what their drivers keep.
+  void gather_clock_and_bodies(Simulation<D>* whole) const;
 
   /// Prepares the first step (neighbours, pressures, treatments' initial state). Call once after
   /// the particles are laid, or with restarted = true after the particles were read from a
@@ -277,6 +280,12 @@ class Simulation {
   void check_body_overlap(std::int32_t body) const;  // add_body's check against the earlier boundaries
   bool keeps_neighbour_list() const;  // a skin, and no treatment that searches every step
   bool neighbour_list_holds(std::optional<Real> d2max) const;
+  /// Since the list's build: the largest squared distance a particle has moved from x_ref_, the
+  /// largest squared speed (a wall or body particle's its wall's, v_wall) and the fluid's.
+  struct Motion {
+    Real d2max = 0, v2max = 0, v2fluid = 0;
+  };
+  Motion motion_since_build() const;
   void finish_step();  // after time_ += dt: treatments, Shepard, pressures, checks
   void after_density_update(double t);  // every treatment's hook once the densities moved
   void build_neighbour_list(bool permute);
