@@ -5,6 +5,8 @@
 #include <sph/simulation.hpp>
 #include <sph/turbulence.hpp>
 
+#include "pair_geometry.hpp"
+
 #include <Eigen/LU>
 
 #include <algorithm>
@@ -31,32 +33,14 @@ PairConstants wall_pair_constants(const Settings<D>& settings, const Kernel<D>& 
 }
 
 
-/// What the pair loop keeps of i's neighbours between the kernel's pass, the correction's pass
-/// and the sums' pass, so that the distance and the kernel factor are evaluated once per pair.
-/// Arrays, not a record per pair: the kernel factors of all pairs then vectorise.
-template <int D>
-struct PairGeometry {
-  std::vector<Vec<D>> xij;         ///< x_i - x_j
-  std::vector<Real> r2;            ///< |x_ij|^2
-  std::vector<Real> F;             ///< (dW/dr)/r of the plain kernel
-  std::vector<std::uint32_t> j;
-  /// Grows the arrays (to twice n) if they cannot hold n pairs.
-  void hold(std::size_t n) {
-    if (j.size() >= n) return;
-    xij.resize(2 * n);
-    r2.resize(2 * n);
-    F.resize(2 * n);
-    j.resize(2 * n);
-  }
-};
 
 /// The fluid's continuity and momentum sums with the kernel and the switches fixed at compile
 /// time, so the pair loop has no branch on them. With the kernel gradient correction, each fluid
 /// particle's matrix L_i is built from the same neighbours just before its sums (it needs only
 /// i's own neighbours), and stored in kgc for the bodies' reactions. With TURBULENCE the eddy
 /// stress's divergence sum_j m_j (tau_i / rho_i^2 + tau_j / rho_j^2) . grad_i W_ij is added
-/// (sph/turbulence.hpp: tau_rho2 from its pass, zero on wall particles; the plain gradient, so
-/// the pair term is antisymmetric and conserves momentum).
+/// (sph/turbulence.hpp: tau_rho2 from its pass, a virtual particle taking the fluid particle's
+/// own; the plain gradient, so the pair term is antisymmetric and conserves momentum).
 template <int D, KernelType K, bool KGC, bool DIFFUSION, bool HYDROSTATIC, bool TURBULENCE>
 void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
                 const Settings<D>& settings, const WorkSplit& split, WorkSplit::Stealing& chunks,
@@ -142,8 +126,10 @@ void fluid_sums(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Ker
           const Vec<D>& xij = xs[q];
           const Real r2 = r2s[q], F = Fs[q];
           Vec<D> grad = F * xij;
-          if constexpr (TURBULENCE) a.noalias() += P.m[j] * ((taui + tau_rho2[j]) * grad);  // plain gradient
           const bool fluid_j = P.kind[j] == Kind::fluid;
+          // A virtual particle carries the fluid particle's own stress (sph/turbulence.hpp), the
+          // plain gradient.
+          if constexpr (TURBULENCE) a.noalias() += P.m[j] * ((taui + (fluid_j ? tau_rho2[j] : taui)) * grad);
           if constexpr (KGC) {
             const Vec<D> corrected = L * grad;
             grad = (fluid_j || kgc_walls) ? corrected : grad;  // a select: fluid and wall neighbours alternate
@@ -203,7 +189,8 @@ void Simulation<D>::fluid_rates() {
   const bool turbulence = settings_.turbulence != Turbulence::off;
   // The eddy stress of every fluid particle first: the momentum sum of i reads its neighbours'.
   if (turbulence)
-    sph::turbulent_stress<D>(particles_, grid_, kernel_, settings_, split_, in_sums_, volume_, strain_, tau_rho2_);
+    sph::turbulent_stress<D>(particles_, grid_, kernel_, settings_, split_, fluid_chunks_, in_sums_, volume_, strain_,
+                             tau_rho2_);
   fluid_chunks_.prepare(split_, particles_.size(), omp_get_max_threads());
   if (kernel_.type() == KernelType::wendland_c2)
     fluid_sums_kgc<D, KernelType::wendland_c2>(kgc, turbulence, settings_.diffusion, particles_, grid_, kernel_,
@@ -319,8 +306,9 @@ void Simulation<D>::body_reactions(Boundary<D>& b) {
       const Real r2 = xij.squaredNorm();
       const Real F = kernel_.F(std::sqrt(r2));
       Vec<D> grad = F * xij;
-      // The eddy stress's pair term as fluid_sums adds it (plain gradient, tau_j = 0 here).
-      if (turbulence) f -= P.m[i] * P.m[j] * ((tau_rho2_[i] + tau_rho2_[j]) * grad);
+      // The eddy stress's pair term as fluid_sums adds it (plain gradient, the virtual particle
+      // carrying the fluid particle's stress).
+      if (turbulence) f -= P.m[i] * P.m[j] * (2 * tau_rho2_[i] * grad);
       if (kgc) grad = kgc_[i] * grad;
       const Vec<D> vij = P.v[i] - P.v[j];
       f -= P.m[i] * pair_acceleration<D>(k_wall, xij, r2, Real(1) / (r2 + k_wall.eta2), vij, grad, F, P.rho[i],

@@ -31,10 +31,13 @@
 /// ghost_mirror: the mirrored velocity of eq (12)). Not the wall velocity that some treatments
 /// put into the continuity equation instead (BoundaryTreatment::continuity_takes_wall_velocity):
 /// S is a viscous quantity, and the no-slip velocity is what carries the wall's shear into it.
-/// Wall and body particles carry no stress of their own (tau_j = 0): they enter the stress sum
-/// with the fluid particle's own tau_i / rho_i^2 only, so that term sums over a full support as in
-/// the interior, and the eddy stress adds no wall friction beyond the laminar term's. The body
-/// reactions take the same pair term, so a body's load stays the exact reaction.
+/// Wall and body particles carry the stress of the fluid particle they meet (tau_j = tau_i in the
+/// pair: a stress of zero normal gradient at the wall, as the walls carry the fluid's pressure):
+/// a uniform stress then sums to no force over a support cut by a wall. With tau_j = 0 instead,
+/// the stress's isotropic part (the 2/3 C_I dx^2 |S|^2 of sps, a pressure) and its normal
+/// components had nothing to balance them behind the wall and pushed the fluid into it. The
+/// body reactions take the same pair term, so a body's load stays the exact
+/// reaction.
 ///
 /// The divergence takes the plain kernel gradient even with the correction on: the pair term is
 /// then antisymmetric and the model conserves the fluid's linear momentum exactly.
@@ -78,13 +81,15 @@ inline Mat<D> stress_over_density(const Settings<D>& s, const Mat<D>& S) {
   return 2 * nu_t * S - isotropic * Mat<D>::Identity();
 }
 
-/// For every fluid particle i (by WorkSplit ranges, each i computed by one thread: the same bits
-/// for any thread count): its strain rate S_i into strain and tau_i / rho_i^2 into tau_rho2; the
-/// other particles get zeros. volume holds m / rho of every particle, in_sums which particles
-/// enter the fluid's sums (Simulation's flags).
+/// For every fluid particle i (over split's ranges, chunks of which a finished thread takes from a
+/// slower one; each i computed by one thread: the same bits for any thread count): its strain
+/// rate S_i into strain and tau_i / rho_i^2 into tau_rho2; the other particles get zeros. volume
+/// holds m / rho of every particle, in_sums which particles enter the fluid's sums (Simulation's
+/// flags). chunks is prepared here; the pass records no time into split (the fluid sums do).
 template <int D>
 void turbulent_stress(const ParticleSet<D>& P, const NeighbourGrid<D>& grid, const Kernel<D>& kernel,
-                      const Settings<D>& settings, const WorkSplit& split, const std::vector<std::uint8_t>& in_sums,
-                      const std::vector<Real>& volume, std::vector<Mat<D>>& strain, std::vector<Mat<D>>& tau_rho2);
+                      const Settings<D>& settings, const WorkSplit& split, WorkSplit::Stealing& chunks,
+                      const std::vector<std::uint8_t>& in_sums, const std::vector<Real>& volume,
+                      std::vector<Mat<D>>& strain, std::vector<Mat<D>>& tau_rho2);
 
 }  // namespace sph
