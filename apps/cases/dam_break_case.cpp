@@ -1,4 +1,5 @@
 #include "cases/dam_break_case.hpp"
+#include "framework/energy_series.hpp"
 
 #include <sph/boundary/registry.hpp>
 #include <sph/geometry.hpp>
@@ -113,7 +114,7 @@ CaseDefinition<2> dam_break_case() {
     TimeSeriesSpec<2> walls{"walls.csv", {"inside_walls"}, [](const Simulation<2>& sim) {
                               return std::vector<double>{double(sim.entered())};
                             }};
-    std::vector<TimeSeriesSpec<2>> series{front, walls};
+    std::vector<TimeSeriesSpec<2>> series{front, walls, kinetic_energy_series<2>()};
     if (p.boolean("wall_loads")) {
       // Per metre of depth. Fx_right: the sum of the horizontal forces on the wall particles
       // beyond x = L (the right wall, its corners included); Fx_tank: on every wall particle;

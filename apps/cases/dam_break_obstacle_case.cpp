@@ -1,4 +1,5 @@
 #include "cases/dam_break_obstacle_case.hpp"
+#include "framework/energy_series.hpp"
 
 #include <sph/boundary/registry.hpp>
 
@@ -103,7 +104,7 @@ CaseDefinition<2> dam_break_obstacle_case() {
                                 if (sim.boundaries()[b].name == "obstacle") obstacle = std::int32_t(b);
                               return std::vector<double>{double(sim.entered()), double(sim.entered(obstacle))};
                             }};
-    return std::vector<TimeSeriesSpec<2>>{walls};
+    return std::vector<TimeSeriesSpec<2>>{walls, kinetic_energy_series<2>()};
   };
   def.figures = [](const ParameterSet& p, const std::filesystem::path& dir) {
     const double Ho = p.real("obstacle.height");

@@ -1,4 +1,5 @@
 #include "cases/still_water_case.hpp"
+#include "framework/energy_series.hpp"
 
 #include <sph/geometry.hpp>
 #include <sph/settle.hpp>
@@ -94,16 +95,9 @@ CaseDefinition<2> still_water_case() {
                               return std::vector<double>{double(sim.entered()),
                                                          n ? std::sqrt(sum / double(n)) : 0.0, floor / (0.5 * L)};
                             }};
-    // The fluid's kinetic energy per metre of depth, sum m v^2 / 2: still water that stays still
-    // lets it decay after the start-up (docs/reliability.md: 20 s of settled still water).
-    TimeSeriesSpec<2> energy{"energy.csv", {"kinetic_energy"}, [](const Simulation<2>& sim) {
-                               const auto& P = sim.particles();
-                               double e = 0;
-                               for (std::size_t i = 0; i < P.size(); ++i)
-                                 if (P.kind[i] == Kind::fluid) e += 0.5 * double(P.m[i]) * double(P.v[i].squaredNorm());
-                               return std::vector<double>{e};
-                             }};
-    return std::vector<TimeSeriesSpec<2>>{walls, energy};
+    // Still water that stays still lets its kinetic energy decay after the start-up
+    // (docs/reliability.md: 20 s of settled still water).
+    return std::vector<TimeSeriesSpec<2>>{walls, kinetic_energy_series<2>()};
   };
   return def;
 }
