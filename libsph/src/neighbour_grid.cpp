@@ -137,9 +137,11 @@ void NeighbourGrid<D>::build(const std::vector<Vec<D>>& x, Real radius) {
 }
 
 template <int D>
-void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
+void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x, std::span<const std::uint8_t> role) {
   const std::size_t n = x.size();
   if (n != cell_of_.size()) throw std::logic_error("NeighbourGrid::build_list: positions differ from the bin's");
+  if (!role.empty() && role.size() != n) throw std::logic_error("NeighbourGrid::build_list: a role per particle");
+  const std::uint8_t* const roles = role.empty() ? nullptr : role.data();
   const Real radius = radius_;
   const Real r2max = radius * radius;
   const int nthreads = omp_get_max_threads();
@@ -186,6 +188,7 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
       const std::int64_t x_lo = std::max<std::int64_t>(k[0] - 1, 0);
       const std::int64_t x_hi = std::min<std::int64_t>(k[0] + 1, n0 - 1);
       const std::size_t before = used;
+      const bool lists_all = !roles || (roles[i] & 1);
       // Iterate the 3^(D-1) rows of cells; each row of three cells along the fastest axis is
       // contiguous in sorted_.
       constexpr int rows = D == 2 ? 3 : 9;
@@ -212,10 +215,18 @@ void NeighbourGrid<D>::build_list(const std::vector<Vec<D>>& x) {
         // About a third of the candidates are kept, in no predictable pattern: every candidate is
         // written and the fill advances only if it is a neighbour, so the loop has no branch to
         // mispredict (a branch kept one time in three at random mispredicts on most candidates).
-        for (std::uint32_t s = jb; s < je; ++s) {
-          const std::uint32_t j = sorted_[s];
-          out[used] = j;
-          used += static_cast<std::size_t>((j != i) & ((x[j] - xi).squaredNorm() < r2max));
+        if (lists_all) {
+          for (std::uint32_t s = jb; s < je; ++s) {
+            const std::uint32_t j = sorted_[s];
+            out[used] = j;
+            used += static_cast<std::size_t>((j != i) & ((x[j] - xi).squaredNorm() < r2max));
+          }
+        } else {
+          for (std::uint32_t s = jb; s < je; ++s) {
+            const std::uint32_t j = sorted_[s];
+            out[used] = j;
+            used += static_cast<std::size_t>((j != i) & ((x[j] - xi).squaredNorm() < r2max) & ((roles[j] >> 1) & 1));
+          }
         }
       }
       cnt[i - begin] = static_cast<std::uint32_t>(used - before);

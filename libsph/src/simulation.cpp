@@ -295,7 +295,7 @@ void Simulation<D>::build_neighbour_list(bool permute) {
     binned = false;  // nothing to tell whether the hook moved a particle
   }
   if (!binned) grid_.bin(particles_.x, radius, split_);
-  grid_.build_list(particles_.x);
+  grid_.build_list(particles_.x, list_role_);
   // The work of a fluid particle in the pair sums grows with its neighbours; a wall particle's
   // is a few array updates.
   // Over several ranks the copies far from this rank's region are read, not summed.
@@ -330,6 +330,10 @@ void Simulation<D>::assign_roles() {
   constexpr std::size_t kinds = 4;  // Kind's values
   std::vector<std::array<std::uint8_t, kinds>> sums(boundaries_.size());
   std::vector<std::uint8_t> evolves(boundaries_.size());
+  // List roles (NeighbourGrid::build_list): a fluid particle lists every neighbour and is listed
+  // by all; a virtual particle lists its fluid neighbours alone, unless its treatment reads more.
+  std::vector<std::array<std::uint8_t, kinds>> lists(boundaries_.size());
+  list_role_.resize(n);
   for (std::size_t b = 0; b < boundaries_.size(); ++b) {
     const auto& t = *boundaries_[b].treatment;
     const bool tension = settings_.wall_tension && t.fluid_tension_enters();
@@ -337,6 +341,7 @@ void Simulation<D>::assign_roles() {
     for (std::size_t k = 0; k < kinds; ++k)
       sums[b][k] = t.in_fluid_sums(static_cast<Kind>(k)) ? std::uint8_t((tension ? 1 : 3) | wall_velocity) : 0;
     evolves[b] = t.evolves_density() ? 1 : 0;
+    for (std::size_t k = 0; k < kinds; ++k) lists[b][k] = t.lists_every_neighbour(static_cast<Kind>(k)) ? 1 : 0;
     boundaries_[b].members.clear();
   }
   for (std::size_t i = 0; i < n; ++i) {
@@ -344,12 +349,14 @@ void Simulation<D>::assign_roles() {
     if (k == Kind::fluid) {
       in_sums_[i] = 1;
       evolves_rho_[i] = 1;
+      list_role_[i] = 3;
       continue;
     }
     const auto b = static_cast<std::size_t>(particles_.body[i]);
     boundaries_.at(b).members.push_back(static_cast<std::uint32_t>(i));
     in_sums_[i] = sums[b][static_cast<std::size_t>(k)];
     evolves_rho_[i] = evolves[b];
+    list_role_[i] = lists[b][static_cast<std::size_t>(k)];
   }
 }
 

@@ -201,6 +201,33 @@ TEST_CASE("neighbours: grid equals brute force in 3D", "[neighbours]") {
   check_against_brute_force<3>(2024u, 2500, 800);
 }
 
+TEST_CASE("neighbours: a particle without role bit 0 lists only the neighbours with bit 1, in order", "[neighbours]") {
+  // build_list's roles (Simulation: fluid 3, a wall particle 0 or, where its treatment reads
+  // virtual neighbours, 1): the filtered list is the full one with the others taken out, in the
+  // full list's order, and the listing particles' lists are unchanged.
+  const auto x = point_set<3>(99u, 2000, 500);
+  const Real radius = Real(0.1);
+  std::vector<std::uint8_t> role(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) role[i] = std::uint8_t(i % 3 == 0 ? 3 : (i % 7 == 1 ? 1 : 0));
+  NeighbourGrid<3> full, filtered;
+  full.build(x, radius);
+  filtered.bin(x, radius);
+  filtered.build_list(x, role);
+  std::size_t lists_checked = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<std::uint32_t> expected;
+    for (std::uint32_t j : full.neighbours(i))
+      if ((role[i] & 1) || (role[j] & 2)) expected.push_back(j);
+    const auto got = filtered.neighbours(i);
+    REQUIRE(std::vector<std::uint32_t>(got.begin(), got.end()) == expected);
+    lists_checked += (role[i] & 1) ? 0 : 1;
+  }
+  CHECK(lists_checked > 1000);
+  CHECK(filtered.pair_count() < full.pair_count());
+  const std::vector<std::uint8_t> wrong(3, 3);
+  CHECK_THROWS_AS(filtered.build_list(x, wrong), std::logic_error);
+}
+
 TEST_CASE("neighbours: degenerate inputs (empty, one point, all points equal, on a line)", "[neighbours]") {
   NeighbourGrid<2> grid;
   grid.build({}, Real(0.1));

@@ -501,7 +501,8 @@ TEST_CASE("simulation: a neighbour list with a skin holds every pair in the supp
     for (int stage = 0; stage < 2; ++stage)
       for (std::size_t i = 0; i < n; ++i)
         for (std::size_t j = 0; j < n; ++j) {
-          if (i == j) continue;
+          // A wall particle lists its fluid neighbours alone (BoundaryTreatment::lists_every_neighbour).
+          if (i == j || (kind[i] != sph::Kind::fluid && kind[j] != sph::Kind::fluid)) continue;
           auto at = [&](std::size_t q) { return kind[q] == sph::Kind::fluid && stage == 1 ? Vec<2>(x[q] + half * v[q]) : x[q]; };
           if ((at(i) - at(j)).norm() >= support) continue;
           missing += !std::binary_search(list[i].begin(), list[i].end(), static_cast<std::uint32_t>(j));
@@ -537,7 +538,8 @@ TEST_CASE("simulation: velocity Verlet's neighbour list holds every pair where i
       std::vector<std::uint32_t> list(nb.begin(), nb.end());
       std::sort(list.begin(), list.end());
       for (std::size_t j = 0; j < P.size(); ++j)
-        if (i != j && (P.x[i] - P.x[j]).norm() < support)
+        if (i != j && (P.kind[i] == sph::Kind::fluid || P.kind[j] == sph::Kind::fluid) &&
+            (P.x[i] - P.x[j]).norm() < support)
           missing += !std::binary_search(list.begin(), list.end(), static_cast<std::uint32_t>(j));
     }
   }

@@ -42,8 +42,12 @@ class NeighbourGrid {
   /// positions anew would give, without a second pass over them.
   void follow_binned_order();
   /// The neighbour list of x, which must be the positions of the last bin (or their permutation
-  /// by binned_order() after follow_binned_order()).
-  void build_list(const std::vector<Vec<D>>& x);
+  /// by binned_order() after follow_binned_order()). role, one byte per particle (optional):
+  /// bit 0, the particle lists every neighbour; bit 1, it is listed by every particle. A
+  /// particle without bit 0 lists only its neighbours with bit 1, in the same order (Simulation:
+  /// a wall particle lists its fluid neighbours alone unless its treatment reads others). Empty:
+  /// every particle lists every neighbour.
+  void build_list(const std::vector<Vec<D>>& x, std::span<const std::uint8_t> role = {});
 
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};

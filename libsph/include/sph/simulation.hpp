@@ -289,7 +289,7 @@ class Simulation {
   void finish_step();  // after time_ += dt: treatments, Shepard, pressures, checks
   void after_density_update(double t);  // every treatment's hook once the densities moved
   void build_neighbour_list(bool permute);
-  void assign_roles();  // in_sums_, evolves_rho_ and the boundaries' members, in the current order
+  void assign_roles();  // in_sums_, evolves_rho_, list_role_, the boundaries' members, in the current order
   /// The rates at time t. fluid_pressures_set: the caller has just made p = EOS(rho) for every
   /// fluid particle (a kick, in its own pass), so the pass that would make them is skipped.
   void evaluate_rates(double t, bool fluid_pressures_set = false);
@@ -342,6 +342,7 @@ class Simulation {
   std::vector<Real> drho_;
   std::vector<std::uint8_t> in_sums_;       // neighbour takes part in the fluid's sums
   std::vector<std::uint8_t> evolves_rho_;   // density integrated in time
+  std::vector<std::uint8_t> list_role_;     // NeighbourGrid::build_list's role of each particle
   std::vector<Real> p_rho2_;                // p / rho^2
   std::vector<Real> volume_;                // m / rho
   std::vector<Mat<D>> kgc_;                 // kernel gradient correction matrices L_i

@@ -78,6 +78,12 @@ class BoundaryTreatment {
   /// Whether virtual particles of kind k are neighbours in the fluid's continuity and momentum
   /// sums (eqs 5, 6).
   virtual bool in_fluid_sums(Kind k) const = 0;
+  /// Whether this treatment's particles of kind k read neighbours other than fluid particles
+  /// from the neighbour list (coupled_dynamic's ghosts read their body's repulsive particles).
+  /// The other virtual particles' lists hold their fluid neighbours alone: what every treatment
+  /// reads of them (StageContext::fluid_neighbours), and in 3D a wall particle's wall neighbours
+  /// would be most of its list.
+  virtual bool lists_every_neighbour(Kind /*k*/) const { return false; }
   /// Whether the density of this treatment's particles is integrated in time (from density_rates).
   virtual bool evolves_density() const { return false; }
   /// Whether a fluid particle's tension (p < 0) may enter its pair terms with this treatment's

@@ -72,6 +72,8 @@ class CoupledDynamicBoundary final : public BoundaryTreatment<D> {
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
   bool in_fluid_sums(Kind k) const override { return k == Kind::repulsive || k == Kind::ghost; }
+  /// The ghosts interpolate from the fluid and their body's repulsive particles (section 4).
+  bool lists_every_neighbour(Kind k) const override { return k == Kind::ghost; }
   int virtual_depth() const override { return 2; }  // ghosts from the fluid and the repulsive line, itself from the fluid
   void initialize(StageContext<D>& ctx) override { update_virtual(ctx); }
   void update_virtual(StageContext<D>& ctx) override;
