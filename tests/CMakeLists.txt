@@ -136,5 +136,13 @@ if(SPH_MPI)
     set_tests_properties("mpi: python sph.run 2 ranks against 1" PROPERTIES LABELS mpi PROCESSORS 2
                          PASS_REGULAR_EXPRESSION "\nok\n" TIMEOUT 900
                          ENVIRONMENT "PYTHONPATH=${SPH_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1")
+    # sph.Simulation2D, a script of one's own: its body across the ranks' plane, a checkpoint
+    # written on the ranks and read back, probes and body states the same on every rank.
+    add_test(NAME "mpi: python Simulation2D 2 ranks against 1" COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/app_runs.sh
+             ${SPH_MPIEXEC} ${SPH_PYTHON_INTERPRETER} ${CMAKE_CURRENT_BINARY_DIR}/mpi_runs/python_simulation python
+             ${CMAKE_CURRENT_SOURCE_DIR}/mpi/python_simulation.py)
+    set_tests_properties("mpi: python Simulation2D 2 ranks against 1" PROPERTIES LABELS mpi PROCESSORS 2
+                         PASS_REGULAR_EXPRESSION "\nok\n" TIMEOUT 900
+                         ENVIRONMENT "PYTHONPATH=${SPH_PYTHON_MODULE_DIR};PYTHONDONTWRITEBYTECODE=1")
   endif()
 endif()

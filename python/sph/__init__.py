@@ -439,7 +439,9 @@ class _Simulation:
         self._core.set_hydrostatic(float(surface))
 
     def initialize(self) -> None:
-        """Prepares the first step (step() and run_until() call it when needed)."""
+        """Prepares the first step (step() and run_until() call it when needed). Started by
+        mpirun over several ranks, splits the case among them: every rank builds it alike, and
+        from here on each holds its own region (see ``root``)."""
         self._core.initialize()
 
     # Stepping
@@ -457,8 +459,13 @@ class _Simulation:
     step_count = property(lambda self: self._core.step_count)
     last_dt = property(lambda self: self._core.last_dt)
     failure = property(lambda self: self._core.failure)
-    size = property(lambda self: self._core.size)
+    size = property(lambda self: self._core.size,
+                    doc="particles this process holds (over several ranks: its own and its copies of the others')")
     fluid_count = property(lambda self: self._core.fluid_count)
+    own_count = property(lambda self: self._core.own_count,
+                         doc="this rank's own particles (all of them on one process); the ranks' own_count sum to the whole")
+    root = property(lambda self: self._core.root,
+                    doc="whether this process is rank 0, the one that writes files (True on one process)")
     boundary_names = property(lambda self: self._core.boundary_names)
 
     @property
@@ -479,7 +486,9 @@ class _Simulation:
         """A zero-copy NumPy view of one particle field: ``x``, ``v``, ``normal`` (n x D, float64),
         ``rho``, ``p``, ``m`` (n, float64), ``kind`` (n, uint8: 0 fluid, 1 repulsive, 2 ghost,
         3 dynamic), ``body`` (n, int32: -1 fluid, else the boundary index), ``id`` (n, uint32:
-        stable over reorders). Valid until the next step(), run_until(), fill_*() or add_*():
+        stable over reorders), ``own`` (n, bool, a copy: whether this rank owns the particle;
+        over several ranks the fields are this rank's particles and its copies of its
+        neighbours', all True on one process). Valid until the next step(), run_until(), fill_*() or add_*():
         a step reorders the particles (by cell) and adding particles may move the arrays, and a
         view then shows stale or freed memory. Writable: a change between steps is seen by the
         next step. Take ``.copy()`` to keep values."""
@@ -498,23 +507,29 @@ class _Simulation:
         """Copies of every field, safe to keep across steps."""
         return {k: self.field(k).copy() for k in ("x", "v", "rho", "p", "m", "kind", "body", "id")}
 
+    own = property(lambda self: self.field("own"), doc="this rank's own particles (bool copy; see field())")
+
     def probe(self, points) -> np.ndarray:
-        """Pressure at each point (Shepard average over fluid particles; 0 where none is within 2h)."""
+        """Pressure at each point (Shepard average over fluid particles; 0 where none is within 2h).
+        Over several ranks every rank calls it alike and gets the same values."""
         pts = np.atleast_2d(np.asarray(points, dtype=float))
         return np.array(self._core.probe(pts.tolist()))
 
     # Files
     def write_snapshot(self, path: os.PathLike) -> None:
-        """An HDF5 snapshot of the particles (the apps' snapshots/step_*.h5 format)."""
+        """An HDF5 snapshot of the particles (the apps' snapshots/step_*.h5 format). Over several
+        ranks every rank calls it alike and rank 0 writes the whole run."""
         self._core.write_snapshot(os.fspath(path))
 
     def write_checkpoint(self, path: os.PathLike) -> None:
-        """The exact state (particles, clock, bodies' poses, Bullet's contacts) as HDF5."""
+        """The exact state (particles, clock, bodies' poses, Bullet's contacts) as HDF5. Over
+        several ranks every rank calls it alike and rank 0 writes the whole run, which any
+        number of ranks reads back."""
         self._core.write_checkpoint(os.fspath(path))
 
     def read_checkpoint(self, path: os.PathLike) -> None:
         """Continues from a checkpoint: call on a simulation built as the one that wrote it,
-        before its first step."""
+        before its first step (on any number of ranks, every rank alike)."""
         self._core.read_checkpoint(os.fspath(path))
 
     def __repr__(self) -> str:

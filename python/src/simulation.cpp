@@ -28,6 +28,8 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stdexcept>
@@ -92,13 +94,14 @@ struct Body {
 template <int D>
 class PySimulation {
  public:
+  /// Started by mpirun over several ranks (interpreter_ranks), the simulation runs over all of
+  /// them: every rank builds the whole case alike, initialize() splits it among them, and the
+  /// calls that read or write the whole state are collective (docs/python.md). `whole` builds
+  /// the copy rank 0 gathers that state into, on one process.
   PySimulation(const std::vector<std::string>& sets, const std::optional<std::vector<double>>& lo,
-               const std::optional<std::vector<double>>& hi) {
-    // Each rank would run the whole simulation and write the same files: refused, not repeated.
-    if (const auto ranks = interpreter_ranks())
-      throw py::value_error("sph.Simulation" + std::to_string(D) + "D runs on one process, and this interpreter is rank " +
-                            std::to_string(ranks->rank()) + " of " + std::to_string(ranks->size()) +
-                            ": run it without mpirun, or run a shipped case over the ranks with sph.run");
+               const std::optional<std::vector<double>>& hi, bool whole = false)
+      : sets_(sets), lo_(lo), hi_(hi) {
+    if (!whole) ranks_ = interpreter_ranks();
     app::SolverDefaults defaults;
     app::declare_solver_keys(keys_, D, defaults);
     for (const auto& s : sets) keys_.set_override(s);
@@ -128,6 +131,7 @@ class PySimulation {
     auto tr = treatment(t, options, app::treatment_options(keys_));
     const auto i = sim_->add_boundary(name, std::move(tr), solid);
     solids_.push_back(solid);
+    record([=](PySimulation& w) { w.add_wall(name, solid, t, options); });
     return i;
   }
 
@@ -140,6 +144,7 @@ class PySimulation {
   }
 
   void add_static_box(const std::vector<double>& lo, const std::vector<double>& hi) {
+    record([=](PySimulation& w) { w.add_static_box(lo, hi); });
     coupled();
     std::array<double, 3> l{0, 0, 0}, h{0, 0, 0};
     const auto a = vec<D>(lo, "lo"), b = vec<D>(hi, "hi");
@@ -157,6 +162,10 @@ class PySimulation {
                          const std::optional<std::vector<double>>& omega, const std::optional<std::string>& treatment_name,
                          const std::optional<py::dict>& options, std::optional<py::function> pose) {
     not_started("add_rigid_body");
+    record([=](PySimulation& w) {
+      w.add_rigid_body(name, shape, size, radius, vertices, mass, density, inertia, centre, rotation, velocity, omega,
+                       treatment_name, options, pose);
+    });
     const bool kinematic = bool(pose);
     // Geometry: the Bullet shape about the centre of mass, the solid in the lab frame, the area
     // (2D, per metre of depth) or volume, and the polar moment (2D polygons).
@@ -367,22 +376,33 @@ class PySimulation {
 
   std::size_t fill_box(const std::vector<double>& lo, const std::vector<double>& hi) {
     not_started("fill_box");
+    record([=](PySimulation& w) { w.fill_box(lo, hi); });
     return sph::fill_box<D>(sim_->particles(), settings_, vec<D>(lo, "lo"), vec<D>(hi, "hi"), solid_pointers());
   }
 
   std::size_t fill_polygon(const std::vector<std::vector<double>>& region) {
     not_started("fill_polygon");
+    record([=](PySimulation& w) { w.fill_polygon(region); });
     if constexpr (D == 2) return sph::fill_polygon(sim_->particles(), settings_, polygon(region), solid_pointers());
     else throw py::value_error("fill_polygon is 2D only");
   }
 
-  void set_hydrostatic(double surface) { sph::set_hydrostatic<D>(sim_->particles(), settings_, Real(surface)); }
+  void set_hydrostatic(double surface) {
+    record([=](PySimulation& w) { w.set_hydrostatic(surface); });
+    sph::set_hydrostatic<D>(sim_->particles(), settings_, Real(surface));
+  }
 
+  /// Collective over the ranks: splits the case among them (Simulation::distribute) and
+  /// prepares the first step.
   void initialize() {
     if (started_) throw py::value_error("initialize: the simulation is already initialized");
+    split_among_ranks();
     sim_->initialize();
     started_ = true;
   }
+
+  /// This interpreter's rank and the job's size ((0, 1) on one process).
+  bool root() const { return !ranks_ || ranks_->rank() == 0; }
 
   /// Steps until time t (or n steps), the GIL released; Ctrl-C and a Python error in pose(t) or
   /// progress stop at the next step.
@@ -393,23 +413,37 @@ class PySimulation {
     double last = wall();
     {
       py::gil_scoped_release release;
+      // Over several ranks every decision to stop, or to call progress, is taken by all ranks
+      // together after each step (one reduction): a rank that left the loop alone would leave the
+      // others waiting in the next step's exchange.
+      bool stop = false;
       while ((max_steps < 0 || done < max_steps) && sim_->time() < until - 1e-12) {
         try {
           sim_->step();
+          ++done;
         } catch (const std::exception&) {
-          if (error_->has_error()) break;
-          throw;
+          if (!error_->has_error()) throw;
+          stop = true;
         }
-        ++done;
-        if (sim_->failure() || error_->interrupted()) break;
-        if (progress && wall() - last >= every) {
+        if (sim_->failure()) break;  // decided over the ranks (Simulation::step)
+        stop = stop || error_->interrupted();
+        bool due = progress && wall() - last >= every;
+        if (ranks_) {
+          std::vector<double> flags = {stop ? 1.0 : 0.0, due && root() ? 1.0 : 0.0};
+          ranks_->max(flags);  // rank 0's clock decides when progress is called
+          stop = flags[0] > 0;
+          due = progress && flags[1] > 0;
+        }
+        if (stop) break;
+        if (due) {
           last = wall();
           py::gil_scoped_acquire gil;
           try {
             (*progress)(sim_->time(), sim_->step_count());
           } catch (py::error_already_set& e) {
             error_->keep(e);
-            break;
+            stop = true;
+            if (!ranks_) break;  // over ranks: at the next step's reduction, with the others
           }
         }
       }
@@ -443,28 +477,56 @@ class PySimulation {
     return d;
   }
 
-  std::vector<double> probe(const std::vector<std::vector<double>>& points) const {
+  /// Collective over the ranks (the whole state gathered on rank 0, which probes it and sends
+  /// the values to every rank): the same values on every rank, as on one process.
+  std::vector<double> probe(const std::vector<std::vector<double>>& points) {
     std::vector<Vec<D>> p;
     for (const auto& q : points) p.push_back(vec<D>(q, "probe point"));
-    const auto v = probe_pressures<D>(std::as_const(*sim_).particles(), sim_->kernel(), p, sim_->split());
-    return std::vector<double>(v.begin(), v.end());
+    if (started_ && ranks_) sim_->gather_state(whole_sim());
+    std::vector<double> out;
+    if (root()) {
+      const Simulation<D>& from = started_ && ranks_ ? *whole_sim() : *sim_;
+      const auto v = probe_pressures<D>(from.particles(), from.kernel(), p, from.split());
+      out.assign(v.begin(), v.end());
+    }
+    if (started_ && ranks_) {
+      // As text: the values' bits, from rank 0 to every rank.
+      std::string bytes(out.size() * sizeof(double), '\0');
+      if (root()) std::memcpy(bytes.data(), out.data(), bytes.size());
+      bytes = ranks_->broadcast(bytes, 0);
+      out.resize(bytes.size() / sizeof(double));
+      std::memcpy(out.data(), bytes.data(), bytes.size());
+    }
+    return out;
   }
 
-  void write_snapshot(const std::string& file) const {
-    io::write_snapshot<D>(file, sim_->particles(), sim_->time(), sim_->step_count());
+  /// Collective over the ranks: rank 0 writes the whole state, gathered.
+  void write_snapshot(const std::string& file) {
+    if (started_ && ranks_) sim_->gather(whole_sim());
+    if (!root()) return;
+    const Simulation<D>& from = started_ && ranks_ ? *whole_sim() : *sim_;
+    io::write_snapshot<D>(file, from.particles(), from.time(), from.step_count());
   }
-  void write_checkpoint(const std::string& file) const {
+  void write_checkpoint(const std::string& file) {
     if (!started_) throw py::value_error("write_checkpoint: initialize (or step) first");
-    io::write_simulation_checkpoint<D>(file, *sim_);
+    if (ranks_) sim_->gather(whole_sim());
+    if (root()) io::write_simulation_checkpoint<D>(file, ranks_ ? *whole_sim() : *sim_);
+    if (ranks_) ranks_->broadcast(std::string(), 0);  // no rank reads the file before it is written
   }
-  /// Reads a checkpoint into this simulation, built as for the run that wrote it, and
-  /// initializes it from there.
+  /// Reads a checkpoint into this simulation, built as for the run that wrote it (on any number
+  /// of ranks: it holds the whole run), and initializes it from there. Collective.
   void read_checkpoint(const std::string& file) {
     not_started("read_checkpoint");
+    split_among_ranks();  // each rank then keeps its own region of what it reads
     io::read_simulation_checkpoint<D>(file, *sim_);
     sim_->initialize(true);
     started_ = true;
   }
+
+  /// Whether particle i is this rank's own (not a copy of another rank's): every particle on
+  /// one process.
+  bool is_own(std::size_t i) const { return sim_->is_own(i); }
+  std::size_t own_count() const { return sim_->owned_count(); }
 
   bool started() const { return started_; }
 
@@ -488,6 +550,32 @@ class PySimulation {
     return out;
   }
 
+  /// Keeps a building call for rank 0's copy of the whole case (over several ranks only).
+  void record(std::function<void(PySimulation&)> call) {
+    if (ranks_ && ranks_->rank() == 0) setup_.push_back(std::move(call));
+  }
+  /// Over several ranks: rank 0 builds the whole case again, as the calls made it, to gather
+  /// the run into (the apps' runner does the same from the case's keys); then every rank keeps
+  /// its own region.
+  void split_among_ranks() {
+    if (!ranks_) return;
+    if (ranks_->rank() == 0) {
+      whole_ = std::make_unique<PySimulation>(sets_, lo_, hi_, true);
+      for (const auto& call : setup_) call(*whole_);
+    }
+    try {
+      sim_->distribute(ranks_);
+    } catch (const std::invalid_argument& e) {
+      throw app::CaseError(std::string(e.what()) + " (" + std::to_string(ranks_->size()) + " ranks here)");
+    }
+  }
+  Simulation<D>* whole_sim() const { return whole_ ? &whole_->sim() : nullptr; }
+
+  std::vector<std::string> sets_;
+  std::optional<std::vector<double>> lo_, hi_;
+  std::shared_ptr<Collective> ranks_;
+  std::vector<std::function<void(PySimulation&)>> setup_;
+  std::unique_ptr<PySimulation> whole_;  // rank 0 of several: the whole run, gathered
   app::ParameterSet keys_;
   Settings<D> settings_;
   std::unique_ptr<Simulation<D>> sim_;
@@ -564,6 +652,8 @@ void bind_dimension(py::module_& m, const char* name, const char* solid_name, co
            py::arg("every") = 1.0)
       .def("body_state", &S::body_state, py::arg("body"))
       .def("probe", &S::probe, py::arg("points"))
+      .def_property_readonly("root", &S::root)
+      .def_property_readonly("own_count", &S::own_count)
       .def("write_snapshot", &S::write_snapshot, py::arg("file"))
       .def("write_checkpoint", &S::write_checkpoint, py::arg("file"))
       .def("read_checkpoint", &S::read_checkpoint, py::arg("file"))
@@ -613,7 +703,14 @@ void bind_dimension(py::module_& m, const char* name, const char* solid_name, co
         if (field == "kind") return view(P.kind, {n}, {1}, self, py::dtype::of<std::uint8_t>());
         if (field == "body") return view(P.body, {n}, {4}, self, py::dtype::of<std::int32_t>());
         if (field == "id") return view(P.id, {n}, {4}, self, py::dtype::of<std::uint32_t>());
-        throw py::value_error("no particle field '" + field + "' (x, v, rho, p, m, kind, body, id, normal)");
+        if (field == "own") {
+          // A copy, not a view: whether each particle is this rank's own (all of them on one process).
+          py::array_t<bool> own(n);
+          auto o = own.mutable_unchecked<1>();
+          for (py::ssize_t i = 0; i < n; ++i) o(i) = s.is_own(std::size_t(i));
+          return std::move(own);
+        }
+        throw py::value_error("no particle field '" + field + "' (x, v, rho, p, m, kind, body, id, normal, own)");
       });
 }
 

@@ -3,8 +3,7 @@
     [mpirun -np N] python3 python_run.py OUT
 
 runs the dam break at dx = 0.04 m to 0.3 s into OUT. Every rank must return the same Result,
-read from the files rank 0 wrote (its summary names the ranks the run had), and the Python
-simulation class must refuse a job of several ranks rather than run whole on each.
+read from the files rank 0 wrote (its summary names the ranks the run had).
 """
 import sys
 
@@ -16,12 +15,5 @@ result = sph.run("dam_break", out=sys.argv[1], overwrite=True, dx=0.04, end_time
 assert result.code == 0, result.failure
 assert result.summary["ranks"] == size, (rank, result.summary.get("ranks"))
 assert len(result.probes["t"]) > 0
-if size > 1:
-    try:
-        sph.Simulation2D()
-    except ValueError as e:
-        assert "runs on one process" in str(e), e
-    else:
-        raise AssertionError("Simulation2D ran on a job of several ranks")
 if rank == 0:
     print(f"sph.run on {size} rank(s): {result.summary['steps']} steps")
