@@ -129,47 +129,28 @@ def figure(name, alt):
     return f"![{alt}]({FIG}/{name})" if os.path.exists(os.path.join("docs", FIG, name)) else ""
 
 
-def main():
-    out, seconds, before, after = sys.argv[1:5]
-    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
-    cost = {
-        "water entry": wall_seconds(glob.glob(os.path.join(out, "water_entry", "*"))),
-        "dam break": wall_seconds(glob.glob(os.path.join(out, "res_*"))),
-        "still water": wall_seconds(glob.glob(os.path.join(out, "still_water_*"))),
-        "obstacle": wall_seconds(glob.glob(os.path.join(out, "obstacle_*"))),
-        "3D dam break": wall_seconds([os.path.join(out, "d3b_default")]),
-    }
-    global WATER_ENTRY_FINDINGS
-    WATER_ENTRY_FINDINGS = WATER_ENTRY_FINDINGS.replace("{NARROW_T1}", narrow_t1(os.path.join(out, "water_entry")))
+# The page's sections in order: name (as studies/validate.sh takes it), the runs whose time
+# stepping it counts, and the function that writes its text.
+SECTION_RUNS = {
+    "water_entry": lambda out: glob.glob(os.path.join(out, "water_entry", "*")),
+    "dam_break": lambda out: glob.glob(os.path.join(out, "res_*")),
+    "obstacle": lambda out: glob.glob(os.path.join(out, "obstacle_*")),
+    "still_water": lambda out: glob.glob(os.path.join(out, "still_water_*")),
+    "dam_break_3d": lambda out: [os.path.join(out, "d3b_default")],
+    "turbulence": lambda out: glob.glob(os.path.join(out, "turbulence", "*")),
+}
+MARK = "<!-- section: {} -->"
+
+
+def water_entry_section(out):
+    findings = WATER_ENTRY_FINDINGS.replace("{NARROW_T1}", narrow_t1(os.path.join(out, "water_entry")))
     stale = stale_quotes(os.path.join(out, "water_entry"))
     if stale:
         print("validation_doc.py: the water entry's findings quote values these runs do not give: " +
               "; ".join(stale), file=sys.stderr)
-        WATER_ENTRY_FINDINGS = ("> **Stale.** The text below quotes values these runs no longer give (" +
-                                "; ".join(stale) + "): read the tables, not the text.\n\n" + WATER_ENTRY_FINDINGS)
-    w = sys.stdout.write
-    w(f"""# Validation
-
-This page is written by one command, from the repository root after building:
-
-```sh
-studies/validate.sh build            # the runs go to out/validate; a second call resumes
-```
-
-Every table and figure below comes from its runs, made with each case's shipped defaults: only
-`dx`, `end_time` and the keys a row names are set on the command line (each case's defaults and
-why: `<app> --help`, `docs/time_schemes.md` for the time scheme each case ships with). The tests
-that bound these numbers in CI run coarser versions of the same cases; each section names them.
-
-Written from commit `{commit}` on the project's two-core machine. The runs' time stepping took
-{sum(cost.values()):.0f} s of wall time in all: {cost['water entry']:.0f} s the water entry,
-{cost['dam break']:.0f} s the dam break, {cost['obstacle']:.0f} s the obstacle,
-{cost['3D dam break']:.0f} s the 3D dam break and {cost['still water']:.0f} s still water (each
-run's `summary.toml`, which also gives its threads; with other runs sharing the machine: a
-measure of cost, not a benchmark). The last invocation, which made what was
-missing and wrote this page, took {int(seconds)} s (load average {before} before, {after} after).
-
-## Water entry of a cylinder (paper section 5.3)
+        findings = ("> **Stale.** The text below quotes values these runs no longer give (" +
+                    "; ".join(stale) + "): read the tables, not the text.\n\n" + findings)
+    return f"""## Water entry of a cylinder (paper section 5.3)
 
 A cylinder, D = 0.11 m, neutrally buoyant, enters still water at 2.955 m/s (Greenhow & Lin 1983),
 two-way coupled with Bullet. The quantity is the depth of its lowest point below the undisturbed
@@ -189,12 +170,15 @@ Each row's keys are in its run's `case.toml`.
 
 {table(out, "water_entry")}
 
-{WATER_ENTRY_FINDINGS}
+{findings}
 
 In CI: `tests/validation/test_water_entry.cpp` runs D/dx = 11 and bounds its error against the
 reference this study supports (the bound and its reason are beside the assertion).
+"""
 
-## Dam break (Buchner 2002; paper section 5.1)
+
+def dam_break_section(out):
+    return f"""## Dam break (Buchner 2002; paper section 5.1)
 
 A water column 0.6 m high and 1.2 m long collapses in a tank 3.22 m long. The wall pressure P1 at
 0.16 m on the right wall, as p* = p / (rho g H) over t* = t sqrt(g/H), is compared window by window
@@ -210,8 +194,11 @@ at dx = 0.02, 0.01 and 0.005 m to t* = 5.66.
 
 In CI: `tests/validation/test_dam_break.cpp` (P1 at dx = 0.02 m against De Courcy et al.'s windows)
 and `tests/validation/test_dam_break_near_wall.cpp`.
+"""
 
-## Dam break against a sharp-edged obstacle (paper section 5.2)
+
+def obstacle_section(out):
+    return f"""## Dam break against a sharp-edged obstacle (paper section 5.2)
 
 No measured pressures exist for this case (`../shared/data/README.md`): the runs are compared with
 each other in dx, and for fluid inside the walls or the obstacle. The default walls at dx = 0.04,
@@ -224,8 +211,11 @@ each other in dx, and for fluid inside the walls or the obstacle. The default wa
 
 In CI: `tests/validation/test_dam_break_obstacle.cpp` (a regression test at a coarse dx: its bounds
 are of this code's own runs, there being no data).
+"""
 
-## Still water
+
+def still_water_section(out):
+    return f"""## Still water
 
 The dam break's column at rest in a closed tank for 2 s with every treatment: the floor must carry
 the water's weight, the probe read the hydrostatic pressure at its depth, the acoustic ringing of
@@ -234,8 +224,11 @@ the start decay, and no particle enter a wall.
 {table(out, "still_water")}
 
 In CI: `tests/validation/test_still_water_treatments.cpp` and `test_still_water_long.cpp`.
+"""
 
-## SPHERIC Test 2 in 3D (Kleefsman et al. 2005)
+
+def dam_break_3d_section(out):
+    return f"""## SPHERIC Test 2 in 3D (Kleefsman et al. 2005)
 
 The default case (dx = 0.04 m, `dynamic` walls) to the benchmark's 6 s, against the MARIN
 experiment's pressures on the box and water heights (peaks of the 10 ms running mean, means after
@@ -249,7 +242,108 @@ the impact). At this resolution the first impact on the box is several times the
 
 In CI: `tests/validation/test_dam_break_3d.cpp` (a regression test at dx = 0.05 m, its bounds named
 as such).
-""")
+"""
+
+
+def turbulence_section(out):
+    return f"""## Turbulence models (paper section 2)
+
+The eddy viscosity of `turbulence` (`mixing_length`, the paper's RANS model read as Prandtl's
+mixing length; `sps`, Dalrymple & Rogers 2006; docs/design.md, *Turbulence*) against `off`, one
+change at a time: each case at its shipped defaults with only `turbulence` and dx set, at two
+resolutions (`studies/turbulence/run.sh`, tables by `studies/turbulence/table.py`). The dam
+break's P1 and P2 are measured as in its section; the surge front (front.csv) against
+TrixiParticles' WCSPH at H/dx = 40, the only front reference in `data/experiments`; the kinetic
+energy (energy.csv) over m g H with m the column's mass per metre, before the impact (t* = 2.0)
+and after it. Cost is wall seconds per step of each run, made one at a time: a measure of cost
+with whatever else the machine ran, not a benchmark.
+
+{table(out, "turbulence")}
+
+{turbulence_findings(os.path.join(out, "turbulence"))}
+In CI: `tests/unit/test_turbulence.cpp` (the strain rate and eddy viscosity on exact fields in
+2D and 3D, next to each treatment's walls, momentum conserved, a Poiseuille flow with the model
+on).
+"""
+
+
+def turbulence_findings(runs):
+    """The turbulence study's findings, written by studies/turbulence/table.py from its runs."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "turbulence_table", os.path.join(os.path.dirname(os.path.abspath(__file__)), "turbulence", "table.py"))
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module.findings(runs)
+
+
+SECTIONS = {"water_entry": water_entry_section, "dam_break": dam_break_section, "obstacle": obstacle_section,
+            "still_water": still_water_section, "dam_break_3d": dam_break_3d_section,
+            "turbulence": turbulence_section}
+
+
+def provenance(out, name, commit):
+    return (f"*Runs made at commit `{commit}` on the project's two-core machine; their time stepping took "
+            f"{wall_seconds(SECTION_RUNS[name](out)):.0f} s of wall time (each run's `summary.toml`, which also "
+            "gives its threads; with other runs sharing the machine: a measure of cost, not a benchmark).*")
+
+
+def section(out, name, commit):
+    text = SECTIONS[name](out)
+    heading, rest = text.split("\n", 1)
+    return f"{MARK.format(name)}\n{heading}\n\n{provenance(out, name, commit)}\n{rest}"
+
+
+def header(seconds, before, after, names):
+    return f"""# Validation
+
+This page is written by one command, from the repository root after building:
+
+```sh
+studies/validate.sh build            # the runs go to out/validate; a second call resumes
+studies/validate.sh build out/validate turbulence   # one section's runs, and only its text
+```
+
+Every table and figure below comes from its runs, made with each case's shipped defaults: only
+`dx`, `end_time` and the keys a row names are set on the command line (each case's defaults and
+why: `<app> --help`, `docs/time_schemes.md` for the time scheme each case ships with). The tests
+that bound these numbers in CI run coarser versions of the same cases; each section names them,
+and says the commit its runs were made at and what they cost. The last invocation, which made what
+was missing and wrote {"every section" if len(names) == len(SECTIONS) else "the section " + ", ".join(names)}, took {int(seconds)} s (load average {before} before,
+{after} after).
+"""
+
+
+def split_page(text):
+    """The page's sections by name (the text from each section's mark to the next)."""
+    parts = {}
+    pieces = text.split("<!-- section: ")
+    for piece in pieces[1:]:
+        name, body = piece.split(" -->", 1)
+        parts[name] = MARK.format(name) + body.rstrip("\n") + "\n"
+    return parts
+
+
+def main():
+    out, seconds, before, after = sys.argv[1:5]
+    names = sys.argv[5:] or list(SECTIONS)
+    bad = [n for n in names if n not in SECTIONS]
+    if bad:
+        sys.exit(f"validation_doc.py: no section {', '.join(bad)} (sections: {', '.join(SECTIONS)})")
+    commit = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+    kept = {}
+    if len(names) < len(SECTIONS):
+        # One section's runs were made again: the others are kept as the page has them, with the
+        # commit each was made at.
+        kept = split_page(open(os.path.join("docs", "validation.md")).read())
+        missing = [n for n in SECTIONS if n not in names and n not in kept]
+        if missing:
+            sys.exit("validation_doc.py: docs/validation.md has no section " + ", ".join(missing) +
+                     " to keep: make it too")
+    w = sys.stdout.write
+    w(header(seconds, before, after, names))
+    for name in SECTIONS:
+        w("\n" + (section(out, name, commit) if name in names else kept[name]))
 
 
 if __name__ == "__main__":
