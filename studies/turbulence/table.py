@@ -217,13 +217,18 @@ def findings(out):
         claim(d(ml, dx)["p1_rms"] > d("off", dx)["p1_rms"] and d(sps, dx)["p1_rms"] > d("off", dx)["p1_rms"],
               f"both models raise P1's error at dx = {dx} m")
     slow = {dx: [d("off", dx)["front"][2] - d(m, dx)["front"][2] for m in (ml, sps)] for dx in ("0.02", "0.01")}
-    claim(min(slow["0.01"]) > max(slow["0.02"]), "the front is slowed more at dx = 0.01 m than at 0.02 m")
+    claim(all(a >= b for a, b in zip(slow["0.01"], slow["0.02"])), "each model slows the front at least as much at dx = 0.01 m as at 0.02 m")
     free = d("off, free-slip walls (to 0.55 s)", "0.01")["front"][2] - d("sps, free-slip walls (to 0.55 s)", "0.01")["front"][2]
     claim(free < 0.5 * slow["0.01"][1], "with free-slip walls sps slows the front by less than half as much")
     ob_change = max(abs(ob[(m, dx)]["P1"][0] / ob[("off", dx)]["P1"][0] - 1) for m in (ml, sps) for dx in ("0.04", "0.02"))
     we_change = max(abs(we[(m, r)]["depth"][k] - we[("off", r)]["depth"][k]) for m in (ml, sps) for r in ("11", "22")
                     for k in range(len(WATER_T)))
     claim(we_change < 0.025, "the water entry's depth moves by less than the references' 0.025 D")
+    trixi = trixi_front()[2]
+    claim(all(abs(d("off", dx)["front"][2] - trixi) < abs(d(m, dx)["front"][2] - trixi) for m in (ml, sps)
+              for dx in ("0.02", "0.01")), "the front is nearest TrixiParticles' with the model off")
+    claim(all(we[("off", r)]["rms"] <= we[(m, r)]["rms"] for m in (ml, sps) for r in ("11", "22")),
+          "the water entry's RMS is lowest with the model off")
     costs = [float(g[(m, k)]["cost"][2]) for g, keys in ((db, ("0.02", "0.01")), (ob, ("0.04", "0.02")), (we, ("11", "22")))
              for m in (ml, sps) for k in keys]
     e = lambda m, k: d(m, "0.01")["energy"][k]  # noqa: E731
@@ -234,18 +239,20 @@ def findings(out):
   `mixing_length` and {f(d(sps, "0.02")["p1_rms"])} with `sps` at dx = 0.02 m, and {f(d("off", "0.01")["p1_rms"])},
   {f(d(ml, "0.01")["p1_rms"])}, {f(d(sps, "0.01")["p1_rms"])} at dx = 0.01 m: less at the finer spacing, as an eddy
   viscosity (C dx)^2 |S| falls with dx.
-- *The surge front, and why.* The models slow the front along the floor: at t* = 2.0 it has reached
-  {f(d("off", "0.01")["front"][2])} H with the model off at dx = 0.01 m (TrixiParticles
-  {f(trixi_front()[2])} H), {f(d(ml, "0.01")["front"][2])} H with `mixing_length`, {f(d(sps, "0.01")["front"][2])} H with
-  `sps`, and the lag is larger at dx = 0.01 m ({f(slow["0.01"][0])} and {f(slow["0.01"][1])} H) than at 0.02 m
-  ({f(slow["0.02"][0])} and {f(slow["0.02"][1])} H): it does not fade with dx. It is the walls'
-  friction: with free-slip walls `sps` slows the front by {f(free)} H only. Next to a no-slip wall
-  the first fluid row's strain rate is of order U/dx (the wall's virtual particles carry about -U,
-  a spacing behind it), so nu_t ~ C^2 U dx and the wall stress nu_t |S| ~ C^2 U^2 whatever dx: a
-  friction coefficient of a few C^2, a few hundredths with C = 0.1 (`mixing_length`) or Cs = 0.12
-  (`sps`), against about 0.003 for a turbulent boundary layer at these Reynolds numbers (10^6-10^7,
-  the flat plate's 0.074 Re^-1/5). Neither model has a wall function (a damping of l toward the
-  wall, or a log-law wall stress), so near a wall both overstate the friction at any resolution.
+- *The surge front, and why.* The models slow the front along the floor: at t* = 2.0 it has
+  reached {f(d("off", "0.01")["front"][2])} H with the model off at dx = 0.01 m (TrixiParticles
+  {f(trixi_front()[2])} H), {f(d(ml, "0.01")["front"][2])} H with `mixing_length` and
+  {f(d(sps, "0.01")["front"][2])} H with `sps`; the lag is {f(slow["0.02"][0])} and
+  {f(slow["0.02"][1])} H at dx = 0.02 m, {f(slow["0.01"][0])} and {f(slow["0.01"][1])} H at 0.01 m:
+  it does not fade with dx. It is mostly the walls' friction: with free-slip walls `sps` slows the
+  front by {f(free)} H. Next to a no-slip wall the first fluid row's strain rate is of order U/dx
+  (the wall's virtual particles carry about -U a spacing behind it), so nu_t ~ C^2 U dx, and the
+  wall, which takes the stress of the fluid particle it meets, holds the fluid back with a stress
+  nu_t |S| ~ C^2 U^2 whatever dx: a friction coefficient of a few C^2, a few hundredths with
+  C = 0.1 (`mixing_length`) or Cs = 0.12 (`sps`), against about 0.003 for a turbulent boundary
+  layer at these Reynolds numbers (10^6-10^7, the flat plate's 0.074 Re^-1/5). Neither model has
+  a wall function (a damping of l toward the wall, or a log-law wall stress), so near a wall both
+  overstate the friction at any resolution.
 - *The kinetic energy.* The models take {f(100 * (1 - e(sps, 0) / e("off", 0)), "%.0f")}% of the flow's kinetic
   energy (`sps`, dx = 0.01 m) by t* = 2.0 and {f(100 * (1 - e(sps, 1) / e("off", 1)), "%.0f")}% by t* = 3.0, after the
   impact ({f(e("off", 1))} m g H with the model off, {f(e(ml, 1))} with `mixing_length`, {f(e(sps, 1))} with `sps`).
@@ -256,10 +263,14 @@ def findings(out):
   {f(we[("off", "22")]["rms"], "%.4f")} to {f(we[(ml, "22")]["rms"], "%.4f")} and {f(we[(sps, "22")]["rms"], "%.4f")} at D/dx = 22.
 - *Cost.* A step costs {min(costs):.2f}-{max(costs):.2f} times as much with a model on (the strain
   rate is a pass over every pair before the fluid's sums, and the stress adds a term to each pair).
-- *The default is `off`.* No measure of these cases comes nearer its reference with either model,
-  the wall friction they add is an artefact of the near-wall strain, and they cost a quarter to
-  three fifths more per step. The models stay for users whose flows need an eddy viscosity away
-  from walls (a jet, a breaking wave's roller), with this caveat near walls.
+- *The default is `off`.* P1, the front and the cylinder's RMS are nearest their references with
+  the model off at both resolutions; P2's RMS against Buchner reads {f(d("off", "0.02")["p2_rms"])},
+  {f(d(ml, "0.02")["p2_rms"])}, {f(d(sps, "0.02")["p2_rms"])} at dx = 0.02 m and
+  {f(d("off", "0.01")["p2_rms"])}, {f(d(ml, "0.01")["p2_rms"])}, {f(d(sps, "0.01")["p2_rms"])} at 0.01 m (off,
+  `mixing_length`, `sps`): no gain that holds at both resolutions. The wall friction
+  the models add comes from the near-wall strain of a no-slip wall that no wall function tempers, and a step costs {min(costs):.2f}-{max(costs):.2f} times as much. The models
+  stay for flows that need an eddy viscosity away from walls (a jet, a breaking wave's roller),
+  with this caveat near walls.
 """
     if wrong:
         text = ("> **Stale.** These runs no longer bear out: " + "; ".join(wrong) +
