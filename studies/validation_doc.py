@@ -283,6 +283,13 @@ SECTIONS = {"water_entry": water_entry_section, "dam_break": dam_break_section, 
 
 
 def provenance(out, name, commit):
+    # The commits the runs were made at (each run's `commit`, studies/study_lib.sh); the page's
+    # for a run that has none.
+    made = set()
+    for run in SECTION_RUNS[name](out):
+        path = os.path.join(run, "commit")
+        made.add(open(path).read().strip() if os.path.exists(path) else commit)
+    commit = "`, `".join(sorted(made)) or commit
     return (f"*Runs made at commit `{commit}` on the project's two-core machine; their time stepping took "
             f"{wall_seconds(SECTION_RUNS[name](out)):.0f} s of wall time (each run's `summary.toml`, which also "
             "gives its threads; with other runs sharing the machine: a measure of cost, not a benchmark).*")

@@ -11,7 +11,8 @@ usage: table.py OUT [--findings]
 - Obstacle (OUT/obstacle_<model>_<dx>): the peaks of P1 and P2's 10 ms running means and their
   times (studies/obstacle/compare_obstacle.py's measure); no measured pressures exist.
 - Water entry (OUT/water_entry_<model>_<D/dx>): depth/D at t* = 0.5, 1.0, 1.9 against Sun et al.'s
-  SPH and BEM, the RMS against Sun et al.'s SPH over t* 0-1.0 (the app's figure of merit).
+  SPH and BEM, the RMS against Sun et al.'s SPH over t* 0-1.0 (the app's figure of merit), and the
+  RMS of depth/D at Greenhow & Lin's four points within free flight (t* = 0.14, 0.84, 1.03, 1.88).
 - Every row: steps, wall seconds per step, and that cost over turbulence = off's at the same dx
   (runs made one at a time: a measure of cost with whatever else the machine ran, not a benchmark),
   and fluid particles ever inside a solid.
@@ -163,6 +164,18 @@ def obstacle(out):
 WATER_T = (0.5, 1.0, 1.9)
 
 
+def experiment_points():
+    """Greenhow & Lin's points as Sun et al. re-plot them, less the two beyond free flight
+    (depth/D <= 2.845 t* + t*^2/2), as the water entry's study takes them."""
+    ex = convergence.reference("experimental")
+    return [(t, d) for t, d in zip(*ex) if d <= 2.845 * t + t * t / 2]
+
+
+def experiment_rms(run):
+    pts = experiment_points()
+    return math.sqrt(sum((at(*run, t) - d) ** 2 for t, d in pts) / len(pts))
+
+
 def water_entry_runs(out):
     """Each water entry run's depth/D at WATER_T and RMS against Sun et al.'s SPH, by (model, D/dx)."""
     sph = convergence.reference("SPH")
@@ -177,25 +190,25 @@ def water_entry_runs(out):
                 got[(m, res)] = {"missing": stopped(os.path.join(out, name))}
                 continue
             got[(m, res)] = {"depth": [at(*r, t) for t in WATER_T], "rms": convergence.rms(*r, sph, 1.0),
-                             "cost": cost_cells(s, base)}
+                             "rms_exp": experiment_rms(r), "cost": cost_cells(s, base)}
     return got
 
 
 def water_entry(out):
     sph, bem = convergence.reference("SPH"), convergence.reference("BEM")
     rows = ["| model | D/dx | " + " | ".join(f"depth/D, t* = {t}" for t in WATER_T)
-            + " | RMS vs Sun SPH, t* 0-1.0 | steps | ms/step | cost / off | ever inside |",
-            "|---" * (len(WATER_T) + 7) + "|",
+            + " | RMS vs Sun SPH, t* 0-1.0 | RMS vs Greenhow & Lin | steps | ms/step | cost / off | ever inside |",
+            "|---" * (len(WATER_T) + 8) + "|",
             "| Sun et al. 2018, delta+-SPH | 200 | " + " | ".join(f(at(*sph, t)) for t in WATER_T)
-            + " | - | - | - | - | - |",
+            + " | - | - | - | - | - | - |",
             "| Sun et al. 2018, BEM | - | " + " | ".join(f(at(*bem, t)) for t in WATER_T)
-            + " | - | - | - | - | - |"]
+            + " | - | - | - | - | - | - |"]
     for (m, res), r in water_entry_runs(out).items():
         if "missing" in r:
             rows.append(f"| {m} | {res} | {r['missing']} |")
             continue
         rows.append(f"| {m} | {res} | " + " | ".join(f(v) for v in r["depth"]) + f" | {f(r['rms'], '%.4f')} | "
-                    + " | ".join(r["cost"]) + " |")
+                    + f"{f(r['rms_exp'], '%.3f')} | " + " | ".join(r["cost"]) + " |")
     return "\n".join(rows)
 
 
@@ -227,8 +240,8 @@ def findings(out):
     trixi = trixi_front()[2]
     claim(all(abs(d("off", dx)["front"][2] - trixi) < abs(d(m, dx)["front"][2] - trixi) for m in (ml, sps)
               for dx in ("0.02", "0.01")), "the front is nearest TrixiParticles' with the model off")
-    claim(all(we[("off", r)]["rms"] <= we[(m, r)]["rms"] for m in (ml, sps) for r in ("11", "22")),
-          "the water entry's RMS is lowest with the model off")
+    claim(all(we[("off", r)][k] <= we[(m, r)][k] for m in (ml, sps) for r in ("11", "22") for k in ("rms", "rms_exp")),
+          "the water entry's RMS against Sun et al.'s SPH and against the experiment is lowest with the model off")
     costs = [float(g[(m, k)]["cost"][2]) for g, keys in ((db, ("0.02", "0.01")), (ob, ("0.04", "0.02")), (we, ("11", "22")))
              for m in (ml, sps) for k in keys]
     e = lambda m, k: d(m, "0.01")["energy"][k]  # noqa: E731
@@ -259,11 +272,13 @@ def findings(out):
 - *The obstacle and the water entry hardly move.* The obstacle's P1 peak changes by at most
   {f(100 * ob_change, "%.1f")}% at either dx: its impact lasts a few ms, too short for the eddy viscosity
   to act. The cylinder's depth moves by at most {f(we_change)} D at D/dx = 11 and 22, within the
-  0.025 D by which Sun et al.'s SPH and BEM differ, and its RMS against Sun et al.'s SPH from
-  {f(we[("off", "22")]["rms"], "%.4f")} to {f(we[(ml, "22")]["rms"], "%.4f")} and {f(we[(sps, "22")]["rms"], "%.4f")} at D/dx = 22.
+  0.025 D by which Sun et al.'s SPH and BEM differ; its RMS against Sun et al.'s SPH goes from
+  {f(we[("off", "22")]["rms"], "%.4f")} to {f(we[(ml, "22")]["rms"], "%.4f")} and {f(we[(sps, "22")]["rms"], "%.4f")} at D/dx = 22, and
+  against Greenhow & Lin's points from {f(we[("off", "22")]["rms_exp"])} D to {f(we[(ml, "22")]["rms_exp"])} and
+  {f(we[(sps, "22")]["rms_exp"])} D.
 - *Cost.* A step costs {min(costs):.2f}-{max(costs):.2f} times as much with a model on (the strain
   rate is a pass over every pair before the fluid's sums, and the stress adds a term to each pair).
-- *The default is `off`.* P1, the front and the cylinder's RMS are nearest their references with
+- *The default is `off`.* P1, the front and the cylinder's depth are nearest their references with
   the model off at both resolutions; P2's RMS against Buchner reads {f(d("off", "0.02")["p2_rms"])},
   {f(d(ml, "0.02")["p2_rms"])}, {f(d(sps, "0.02")["p2_rms"])} at dx = 0.02 m and
   {f(d("off", "0.01")["p2_rms"])}, {f(d(ml, "0.01")["p2_rms"])}, {f(d(sps, "0.01")["p2_rms"])} at 0.01 m (off,
