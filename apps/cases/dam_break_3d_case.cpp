@@ -4,6 +4,7 @@
 #include <sph/water_height.hpp>
 
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <sstream>
 
@@ -33,8 +34,17 @@ DamBreak3dGeometry dam_break_3d_geometry(const ParameterSet& p) {
   DamBreak3dGeometry g;
   g.tank = Vec<3>(on_lattice(p.real("tank.length"), dx), on_lattice(p.real("tank.width"), dx),
                   on_lattice(p.real("tank.height"), dx));
-  g.column_x0 = on_lattice(p.real("tank.length") - p.real("column.length"), dx);
-  g.column_height = on_lattice(p.real("column.height"), dx);
+  g.fitted = p.string("column.fill") == "fitted";
+  if (g.fitted) {
+    // The column's depth as given and its length such that, over the tank's width as built, it
+    // holds the benchmark's volume: the free faces need not lie on the lattice (fill_box_fitted).
+    const double length = p.real("column.length") * p.real("tank.width") / double(g.tank.y());
+    g.column_x0 = Real(double(g.tank.x()) - length);
+    g.column_height = Real(p.real("column.height"));
+  } else {
+    g.column_x0 = on_lattice(p.real("tank.length") - p.real("column.length"), dx);
+    g.column_height = on_lattice(p.real("column.height"), dx);
+  }
   for (int d = 0; d < 3; ++d) {
     g.box_lo[d] = on_lattice(lo[std::size_t(d)], dx);
     g.box_hi[d] = on_lattice(lo[std::size_t(d)] + size[std::size_t(d)], dx);
@@ -78,6 +88,11 @@ CaseDefinition<3> dam_break_3d_case() {
     p.declare_real("column.length", 1.228, "m", "water column length along x, against the right wall x = tank.length",
                    0.001, 1e3);
     p.declare_real("column.height", 0.55, "m", "water column depth (the column fills the tank's width)", 0.001, 1e3);
+    p.declare_choice("column.fill", "fitted", {"fitted", "lattice"},
+                     "how the column is laid: fitted (whole layers stretched to its depth and to the length that "
+                     "holds column.length x tank.width x column.height over the tank's width as built, mass from "
+                     "each cell) or lattice (on the library's lattice, its free faces moved to multiples of dx: a "
+                     "volume error of up to dx/2 per face)");
     p.declare_vector("box.lo", {0.6635, 0.2985, 0.0}, "m",
                      "the box obstacle's lower corner x, y, z (default: 0.6635 m from the left wall, centred across, "
                      "on the floor)",
@@ -159,8 +174,21 @@ CaseDefinition<3> dam_break_3d_case() {
     box.signed_distance = [blo, bhi](const Vec<3>& x) { return -box_distance<3>(x, blo, bhi); };
     box.lo = blo;
     box.hi = bhi;
-    fill_box<3>(sim->particles(), s, Vec<3>(g.column_x0, 0, 0), Vec<3>(g.tank.x(), g.tank.y(), g.column_height),
-                {&box});
+    const Vec<3> column_lo(g.column_x0, 0, 0), column_hi(g.tank.x(), g.tank.y(), g.column_height);
+    if (g.fitted)
+      fill_box_fitted<3>(sim->particles(), s, column_lo, column_hi, {&box});
+    else
+      fill_box<3>(sim->particles(), s, column_lo, column_hi, {&box});
+    // The water's volume as laid, the particles' m / rho0, against the benchmark's.
+    double volume = 0;
+    for (std::size_t i = 0; i < sim->particles().size(); ++i)
+      if (sim->particles().kind[i] == Kind::fluid) volume += double(sim->particles().m[i]) / double(s.eos.rho0);
+    const double benchmark = p.real("column.length") * p.real("tank.width") * p.real("column.height");
+    std::ostringstream error;
+    error << std::fixed << std::setprecision(2) << 100 * (volume / benchmark - 1);
+    std::cerr << "[dam_break_3d] water volume " << number_text(volume) << " m^3 against column.length x tank.width x "
+              << "column.height = " << number_text(benchmark) << " m^3 (" << error.str()
+              << "%, column.fill = " << p.string("column.fill") << ")\n";
     set_hydrostatic<3>(sim->particles(), s, g.column_height);
     sim->add_boundary("tank", make_boundary_treatment<3>(p.string("boundary"), treatment_options(p)),
                       box_tank<3>(Vec<3>::Zero(), g.tank, 3 * s.h()));

@@ -13,10 +13,13 @@
 /// The library lays every particle on one lattice, (k + 1/2) dx from the origin, so a wall is
 /// where its particles say only when it lies on a multiple of dx (sph/geometry.hpp). The
 /// benchmark's faces mostly do not (3.22 m is 80.5 dx at dx = 0.04 m; the box's 0.161 m is
-/// 4.025 dx), so the case moves every face of the tank, the column and the box to the nearest
-/// multiple of dx and prints the geometry it built; the default probes follow the moved box
-/// (`derive`). The shift is at most dx/2 per face, the same order as the wall's own position error
-/// on a lattice, and it keeps the fluid half a spacing from every wall as in the 2D cases.
+/// 4.025 dx), so the case moves every face of the tank and the box to the nearest multiple of dx
+/// and prints the geometry it built; the default probes follow the moved box (`derive`). The shift
+/// is at most dx/2 per face, the same order as the wall's own position error on a lattice, and it
+/// keeps the fluid half a spacing from every wall as in the 2D cases. The column's free faces (its
+/// top and the gate's side) need no lattice: by default (`column.fill = "fitted"`) whole layers
+/// are stretched to the given depth and to the length that holds the benchmark's volume across the
+/// tank's built width, so that the water's volume does not move with dx.
 #include "framework/runner.hpp"
 
 #include <sph/geometry.hpp>
@@ -25,11 +28,12 @@ namespace sph::app {
 
 CaseDefinition<3> dam_break_3d_case();
 
-/// The geometry the case builds from its keys at the given dx: every face on a multiple of dx.
+/// The geometry the case builds from its keys at the given dx: every wall face on a multiple of dx.
 struct DamBreak3dGeometry {
   Vec<3> tank;                ///< inner size of the tank (its lower corner is the origin)
   Real column_x0 = 0;         ///< the column fills [column_x0, tank.x] x [0, tank.y] x [0, column_height]
   Real column_height = 0;
+  bool fitted = true;         ///< column.fill = fitted: the column's free faces where its volume is right
   Vec<3> box_lo, box_hi;      ///< the box obstacle
 };
 DamBreak3dGeometry dam_break_3d_geometry(const ParameterSet& params);

@@ -157,6 +157,45 @@ std::size_t fill_box(ParticleSet<D>& particles, const Settings<D>& settings, con
   return pts.size();
 }
 
+template <int D>
+std::size_t fill_box_fitted(ParticleSet<D>& particles, const Settings<D>& settings, const Vec<D>& lo,
+                            const Vec<D>& hi, const std::vector<const SolidGeometry<D>*>& solids) {
+  const double dx = double(settings.dx);
+  Eigen::Matrix<long, D, 1> n;
+  Eigen::Matrix<double, D, 1> spacing;
+  double cell = 1;
+  for (int d = 0; d < D; ++d) {
+    const double extent = double(hi[d]) - double(lo[d]);
+    if (!(extent > 0)) return 0;
+    n[d] = std::max(1L, std::lround(extent / dx));
+    spacing[d] = extent / double(n[d]);
+    cell *= spacing[d];
+  }
+  const Real rho0 = settings.eos.rho0;
+  const Real mass = rho0 * Real(cell);
+  std::size_t added = 0;
+  Eigen::Matrix<long, D, 1> k = Eigen::Matrix<long, D, 1>::Zero();
+  while (true) {
+    Vec<D> p;
+    for (int d = 0; d < D; ++d) p[d] = Real(double(lo[d]) + (double(k[d]) + 0.5) * spacing[d]);
+    bool keep = true;
+    for (const auto* s : solids)
+      if (s->signed_distance(p) > 0) keep = false;
+    if (keep) {
+      particles.add(p, Vec<D>::Zero(), rho0, mass, Kind::fluid);
+      ++added;
+    }
+    // x fastest, as lattice_points.
+    int d = 0;
+    while (d < D && ++k[d] >= n[d]) {
+      k[d] = 0;
+      ++d;
+    }
+    if (d == D) break;
+  }
+  return added;
+}
+
 std::size_t fill_box_hexagonal(ParticleSet<2>& particles, const Settings<2>& settings, const Vec<2>& lo,
                                const Vec<2>& hi) {
   const double dx = double(settings.dx), width = double(hi.x() - lo.x()), height = double(hi.y() - lo.y());
@@ -248,6 +287,8 @@ void set_hydrostatic(ParticleSet<D>& particles, const Settings<D>& settings, Rea
   template Vec<D> surface_normal<D>(const SolidGeometry<D>&, const Vec<D>&, Real);                 \
   template std::size_t fill_box<D>(ParticleSet<D>&, const Settings<D>&, const Vec<D>&,             \
                                    const Vec<D>&, const std::vector<const SolidGeometry<D>*>&);    \
+  template std::size_t fill_box_fitted<D>(ParticleSet<D>&, const Settings<D>&, const Vec<D>&,      \
+                                          const Vec<D>&, const std::vector<const SolidGeometry<D>*>&); \
   template void set_hydrostatic<D>(ParticleSet<D>&, const Settings<D>&, Real);
 SPH_INSTANTIATE(2)
 SPH_INSTANTIATE(3)

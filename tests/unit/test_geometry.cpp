@@ -155,6 +155,47 @@ TEST_CASE("geometry: fill_box adds the lattice as resting fluid, outside solids"
   CHECK(P3.m[0] == s3.eos.rho0 * s3.particle_volume());                               // the same expression
 }
 
+TEST_CASE("geometry: fill_box_fitted fills the box's volume with whole stretched layers", "[geometry]") {
+  // The 3D dam break's column at dx = 0.04 m: 1.228 x 1.0 x 0.55 m is 30.7 x 25 x 13.75 dx, so the
+  // lattice would hold 31 x 25 x 14 cells (+2.9% of the volume); fitted, 31 x 25 x 14 layers
+  // stretched to the box.
+  sph::Settings<3> s;
+  s.dx = Real(0.04);
+  const Vec<3> lo(Real(2.012), 0, 0), hi(Real(3.24), 1, Real(0.55));
+  sph::ParticleSet<3> P;
+  const std::size_t n = sph::fill_box_fitted<3>(P, s, lo, hi);
+  REQUIRE(n == 31 * 25 * 14);
+  double volume = 0;
+  Vec<3> first = Vec<3>::Constant(1e9), last = Vec<3>::Constant(-1e9);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    REQUIRE(P.rho[i] == s.eos.rho0);
+    REQUIRE(P.kind[i] == sph::Kind::fluid);
+    volume += double(P.m[i]) / double(s.eos.rho0);
+    first = first.cwiseMin(P.x[i]);
+    last = last.cwiseMax(P.x[i]);
+  }
+  // The cells tile the box: its volume to round-off.
+  CHECK(volume == Approx(double((hi - lo).prod())).epsilon(1e-9));
+  // Half a spacing from each face, the spacing within dx / (2 n) of dx.
+  const Vec<3> spacing((hi.x() - lo.x()) / 31, (hi.y() - lo.y()) / 25, (hi.z() - lo.z()) / 14);
+  for (int d = 0; d < 3; ++d) {
+    CHECK(double(first[d] - lo[d]) == Approx(double(spacing[d]) / 2).epsilon(1e-5));
+    CHECK(double(hi[d] - last[d]) == Approx(double(spacing[d]) / 2).epsilon(1e-5));
+  }
+  CHECK(double(spacing.y()) == Approx(0.04).epsilon(1e-6));  // 1.0 m is 25 dx: no stretch
+  CHECK(std::abs(double(spacing.x()) - 0.04) < 0.04 / (2 * 31));
+  CHECK(std::abs(double(spacing.z()) - 0.04) < 0.04 / (2 * 14));
+  // A solid removes the particles inside it and nothing else.
+  sph::SolidGeometry<3> solid;
+  solid.signed_distance = [](const Vec<3>& x) { return Real(0.2) - x.z(); };
+  sph::ParticleSet<3> Q;
+  CHECK(sph::fill_box_fitted<3>(Q, s, lo, hi, {&solid}) == 31 * 25 * 9);  // layers 0-4 lie below z = 0.2
+  for (const auto& p : Q.x) REQUIRE(solid.signed_distance(p) <= 0);
+  // An empty box adds nothing.
+  sph::ParticleSet<3> E;
+  CHECK(sph::fill_box_fitted<3>(E, s, lo, lo) == 0);
+}
+
 TEST_CASE("geometry: fill_box_hexagonal lays the close packing of the square lattice's density", "[geometry]") {
   sph::Settings<2> s;
   s.dx = Real(0.02);

@@ -61,6 +61,17 @@ Vec<D> surface_normal(const SolidGeometry<D>& solid, const Vec<D>& p, Real eps);
 template <int D>
 std::size_t fill_box(ParticleSet<D>& particles, const Settings<D>& settings, const Vec<D>& lo,
                      const Vec<D>& hi, const std::vector<const SolidGeometry<D>*>& solids = {});
+/// Fluid particles filling the box [lo, hi] with whole layers along every axis: n_d =
+/// max(1, round((hi_d - lo_d) / dx)) layers at spacing s_d = (hi_d - lo_d) / n_d, the first half a
+/// spacing from lo, each particle of mass rho0 times its cell (the product of the spacings),
+/// those inside a solid left out. Each spacing is within dx / (2 n_d) of dx, and the particles'
+/// volume is the box's, where fill_box's lattice rounds every face to a multiple of dx (a volume
+/// error of up to dx / 2 per face). A face that lies on a wall on the lattice keeps its first
+/// layer (s_d + dx) / 2 from the wall's first layer, about dx as with fill_box. Returns the number
+/// added.
+template <int D>
+std::size_t fill_box_fitted(ParticleSet<D>& particles, const Settings<D>& settings, const Vec<D>& lo,
+                            const Vec<D>& hi, const std::vector<const SolidGeometry<D>*>& solids = {});
 /// Fluid particles on a hexagonal (triangular) lattice filling the box [lo, hi] (2D), at the
 /// number density of the square lattice of spacing dx: rows about dx (sqrt(3)/2)^(1/2) = 0.931 dx
 /// apart, about 1.075 dx between neighbours in a row, every other row shifted by half of that.
