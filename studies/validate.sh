@@ -57,8 +57,12 @@ if want obstacle; then
     run dam_break_obstacle "obstacle_dx$dx" --set dx=$dx
   done
 fi
-# SPHERIC Test 2 in 3D (Kleefsman et al. 2005): the default case.
-if want dam_break_3d; then run dam_break_3d d3b_default; fi
+# SPHERIC Test 2 in 3D (Kleefsman et al. 2005): the default case to the benchmark's 6 s, and the
+# convergence in dx to 2 s (past the impact, the return wave and the box's second loading).
+if want dam_break_3d; then
+  run dam_break_3d d3b_default
+  for dx in 0.05 0.03 0.02; do run dam_break_3d "d3b_dx$dx" --set dx=$dx --set end_time=2.0; done
+fi
 # Water entry (paper section 5.3): the convergence study, its default run at D/dx = 22 among them.
 if want water_entry; then THREADS=$threads studies/water_entry/convergence.sh "$build" "$out/water_entry"; fi
 # The turbulence models, one change at a time on the dam break, the obstacle and the water entry.
