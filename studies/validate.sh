@@ -90,6 +90,8 @@ fi
 if want dam_break_3d; then
   "$PY" studies/dam_break_3d/table.py "$out/d3b_default" > "$out/dam_break_3d.md"
   for f in P1 H2; do cp "$out/d3b_default/$f.png" "docs/figures/validation/dam_break_3d_$f.png" || true; done
+  "$PY" studies/dam_break_3d/convergence.py docs/figures/validation "$out/d3b_dx0.05" "$out/d3b_default" \
+    "$out/d3b_dx0.03" "$out/d3b_dx0.02" > "$out/dam_break_3d_convergence.md"
 fi
 if want turbulence; then "$PY" studies/turbulence/table.py "$out/turbulence" > "$out/turbulence.md"; fi
 seconds=$(( $(date +%s) - started ))

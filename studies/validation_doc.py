@@ -136,7 +136,7 @@ SECTION_RUNS = {
     "dam_break": lambda out: glob.glob(os.path.join(out, "res_*")),
     "obstacle": lambda out: glob.glob(os.path.join(out, "obstacle_*")),
     "still_water": lambda out: glob.glob(os.path.join(out, "still_water_*")),
-    "dam_break_3d": lambda out: [os.path.join(out, "d3b_default")],
+    "dam_break_3d": lambda out: [os.path.join(out, "d3b_default")] + glob.glob(os.path.join(out, "d3b_dx*")),
     "turbulence": lambda out: glob.glob(os.path.join(out, "turbulence", "*")),
 }
 MARK = "<!-- section: {} -->"
@@ -240,8 +240,21 @@ the impact). At this resolution the first impact on the box is several times the
 {figure("dam_break_3d_P1.png", "P1 on the box's face against the experiment")}
 {figure("dam_break_3d_H2.png", "water height H2 against the experiment")}
 
-In CI: `tests/validation/test_dam_break_3d.cpp` (a regression test at dx = 0.05 m, its bounds named
-as such).
+### Convergence in dx
+
+The shipped defaults at dx = 0.05, 0.04, 0.03 and 0.02 m (11 to 28 particles over the column's
+depth) to 2 s, past the first impact, the wave the left wall sends back and the box's second
+loading (the dx = 0.04 m run is the default run above, read to 2 s). The column holds the
+benchmark's volume at every dx (`column.fill = "fitted"`, `docs/dam_break_3d.md`, *On the
+lattice*); the tank and the box stand on the lattice, within dx/2 of the benchmark's faces.
+Made by `studies/dam_break_3d/convergence.py` from the runs.
+
+{table(out, "dam_break_3d_convergence")}
+
+{"".join(figure(f"dam_break_3d_conv_{k}.png", f"{k} at four dx against the experiment") + chr(10)
+          for k in ["P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8", "H1", "H2", "H3", "H4"])}
+In CI: `tests/validation/test_dam_break_3d.cpp` at dx = 0.05 m; its bounds and their reasons are
+written beside them.
 """
 
 

@@ -64,6 +64,10 @@ CaseDefinition<2> dam_break_case() {
     // The contact spring is generalized_wall's default here; dynamic walls (which may take it too)
     // keep their plain form unless asked, as the studies of this case ran them.
     if (p.string("boundary") != "generalized_wall") p.derive_default("wall_contact", std::string("off"));
+    // ghost_mirror takes its own contact spring (a particle on the wall's line is its own image, and
+    // the pair's pressure force vanishes there, the paper's section 3.3): without it a particle of
+    // the back-flow ended under the floor in the sweep of docs/boundary_treatments.md, with it none.
+    if (p.string("boundary") == "ghost_mirror") p.derive_default("image_contact", std::string("on"));
     // No slip through the laminar viscous term alone (the wall's own velocity in the continuity sum,
     // no wall artificial viscosity) for both treatments whose virtual particles take the fluid's
     // pressure: for coupled_dynamic too it closes the gap after the surge and the low fall of

@@ -1,14 +1,18 @@
-// SPHERIC Test 2, the 3D dam break against a box (Kleefsman et al. 2005), at a coarse dx with the
-// case's default dynamic walls, to shortly after the first impact on the box (the experiment's P1,
-// on the face that meets the water 0.021 m above the floor, rises at 0.40 s and peaks at
-// 0.415 s): the run must end normally with no fluid particle inside the tank's walls or the box,
-// and P1's impact (the peak of its 10 ms running mean, and when it comes) must lie within the
-// bounds set below from the runs of docs/dam_break_3d.md and from the experiment.
-//
-// Why a running mean: a weakly compressible run's impact carries a water-hammer spike of order
-// rho c0 U whose height is set by the artificial sound speed and the particle spacing, not by the
-// flow; 10 ms (about 4 h / U at the test's dx, the time the front takes to cross the kernel, and
-// 10 samples of the experiment) is the window the obstacle case's test uses for the same reason.
+// SPHERIC Test 2, the 3D dam break against a box (Kleefsman et al. 2005), at the shipped defaults
+// at two coarse spacings, dx = 0.05 and 0.04 m (11 and 14 particles over the column's depth), to
+// t = 1.0 s: the collapse, the front's run along the floor, the first impact on the box and the
+// half second of water against its face after it. What is bounded is what the experiment supports
+// at these spacings, each bound with its reason beside it:
+// - no fluid particle inside the tank's walls or the box (no tolerance);
+// - when the front arrives (at gauge H3, 0.50 m ahead of the column, and at the box's face): not
+//   before the experiment's, and at the face, as the two runs extrapolate it to dx -> 0, at the
+//   experiment's time;
+// - the face's mean load over 0.5-1.0 s, by the energy the column holds;
+// The peak of the first impact is printed, not bounded: at these spacings it is a water hammer of
+// the weakly compressible method (order rho c0 U), not the experiment's rho U^2, and it moves by a
+// third with the particles' arrangement (docs/dam_break_3d.md, *The first impact's scatter*).
+// docs/validation.md (*SPHERIC Test 2 in 3D*) has these quantities at four dx from the validation
+// command, against the experiment.
 #include <catch2/catch.hpp>
 
 #include "cases/dam_break_3d_case.hpp"
@@ -19,8 +23,12 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <map>
+#include <sstream>
 
 namespace fs = std::filesystem;
 using namespace sph;
@@ -29,56 +37,137 @@ namespace {
 
 using test::mean_peak;
 
-}  // namespace
+/// Columns of a CSV file whose comment lines start with '#' (the experiment's file).
+std::map<std::string, std::vector<double>> read_columns(const fs::path& file) {
+  std::ifstream in(file);
+  REQUIRE(in.good());
+  std::string line;
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::stringstream ss(line);
+    std::string cell;
+    if (names.empty()) {
+      while (std::getline(ss, cell, ',')) names.push_back(cell);
+      continue;
+    }
+    for (std::size_t k = 0; std::getline(ss, cell, ','); ++k) out[names.at(k)].push_back(std::stod(cell));
+  }
+  return out;
+}
 
-TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls, P1 impact regression at dx = 0.05 m",
-          "[validation][dam_break_3d]") {
+/// The first time column `col` of `s` exceeds `level`; NaN where it never does.
+double first_above(const io::TimeSeries& s, std::size_t col, double level) {
+  for (const auto& row : s.rows())
+    if (row[col] > level) return row[0];
+  return std::nan("");
+}
+
+double first_above(const std::vector<double>& t, const std::vector<double>& v, double level) {
+  for (std::size_t i = 0; i < t.size(); ++i)
+    if (v[i] > level) return t[i];
+  return std::nan("");
+}
+
+/// Mean of column `col` over the samples with t0 <= t <= t1.
+double window_mean(const io::TimeSeries& s, std::size_t col, double t0, double t1) {
+  double sum = 0;
+  std::size_t n = 0;
+  for (const auto& row : s.rows())
+    if (row[0] >= t0 && row[0] <= t1) {
+      sum += row[col];
+      ++n;
+    }
+  return n ? sum / double(n) : std::nan("");
+}
+
+struct Run {
+  double dx = 0;
+  double inside_walls = 0, inside_box = 0;
+  double h3_wet = 0, p1_arrival = 0;  // [s]
+  double p1_mean = 0;                 // [Pa] over 0.5-1.0 s
+  double p1_peak = 0, p1_peak_time = 0;
+};
+
+Run run(double dx) {
   const auto stamp = std::to_string(std::chrono::steady_clock::now().time_since_epoch().count());
   const fs::path out = fs::temp_directory_path() / ("sph_dam_break_3d_" + stamp);
-  std::vector<std::string> args{"dam_break_3d", "--out", out.string(), "--set", "dx=0.05", "--set",
-                                "end_time=0.7", "--set", "output.figures=false", "--set",
+  std::vector<std::string> args{"dam_break_3d", "--out", out.string(), "--set", "dx=" + std::to_string(dx), "--set",
+                                "end_time=1.0", "--set", "output.figures=false", "--set",
                                 "output.snapshot_interval=0", "--set", "output.checkpoint_interval=10"};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
-  const auto t0 = std::chrono::steady_clock::now();
   const int rc = app::run_case(app::dam_break_3d_case(), static_cast<int>(argv.size()), argv.data());
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  // Exit code 0: the run reached t = 0.7 s with every fluid particle finite and inside the domain.
+  // Exit code 0: the run reached t = 1.0 s with every fluid particle finite and inside the domain.
   REQUIRE(rc == 0);
-  double inside_walls = 0, inside_box = 0;
+  Run r;
+  r.dx = dx;
   const auto walls = io::TimeSeries::load(out / "walls.csv");
   for (const auto& row : walls.rows()) {
-    inside_walls = std::max(inside_walls, row[1]);
-    inside_box = std::max(inside_box, row[2]);
+    r.inside_walls = std::max(r.inside_walls, row[1]);
+    r.inside_box = std::max(r.inside_box, row[2]);
   }
-  const auto [peak, when] = mean_peak(io::TimeSeries::load(out / "probes.csv"), 1, 0.01);
+  const auto probes = io::TimeSeries::load(out / "probes.csv");    // t, P1, ..., P8
+  const auto heights = io::TimeSeries::load(out / "heights.csv");  // t, H1, ..., H4
+  r.h3_wet = first_above(heights, 3, 0.01);
+  r.p1_arrival = first_above(probes, 1, 1000);
+  r.p1_mean = window_mean(probes, 1, 0.5, 1.0);
+  std::tie(r.p1_peak, r.p1_peak_time) = mean_peak(probes, 1, 0.01);
   fs::remove_all(out);
-  INFO("P1 peak (10 ms mean) " << peak / 1000 << " kPa at t = " << when << " s; most fluid inside walls "
-                               << inside_walls << ", inside the box " << inside_box << "; " << wall << " s wall");
-  std::cerr << "[dam_break_3d] dx = 0.05 m: P1 peak (10 ms mean) " << peak / 1000 << " kPa at t = " << when
-            << " s, inside walls " << inside_walls << ", inside box " << inside_box << ", " << wall << " s wall\n";
-  // No fluid particle inside the tank's walls or the box at any sample (every 1 ms). No
-  // tolerance: a crossing is a failure of the treatment.
-  CHECK(inside_walls == 0);
-  CHECK(inside_box == 0);
-  // The impact, against the experiment's P1 (10 ms mean: 10.2 kPa at 0.418 s; the raw series first
-  // exceeds 2 kPa at 0.395 s) and this run's own history (docs/dam_break_3d.md, "Runs": the same
-  // 10 ms mean reads 26.9 kPa at 0.498 s at dx = 0.05 m and 41.9 kPa at 0.509 s at dx = 0.06 m).
-  // When: not before the experiment's rise, 0.40 s; at most 0.56 s, the later of the two coarse
-  // runs plus 0.05 s. Both run late because their front is slow: at dx = 0.05 m it is at x = 1.14 m
-  // at t = 0.4 s, where the experiment's is already at the box (0.82 m), with 11 particles over the
-  // column's depth (the page has the numbers); the bound leaves room for a better run to come earlier.
-  CHECK(when > 0.40);
-  CHECK(when < 0.56);
-  // How high: this is a regression bound, not validation. At this dx the run reads 2.6-4 times the
-  // experiment's 10.2 kPa (docs/dam_break_3d.md): the front meets the face as a blunt block of
-  // weakly compressible water, a water hammer of order rho c0 U = 1000 x 40 x 3 = 120 kPa raw, not
-  // the experiment's rho U^2 ~ 10 kPa, and the four face probes, 0.04 m apart, read nearly the same
-  // particles (support 2h = 0.13 m). Nothing here resolves the experiment's impact, so the bounds
-  // are drawn around this method's own coarse runs (26.9 kPa at dx = 0.05 m, 41.9 kPa at 0.06 m):
-  // at least 0.8 of the experiment's value (a run that reads less has lost the impact), at most
-  // 45 kPa (the hammer has grown past the coarser run's). They guard against a change of the
-  // method, not against the disagreement with the experiment, which the page reports.
-  CHECK(peak > 0.8 * 10.2e3);
-  CHECK(peak < 45e3);
+  std::cerr << "[dam_break_3d] dx = " << dx << " m: H3 wet at " << r.h3_wet << " s, P1 > 1 kPa at " << r.p1_arrival
+            << " s, P1 mean 0.5-1.0 s " << r.p1_mean / 1000 << " kPa, P1 peak (10 ms mean) " << r.p1_peak / 1000
+            << " kPa at " << r.p1_peak_time << " s, inside walls " << r.inside_walls << ", inside box " << r.inside_box
+            << "\n";
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls, the impact's time converging "
+          "to the experiment's, dx = 0.05 and 0.04 m",
+          "[validation][dam_break_3d]") {
+  const auto exp = read_columns(fs::path(SPH_TEST_DATA_DIR) / "experiments" / "spheric_test2_kleefsman2005_exp.csv");
+  const double exp_h3 = first_above(exp.at("t"), exp.at("H3"), 0.01);    // 0.194 s
+  const double exp_p1 = first_above(exp.at("t"), exp.at("P1"), 1000.0);  // 0.394 s
+  const Run coarse = run(0.05), fine = run(0.04);
+  for (const Run* r : {&coarse, &fine}) {
+    INFO("dx = " << r->dx << " m");
+    // No fluid particle inside the tank's walls or the box at any sample (every 1 ms). No
+    // tolerance: a crossing is a failure of the treatment.
+    CHECK(r->inside_walls == 0);
+    CHECK(r->inside_box == 0);
+    // Late, not early: a front resolved by 11-14 particles over the column's depth advances more
+    // slowly than the water's (the 2D dam break's front at H/dx = 11 is 1.54 H out at t sqrt(g/H) =
+    // 1.69 where finer runs reach 1.85-2.01 H, docs/dam_break_3d.md), so it must not arrive before
+    // the experiment's, less the 0.02 s by which the experiment's clock may lead the release (the
+    // reservoir's first centimetre falls 0.02-0.03 s later in every run, at every dx: *The late
+    // collapse*).
+    CHECK(r->h3_wet > exp_h3 - 0.02);
+    CHECK(r->p1_arrival > exp_p1 - 0.02);
+    // The face's mean load over 0.5-1.0 s: water stands against the face (the experiment's mean is
+    // 4.1 kPa) and its pressure there cannot exceed the column's total head at the probe's height,
+    // rho g (H - z) = 1000 x 9.81 x (0.55 - 0.021) = 5.19 kPa (Bernoulli along the flow, which only
+    // loses energy). How far below the experiment the coarse runs read (1.6 and 2.9 kPa at these
+    // dx) is reported by docs/validation.md, not bounded: the mean does not yet settle with dx there.
+    CHECK(r->p1_mean > 0);
+    CHECK(r->p1_mean < 1000 * 9.81 * (0.55 - 0.021));
+  }
+  // The lag falls with dx: the finer front reaches the box earlier. P1's arrival does so at every
+  // refinement of the four-dx runs of docs/validation.md (0.477, 0.462, 0.445, 0.437 s at dx =
+  // 0.05-0.02 m). H3's is not held to it: a 0.01 m film is below the first particle layer's height
+  // (dx / 2) at these dx, so which film first crosses it changes with dx (0.255 s at 0.03 m, 0.271 s
+  // at 0.02 m).
+  CHECK(fine.p1_arrival < coarse.p1_arrival);
+  // Extrapolated to dx -> 0 at first order (the lag about in proportion to dx), P1's arrival must
+  // meet the experiment's within 0.05 s: the experiment's clock (0.02 s, above) and the
+  // extrapolation's own error, 0.03 s, the spread of the three neighbouring pairs' extrapolations
+  // of the four-dx runs (0.402, 0.394 and 0.421 s; the 1 ms sampling of each arrival is 5 ms of it
+  // after the factor of 5).
+  const double r_ratio = coarse.dx / fine.dx;
+  const double p1_limit = fine.p1_arrival + (fine.p1_arrival - coarse.p1_arrival) / (r_ratio - 1);
+  INFO("P1's arrival extrapolated to dx -> 0: " << p1_limit << " s (experiment " << exp_p1 << ")");
+  std::cerr << "[dam_break_3d] extrapolated to dx -> 0: P1 > 1 kPa at " << p1_limit << " s (experiment " << exp_p1
+            << "); H3 wet at " << coarse.h3_wet << ", " << fine.h3_wet << " s (experiment " << exp_h3 << ")\n";
+  CHECK(std::abs(p1_limit - exp_p1) < 0.05);
 }
