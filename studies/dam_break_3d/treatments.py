@@ -3,7 +3,7 @@
 
 usage: treatments.py RUN [RUN ...]
 
-One row per run (sorted by treatment, then dx coarsest first), read to t = 2 s with the measures
+One row per run folder <label>_<dx> (sorted by label, then dx coarsest first), read to t = 2 s with the measures
 of convergence.py: fluid particles ever inside a solid and when the first went in (walls.csv);
 P1's and P3's peak of the 10 ms mean, their means over 0.5-1.0 s and P1's RMS against the
 experiment; the four water heights' RMS; the front's arrival at H3. The experiment's row first.
@@ -28,7 +28,9 @@ def main():
     runs = [r for r in sys.argv[1:] if os.path.exists(os.path.join(r, "summary.toml"))]
     if not runs:
         sys.exit("treatments.py: no finished run")
-    runs.sort(key=lambda r: (cv.keys(r, "case.toml")["boundary"], -float(cv.keys(r, "case.toml")["dx"])))
+    # The label is the folder's name less its dx: a treatment or a variant of treatments.sh.
+    label = lambda r: os.path.basename(os.path.normpath(r)).rsplit("_", 1)[0]  # noqa: E731
+    runs.sort(key=lambda r: (label(r), -float(cv.keys(r, "case.toml")["dx"])))
     exp = cv.load(cv.EXPERIMENT)
     n = np.searchsorted(exp["t"], cv.END, side="right")
     exp = {k: v[:n] for k, v in exp.items()}
@@ -46,7 +48,7 @@ def main():
         d = cv.series(r)
         m = {k: cv.measures(d["t"], d[k], exp["t"], emean[k]) for k in cv.PROBES}
         heights = " / ".join(f"{m[k]['rms']:.3f}" for k in ("H1", "H2", "H3", "H4"))
-        print(f"| {c['boundary']} | {c['dx']} | {s.get('fluid_ever_inside')} ({first_inside(r)}) | "
+        print(f"| {label(r)} | {c['dx']} | {s.get('fluid_ever_inside')} ({first_inside(r)}) | "
               f"{m['P1']['peak'] / 1e3:.2f} at {m['P1']['peak_t']:.3f} | {m['P1']['mean'] / 1e3:.2f} | "
               f"{m['P1']['rms'] / 1e3:.2f} | {m['P3']['peak'] / 1e3:.2f} | {m['P3']['mean'] / 1e3:.2f} | {heights} | "
               f"{h3(d):.3f} |")

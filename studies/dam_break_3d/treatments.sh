@@ -1,10 +1,11 @@
 #!/bin/bash
-# The 3D dam break's walls compared (issue 41, item 3): every 3D treatment at the shipped defaults
-# but `boundary`, to 2 s, at dx = 0.05, 0.04, 0.03 and 0.02 m, into OUT/<boundary>_<dx>; then the
-# table of studies/dam_break_3d/treatments.py. Runs already finished are kept (study_lib.sh).
+# The 3D dam break's walls compared (issue 41, item 3): the 3D treatments at the shipped defaults
+# but `boundary`, and variants of generalized_wall (options(), below), to 2 s, at dx = 0.05 to
+# 0.02 m, into OUT/<name>_<dx>; then the table of studies/dam_break_3d/treatments.py. Runs already
+# finished are kept (study_lib.sh).
 #   studies/dam_break_3d/treatments.sh BUILD [OUT=out/d3_treatments]
-# Environment: RUNS chooses a subset ("generalized_wall:0.05 dynamic:0.03 ..."); THREADS (default
-# 2) threads per run, one run at a time.
+# Environment: RUNS chooses a subset ("generalized_wall:0.05 generalized_wall_2d:0.04 ..."; the
+# variants are in options(), below); THREADS (default 2) threads per run, one run at a time.
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -13,18 +14,34 @@ out=${2:-out/d3_treatments}
 threads=${THREADS:-2}
 cd "$root"
 source studies/study_lib.sh
-if [ -z "${RUNS:-}" ]; then
-  RUNS=""
-  for b in $("$build/apps/dam_break_3d" --help | sed -n 's/.*boundary (choice.*choices: \([a-z_|]*\)).*/\1/p' | tr '|' ' '); do
-    for dx in 0.05 0.04 0.03 0.02; do RUNS="$RUNS $b:$dx"; done
-  done
-fi
+# The runs of docs/dam_break_3d.md, *The walls in 3D* (its dynamic rows are the validation
+# command's runs, linked into OUT as dynamic_<dx>; without the links they are made here).
+RUNS=${RUNS:-"dynamic:0.05 dynamic:0.04 dynamic:0.03 dynamic:0.02 coupled_dynamic:0.05 coupled_dynamic:0.04
+  repulsive_lj:0.05 repulsive_lj:0.04 generalized_wall:0.05 generalized_wall:0.04 generalized_wall:0.03
+  generalized_wall:0.02 generalized_wall_2d:0.05 generalized_wall_2d:0.04 generalized_wall_2d_no_tension:0.05
+  generalized_wall_2d_no_tension:0.04 generalized_wall_wall_velocity:0.05 generalized_wall_no_wall_av:0.05"}
 mkdir -p "$out"
+# A treatment at the case's defaults for it, or one of these variants of it:
+options() {
+  case "$1" in
+    # generalized_wall with the 2D dam break's settings for it (its contact spring is the 3D case's
+    # default for it too): the wall's own velocity in the continuity sum, no wall artificial viscosity.
+    generalized_wall_2d) echo --set boundary=generalized_wall --set continuity_velocity=wall \
+      --set wall_artificial_viscosity=false ;;
+    # The same, and the fluid's tension kept out of the wall pairs (wall_tension = false).
+    generalized_wall_2d_no_tension) echo --set boundary=generalized_wall --set continuity_velocity=wall \
+      --set wall_artificial_viscosity=false --set wall_tension=false ;;
+    # One of the two 2D settings at a time.
+    generalized_wall_wall_velocity) echo --set boundary=generalized_wall --set continuity_velocity=wall ;;
+    generalized_wall_no_wall_av) echo --set boundary=generalized_wall --set wall_artificial_viscosity=false ;;
+    *) echo --set boundary="$1" ;;
+  esac
+}
 for r in $RUNS; do
   b=${r%%:*} dx=${r##*:}
   echo "== $b dx = $dx"
   run_once "$out/${b}_$dx" "$build/apps/dam_break_3d" --out "$out/${b}_$dx" --overwrite --threads "$threads" \
-    --set boundary="$b" --set dx="$dx" --set end_time=2.0 --set output.figures=false > "$out/${b}_$dx.log" 2>&1
+    $(options "$b") --set dx="$dx" --set end_time=2.0 --set output.figures=false > "$out/${b}_$dx.log" 2>&1
   tail -n 1 "$out/${b}_$dx.log"
 done
 /usr/bin/python3 studies/dam_break_3d/treatments.py "$out"/*_0.0*[0-9]

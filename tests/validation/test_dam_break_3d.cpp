@@ -10,7 +10,7 @@
 // - the face's mean load over 0.5-1.0 s, by the energy the column holds;
 // The peak of the first impact is printed, not bounded: at these spacings it is a water hammer of
 // the weakly compressible method (order rho c0 U), not the experiment's rho U^2, and it moves by a
-// third with the particles' arrangement (docs/dam_break_3d.md, *The first impact's scatter*).
+// third with the particles' arrangement (docs/dam_break_3d.md, *The first impact*).
 // docs/validation.md (*SPHERIC Test 2 in 3D*) has these quantities at four dx from the validation
 // command, against the experiment.
 #include <catch2/catch.hpp>
