@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The 3D dam break's convergence in dx against the experiment (issue 41, item 4), from the runs
+"""The 3D dam break's convergence in dx against the experiment, from the runs
 of studies/validate.sh's dam_break_3d section.
 
 usage: convergence.py FIGURE_DIR RUN [RUN ...]

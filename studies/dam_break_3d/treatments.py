@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The 3D dam break's walls side by side (issue 41, item 3), from studies/dam_break_3d/treatments.sh.
+"""The 3D dam break's walls side by side, from studies/dam_break_3d/treatments.sh.
 
 usage: treatments.py RUN [RUN ...]
 

@@ -1,5 +1,5 @@
 #!/bin/bash
-# The 3D dam break's walls compared (issue 41, item 3): the 3D treatments at the shipped defaults
+# The 3D dam break's walls compared: the 3D treatments at the shipped defaults
 # but `boundary`, and variants of generalized_wall (options(), below), to 2 s, at dx = 0.05 to
 # 0.02 m, into OUT/<name>_<dx>; then the table of studies/dam_break_3d/treatments.py. Runs already
 # finished are kept (study_lib.sh).
