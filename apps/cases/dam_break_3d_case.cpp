@@ -68,9 +68,11 @@ CaseDefinition<3> dam_break_3d_case() {
   def.defaults.snapshot_interval = 0.1;
   // The experiment's samples are 1 ms apart; its impact on P1 rises over about 20 ms.
   def.defaults.probe_interval = 1e-3;
-  // The dynamic walls (Crespo et al. 2007), the library's default treatment, whose 3D form the
-  // hydrostatic test checks; coupled_dynamic runs too (--set boundary=coupled_dynamic).
-  def.defaults.boundary = "dynamic";
+  // Adami's generalized wall, as the 2D dam break, with its contact taken on the box's surface
+  // (derive, below): of the treatments that let no fluid into the box at dx = 0.05-0.02 m it reads
+  // nearest the experiment at the first impact, over the face's mean and in the reservoir
+  // (docs/dam_break_3d.md, *The walls in 3D*).
+  def.defaults.boundary = "generalized_wall";
   // One evaluation per step: every treatment's row of the sweep clean and the validation tests
   // within their bounds with it, at half the pair sums (docs/time_schemes.md, *Which scheme each
   // case ships with*).
@@ -104,7 +106,17 @@ CaseDefinition<3> dam_break_3d_case() {
                      "(default H1-H4 of Kleefsman et al. 2005 on the centre line y = tank.width / 2)");
   };
   def.derive = [](ParameterSet& p) {
-    derive_wall_contact(p);
+    if (p.string("boundary") == "generalized_wall") {
+      // The contact on the distance to the solid's surface: the particles' spring is spent before
+      // a particle cutting across the box's edges reaches the box, and the flow drawn round them
+      // by its tension got in there (docs/dam_break_3d.md, *The walls in 3D*).
+      p.derive_default("wall_contact", std::string("surface"));
+      // No slip through the laminar viscous term alone, as in the 2D dam break: the wall's
+      // artificial viscosity held the face's load and the reservoir's height away from the
+      // experiment's, and the no-slip velocity in the continuity sum delayed the impact.
+      p.derive_default("continuity_velocity", std::string("wall"));
+      p.derive_default("wall_artificial_viscosity", false);
+    }
     // The pressure sensors follow the box as built (its faces on the lattice): P1-P4 on the face
     // that meets the water, normal +x, on the box's centre line; P5-P8 on its top, normal +z, the
     // same distances back from that face.

@@ -162,6 +162,7 @@ template <int D>
 StageContext<D> Simulation<D>::context(Boundary<D>& b, double t) {
   StageContext<D> ctx{particles_, grid_, kernel_, settings_, accel_, drho_, wall_force_, b.members, b.fluid_neighbours, split_, t};
   ctx.halo = halo_;
+  ctx.solid = &b.solid;
   if (b.rigid) {
     ctx.pose = &b.pose;
     ctx.initial_pose = &b.initial_pose;

@@ -1,5 +1,5 @@
 #include <sph/boundary/dynamic_crespo2007.hpp>
-#include <sph/boundary/detail/contact_spring.hpp>
+#include <sph/boundary/detail/surface_contact.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
 #include <algorithm>
@@ -96,7 +96,7 @@ void DynamicBoundary<D>::after_density_update(StageContext<D>& ctx) {
 
 template <int D>
 void DynamicBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
-  if (contact_) add_contact_spring(ctx);
+  add_wall_contact(ctx, contact_);
 }
 
 template class DynamicBoundary<2>;

@@ -1,5 +1,5 @@
 #include <sph/boundary/generalized_wall_adami2012.hpp>
-#include <sph/boundary/detail/contact_spring.hpp>
+#include <sph/boundary/detail/surface_contact.hpp>
 #include <sph/boundary/detail/solid_layout.hpp>
 
 #include <algorithm>
@@ -50,7 +50,7 @@ void GeneralizedWallBoundary<D>::update_virtual(StageContext<D>& ctx) {
 
 template <int D>
 void GeneralizedWallBoundary<D>::add_fluid_forces(StageContext<D>& ctx) {
-  if (contact_) add_contact_spring(ctx);
+  add_wall_contact(ctx, contact_);
 }
 
 template class GeneralizedWallBoundary<2>;

@@ -42,6 +42,17 @@ const TreatmentOption continuity_velocity_option =
                 "viscous terms (no_slip: with no slip, the no-slip extrapolation) or the wall's own (the extrapolation "
                 "then in the viscous terms only; generalized_wall's free slip carries the wall's own anyway)");
 
+const TreatmentOption wall_contact_option =
+    word_option("wall_contact", {"off", "on", "surface"}, "off",
+                "a contact push besides the pressure's, zero for fluid at rest on the wall: on, each wall particle "
+                "pushes fluid closer to it than dx with the contact form of the soft repulsive force (eq 15 less its "
+                "value at dx); surface, the same law on the distance to the solid's surface plus dx/2, along the "
+                "surface's normal, so that it reaches round convex edges and corners (needs the solid's signed "
+                "distance; a body laid from your own particles keeps the particles' spring)");
+WallContact parse_wall_contact(const std::string& word) {
+  return word == "on" ? WallContact::particles : word == "surface" ? WallContact::surface : WallContact::off;
+}
+
 /// The values a factory reads: the given ones, checked against the declarations, or the defaults.
 class Values {
  public:
@@ -134,11 +145,10 @@ const std::vector<Registration<D>>& registry() {
        {word_option("wall_diffusion", {"off", "on"}, "off",
                     "the fluid's density diffusion (density_diffusion, delta) also acts on the wall particles' density, "
                     "which then relaxes toward the water above them instead of keeping an impact's compression"),
-        word_option("wall_contact", {"off", "on"}, "off",
-                    "each wall particle also pushes fluid closer to it than dx with the contact form of the soft "
-                    "repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)")},
+        wall_contact_option},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
-         return std::make_unique<DynamicBoundary<D>>(v.word("wall_diffusion") == "on", v.word("wall_contact") == "on");
+         return std::make_unique<DynamicBoundary<D>>(v.word("wall_diffusion") == "on",
+                                                 parse_wall_contact(v.word("wall_contact")));
        }},
       {"repulsive_lj",
        {number_option("lj_strength", 30, 0, 1e9, "m^2/s^2", "D of eq (10), of the order of the largest velocity squared")},
@@ -147,12 +157,11 @@ const std::vector<Registration<D>>& registry() {
        }},
       {"generalized_wall",
        {slip_option,
-        word_option("wall_contact", {"off", "on"}, "off",
-                    "each dummy particle also pushes fluid closer to it than dx with the contact form of the soft "
-                    "repulsive force (eq 15 less its value at dx; zero for fluid at rest on the wall)"),
+        wall_contact_option,
         continuity_velocity_option},
        [](const Values& v) -> std::unique_ptr<BoundaryTreatment<D>> {
-         return std::make_unique<GeneralizedWallBoundary<D>>(v.word("slip") == "no_slip", v.word("wall_contact") == "on",
+         return std::make_unique<GeneralizedWallBoundary<D>>(v.word("slip") == "no_slip",
+                                                              parse_wall_contact(v.word("wall_contact")),
                                                               v.word("continuity_velocity") == "wall");
        }},
       {"ghost_mirror",

@@ -28,6 +28,16 @@
 
 namespace sph {
 
+/// The wall contact a treatment may add to its pressure's push (treatment option wall_contact):
+/// none, the spring of each wall particle (boundary/detail/contact_spring.hpp), or the same law on
+/// the distance to the solid's surface (boundary/detail/surface_contact.hpp).
+enum class WallContact { off, particles, surface };
+
+/// Geometry of a solid (wall or body) in D dimensions: the signed distance to its surface,
+/// positive inside the solid, and the box that contains the part of the solid to be filled.
+template <int D>
+struct SolidGeometry;
+
 /// What a treatment may read and write during one stage.
 template <int D>
 struct StageContext {
@@ -58,12 +68,11 @@ struct StageContext {
   /// Over several ranks, each particle's halo flag (1: a copy of another rank's particle), empty
   /// on one process: a load counts the fluid this rank owns (BoundaryTreatment::slots_per_rank).
   std::span<const std::uint8_t> halo = {};
+  /// The solid as laid (SolidGeometry: lab frame, at the initial pose for a body), or null; a
+  /// body laid from your own particles has no signed distance.
+  const SolidGeometry<D>* solid = nullptr;
 };
 
-/// Geometry of a solid (wall or body) in D dimensions: the signed distance to its surface,
-/// positive inside the solid, and the box that contains the part of the solid to be filled.
-template <int D>
-struct SolidGeometry;
 
 template <int D>
 class BoundaryTreatment {

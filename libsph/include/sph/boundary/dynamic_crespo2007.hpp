@@ -16,9 +16,10 @@
 /// "Near the floor after the surge").
 ///
 /// With `contact` (the treatment option wall_contact) each wall particle also pushes fluid closer
-/// to it than dx with the contact spring (boundary/detail/contact_spring.hpp), as generalized_wall
-/// may: the pressure's push fades at contact, and a lone splash particle thrown at the obstacle
-/// case's left wall reached its surface (docs/dam_break_obstacle.md).
+/// to it than dx with the contact spring (boundary/detail/contact_spring.hpp), or the solid's
+/// surface pushes fluid closer to it than dx/2 (boundary/detail/surface_contact.hpp), as
+/// generalized_wall may: the pressure's push fades at contact, and a lone splash particle thrown
+/// at the obstacle case's left wall reached its surface (docs/dam_break_obstacle.md).
 #include <sph/boundary/boundary_treatment.hpp>
 
 namespace sph {
@@ -26,7 +27,8 @@ namespace sph {
 template <int D>
 class DynamicBoundary final : public BoundaryTreatment<D> {
  public:
-  explicit DynamicBoundary(bool diffused = false, bool contact = false) : diffused_(diffused), contact_(contact) {}
+  explicit DynamicBoundary(bool diffused = false, WallContact contact = WallContact::off)
+      : diffused_(diffused), contact_(contact) {}
   std::string_view name() const override { return "dynamic"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
                      ParticleSet<D>& particles) override;
@@ -40,7 +42,8 @@ class DynamicBoundary final : public BoundaryTreatment<D> {
   void add_fluid_forces(StageContext<D>& ctx) override;
 
  private:
-  bool diffused_, contact_;
+  bool diffused_;
+  WallContact contact_;
 };
 
 extern template class DynamicBoundary<2>;

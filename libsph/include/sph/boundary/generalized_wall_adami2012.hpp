@@ -19,7 +19,9 @@
 /// particle closer to it than the lattice spacing with the contact form of Liu et al.'s soft
 /// repulsive force (eq 15 less its value at dx, liu2012::contact_factor). A fluid particle at
 /// rest on the wall is one spacing from the nearest dummy particle, so the spring is zero there
-/// and the still-water pressure is Adami's.
+/// and the still-water pressure is Adami's. With `surface` the same law is taken on the distance to
+/// the solid's surface instead (boundary/detail/surface_contact.hpp), which reaches round convex
+/// edges and corners, where the nearest dummy particle is farther than dx/2 from the surface.
 #include <sph/boundary/boundary_treatment.hpp>
 
 namespace sph {
@@ -31,7 +33,7 @@ class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
   /// wall's velocity and their no-slip velocity enters the viscous terms only (as TrixiParticles
   /// keeps it, in a separate wall-velocity field of its viscosity model); otherwise the no-slip
   /// velocity enters every term.
-  GeneralizedWallBoundary(bool no_slip, bool contact, bool continuity_wall = false)
+  GeneralizedWallBoundary(bool no_slip, WallContact contact, bool continuity_wall = false)
       : no_slip_(no_slip), contact_(contact), continuity_wall_(continuity_wall) {}
   std::string_view name() const override { return "generalized_wall"; }
   void lay_particles(const SolidGeometry<D>& solid, const Settings<D>& settings, std::int32_t body,
@@ -44,7 +46,9 @@ class GeneralizedWallBoundary final : public BoundaryTreatment<D> {
   bool continuity_takes_wall_velocity() const override { return no_slip_ && continuity_wall_; }
 
  private:
-  bool no_slip_, contact_, continuity_wall_;
+  bool no_slip_;
+  WallContact contact_;
+  bool continuity_wall_;
 };
 
 extern template class GeneralizedWallBoundary<2>;
