@@ -230,10 +230,11 @@ In CI: `tests/validation/test_still_water_treatments.cpp` and `test_still_water_
 def dam_break_3d_section(out):
     return f"""## SPHERIC Test 2 in 3D (Kleefsman et al. 2005)
 
-The default case (dx = 0.04 m, `dynamic` walls) to the benchmark's 6 s, against the MARIN
-experiment's pressures on the box and water heights (peaks of the 10 ms running mean, means after
-the impact). At this resolution the first impact on the box is several times the experiment's;
-`docs/dam_break_3d.md` discusses why and what a finer dx does.
+The default case (dx = 0.04 m, `generalized_wall` with its surface contact, the wall's own
+velocity in the continuity sum and no wall artificial viscosity) to the benchmark's 6 s, against
+the MARIN experiment's pressures on the box and water heights (peaks of the 10 ms running mean,
+means after the impact). `docs/dam_break_3d.md` compares the walls and discusses the first
+impact.
 
 {table(out, "dam_break_3d")}
 
@@ -253,8 +254,8 @@ Made by `studies/dam_break_3d/convergence.py` from the runs.
 
 {"".join(figure(f"dam_break_3d_conv_{k}.png", f"{k} at four dx against the experiment") + chr(10)
           for k in ["P1", "P2", "P3", "P4", "P5", "P6", "P7", "P8", "H1", "H2", "H3", "H4"])}
-In CI: `tests/validation/test_dam_break_3d.cpp` at dx = 0.05 m; its bounds and their reasons are
-written beside them.
+In CI: `tests/validation/test_dam_break_3d.cpp` at dx = 0.05 and 0.04 m to 1 s; its bounds and
+their reasons are written beside them.
 """
 
 

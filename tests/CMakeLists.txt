@@ -93,6 +93,10 @@ if(SPH_MPI)
   # the runs by 2e-2 kg/m^3 within 30 steps).
   sph_mpi_test("water_entry ghost_mirror body across the ranks 2 ranks" 2 water_entry 800 1e-8 dx=0.02
                body.diameter=0.11 boundary=ghost_mirror)
+  # The surface contact's reaction on the body's member nearest to each fluid particle, taken by
+  # the member's own rank (boundary/detail/surface_contact.cpp), with the body across the plane.
+  sph_mpi_test("water_entry generalized_wall surface contact body across the ranks 2 ranks" 2 water_entry 800 1e-8
+               dx=0.02 body.diameter=0.11 boundary=generalized_wall wall_contact=surface)
   sph_mpi_test("dam_break_3d 2 ranks" 2 dam_break_3d 300 1e-8 dx=0.1)
   # A rank that hangs or dies while the others wait: the job ends within SPH_RANK_TIMEOUT with
   # the message (hangs), or through mpirun with a failure (dies), never a silent hang (TIMEOUT).

@@ -29,7 +29,7 @@ summary() {  # out-dir: steps and phases of rank 0's summary
 for r in $(seq "$RUNS"); do
   for c in $CASES; do
     case $c in
-      3d) app=dam_break_3d; args="--set dx=0.03 --set end_time=0.1" ;;
+      3d) app=dam_break_3d; args="--set boundary=dynamic --set dx=0.03 --set end_time=0.1" ;;
       water_entry) app=water_entry; args="--set end_time=0.03" ;;
       *) echo "unknown case '$c' (3d, water_entry)"; exit 2 ;;
     esac

@@ -47,7 +47,9 @@ def main():
     for r in runs:
         s = summary(r)
         label = f"dx = {case_key(r, 'dx')}, {case_key(r, 'boundary')}"
-        # The 2D dam break's wall settings, where a run takes them (the 3D case's defaults do not).
+        if case_key(r, "wall_contact") == "surface":
+            label += ", surface contact"
+        # The 2D dam break's wall settings, where a run takes them.
         if case_key(r, "boundary") in ("coupled_dynamic", "generalized_wall") and case_key(r, "continuity_velocity") == "wall":
             label += ", wall velocity in continuity"
         if case_key(r, "wall_artificial_viscosity") == "false":

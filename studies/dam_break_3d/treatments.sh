@@ -14,26 +14,35 @@ out=${2:-out/d3_treatments}
 threads=${THREADS:-2}
 cd "$root"
 source studies/study_lib.sh
-# The runs of docs/dam_break_3d.md, *The walls in 3D* (its dynamic rows are the validation
-# command's runs, linked into OUT as dynamic_<dx>; without the links they are made here).
+# The runs of docs/dam_break_3d.md, *The walls in 3D* (its generalized_wall rows are the
+# validation command's runs, linked into OUT as generalized_wall_<dx>; without the links they are
+# made here).
 RUNS=${RUNS:-"dynamic:0.05 dynamic:0.04 dynamic:0.03 dynamic:0.02 coupled_dynamic:0.05 coupled_dynamic:0.04
   repulsive_lj:0.05 repulsive_lj:0.04 generalized_wall:0.05 generalized_wall:0.04 generalized_wall:0.03
-  generalized_wall:0.02 generalized_wall_2d:0.05 generalized_wall_2d:0.04 generalized_wall_2d_no_tension:0.05
-  generalized_wall_2d_no_tension:0.04 generalized_wall_wall_velocity:0.05 generalized_wall_no_wall_av:0.05"}
+  generalized_wall:0.02 generalized_wall_spring_av:0.05 generalized_wall_spring_av:0.04
+  generalized_wall_spring_av:0.03 generalized_wall_spring_av:0.02 generalized_wall_2d:0.05 generalized_wall_2d:0.04
+  generalized_wall_2d_no_tension:0.05 generalized_wall_2d_no_tension:0.04 generalized_wall_wall_velocity:0.05
+  generalized_wall_no_wall_av:0.05"}
 mkdir -p "$out"
 # A treatment at the case's defaults for it, or one of these variants of it:
 options() {
   case "$1" in
-    # generalized_wall with the 2D dam break's settings for it (its contact spring is the 3D case's
-    # default for it too): the wall's own velocity in the continuity sum, no wall artificial viscosity.
-    generalized_wall_2d) echo --set boundary=generalized_wall --set continuity_velocity=wall \
+    # generalized_wall with each wall particle's contact spring (wall_contact = on), the no-slip
+    # velocity in the continuity sum and the wall's artificial viscosity.
+    generalized_wall_spring_av) echo --set boundary=generalized_wall --set wall_contact=on \
+      --set continuity_velocity=no_slip --set wall_artificial_viscosity=true ;;
+    # The particles' spring with the 2D dam break's settings: the wall's own velocity in the
+    # continuity sum, no wall artificial viscosity.
+    generalized_wall_2d) echo --set boundary=generalized_wall --set wall_contact=on --set continuity_velocity=wall \
       --set wall_artificial_viscosity=false ;;
     # The same, and the fluid's tension kept out of the wall pairs (wall_tension = false).
-    generalized_wall_2d_no_tension) echo --set boundary=generalized_wall --set continuity_velocity=wall \
-      --set wall_artificial_viscosity=false --set wall_tension=false ;;
-    # One of the two 2D settings at a time.
-    generalized_wall_wall_velocity) echo --set boundary=generalized_wall --set continuity_velocity=wall ;;
-    generalized_wall_no_wall_av) echo --set boundary=generalized_wall --set wall_artificial_viscosity=false ;;
+    generalized_wall_2d_no_tension) echo --set boundary=generalized_wall --set wall_contact=on \
+      --set continuity_velocity=wall --set wall_artificial_viscosity=false --set wall_tension=false ;;
+    # The particles' spring and one of the two 2D settings at a time.
+    generalized_wall_wall_velocity) echo --set boundary=generalized_wall --set wall_contact=on \
+      --set continuity_velocity=wall --set wall_artificial_viscosity=true ;;
+    generalized_wall_no_wall_av) echo --set boundary=generalized_wall --set wall_contact=on \
+      --set continuity_velocity=no_slip --set wall_artificial_viscosity=false ;;
     *) echo --set boundary="$1" ;;
   esac
 }

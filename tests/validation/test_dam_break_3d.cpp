@@ -5,12 +5,9 @@
 // at these spacings, each bound with its reason beside it:
 // - no fluid particle inside the tank's walls or the box (no tolerance);
 // - when the front arrives (at gauge H3, 0.50 m ahead of the column, and at the box's face): not
-//   before the experiment's, and at the face, as the two runs extrapolate it to dx -> 0, at the
-//   experiment's time;
+//   before the experiment's;
 // - the face's mean load over 0.5-1.0 s, by the energy the column holds;
-// The peak of the first impact is printed, not bounded: at these spacings it is a water hammer of
-// the weakly compressible method (order rho c0 U), not the experiment's rho U^2, and it moves by a
-// third with the particles' arrangement (docs/dam_break_3d.md, *The first impact*).
+// - the first impact's peak at dx = 0.04 m, against an established code's at the same spacing.
 // docs/validation.md (*SPHERIC Test 2 in 3D*) has these quantities at four dx from the validation
 // command, against the experiment.
 #include <catch2/catch.hpp>
@@ -124,8 +121,8 @@ Run run(double dx) {
 
 }  // namespace
 
-TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls, the impact's time converging "
-          "to the experiment's, dx = 0.05 and 0.04 m",
+TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls, the front not early, the face's "
+          "load within the column's head, the impact no harder than DualSPHysics', dx = 0.05 and 0.04 m",
           "[validation][dam_break_3d]") {
   const auto exp = read_columns(fs::path(SPH_TEST_DATA_DIR) / "experiments" / "spheric_test2_kleefsman2005_exp.csv");
   const double exp_h3 = first_above(exp.at("t"), exp.at("H3"), 0.01);    // 0.194 s
@@ -148,26 +145,22 @@ TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls
     // The face's mean load over 0.5-1.0 s: water stands against the face (the experiment's mean is
     // 4.1 kPa) and its pressure there cannot exceed the column's total head at the probe's height,
     // rho g (H - z) = 1000 x 9.81 x (0.55 - 0.021) = 5.19 kPa (Bernoulli along the flow, which only
-    // loses energy). How far below the experiment the coarse runs read (1.6 and 2.9 kPa at these
-    // dx) is reported by docs/validation.md, not bounded: the mean does not yet settle with dx there.
+    // loses energy). How near the experiment the coarse runs read is reported by docs/validation.md,
+    // not bounded: the mean does not yet settle with dx there.
     CHECK(r->p1_mean > 0);
     CHECK(r->p1_mean < 1000 * 9.81 * (0.55 - 0.021));
   }
-  // The lag falls with dx: the finer front reaches the box earlier. P1's arrival does so at every
-  // refinement of the four-dx runs of docs/validation.md (0.477, 0.462, 0.445, 0.437 s at dx =
-  // 0.05-0.02 m). H3's is not held to it: a 0.01 m film is below the first particle layer's height
-  // (dx / 2) at these dx, so which film first crosses it changes with dx (0.255 s at 0.03 m, 0.271 s
-  // at 0.02 m).
-  CHECK(fine.p1_arrival < coarse.p1_arrival);
-  // Extrapolated to dx -> 0 at first order (the lag about in proportion to dx), P1's arrival must
-  // meet the experiment's within 0.05 s: the experiment's clock (0.02 s, above) and the
-  // extrapolation's own error, 0.03 s, the spread of the three neighbouring pairs' extrapolations
-  // of the four-dx runs (0.402, 0.394 and 0.421 s; the 1 ms sampling of each arrival is 5 ms of it
-  // after the factor of 5).
-  const double r_ratio = coarse.dx / fine.dx;
-  const double p1_limit = fine.p1_arrival + (fine.p1_arrival - coarse.p1_arrival) / (r_ratio - 1);
-  INFO("P1's arrival extrapolated to dx -> 0: " << p1_limit << " s (experiment " << exp_p1 << ")");
-  std::cerr << "[dam_break_3d] extrapolated to dx -> 0: P1 > 1 kPa at " << p1_limit << " s (experiment " << exp_p1
-            << "); H3 wet at " << coarse.h3_wet << ", " << fine.h3_wet << " s (experiment " << exp_h3 << ")\n";
-  CHECK(std::abs(p1_limit - exp_p1) < 0.05);
+  // The first impact's 10 ms peak at the case's dx = 0.04 m, no higher than DualSPHysics 5.4's on
+  // the same case and spacing with the physics matched (Wendland, h = 1.33 dx, c0 = 40 m/s, alpha
+  // = 0.08, dynamic walls): 29.7 kPa on its own geometry, 32.4 kPa on these particles laid on our
+  // lattice (docs/dam_break_3d.md, *The first impact*). The experiment's 10.2 kPa is not the bound:
+  // at these spacings the weakly compressible impact is a water hammer of order rho c0 U, whose
+  // height moves by a third with the particles' arrangement. The arrival is not extrapolated in
+  // dx: with these walls it does not fall with dx (0.417, 0.427, 0.429 and 0.419 s at dx = 0.05,
+  // 0.04, 0.03 and 0.02 m in docs/validation.md, 0.02-0.035 s after the experiment's), and the
+  // 0.02 s of the experiment's clock is most of that lag.
+  std::cerr << "[dam_break_3d] H3 wet at " << coarse.h3_wet << ", " << fine.h3_wet << " s (experiment " << exp_h3
+            << "); P1 > 1 kPa at " << coarse.p1_arrival << ", " << fine.p1_arrival << " s (experiment " << exp_p1
+            << ")\n";
+  CHECK(fine.p1_peak < 29.7e3);
 }

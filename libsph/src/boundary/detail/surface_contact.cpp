@@ -46,7 +46,7 @@ void add_surface_contact(StageContext<D>& ctx) {
     auto& mine = terms[omp_get_thread_num()];
     mine.clear();
     for (auto [i, end] = ctx.particle_split.range(n); i < end; ++i) {
-      if (P.kind[i] != Kind::fluid || (!ctx.halo.empty() && ctx.halo[i])) continue;
+      if (P.kind[i] != Kind::fluid) continue;
       const Vec<D> xi = P.x[i];
       const Real d = -depth(xi);  // the distance outside the surface
       if (!(d < gap)) continue;
@@ -77,9 +77,13 @@ void add_surface_contact(StageContext<D>& ctx) {
       mine.push_back({static_cast<std::uint32_t>(i), w, a});
     }
   }
-  // The reactions in the fluid's order (the threads' ranges are in order), on one thread.
+  // The reactions in the fluid's order (the threads' ranges are in order), on one thread. Over
+  // several ranks the rank that owns the member takes the reaction, from its own fluid and its
+  // halo's alike, as for the pair forces (detail::add_member_forces): a member's load is summed
+  // on its own rank only.
   for (int t = 0; t < threads; ++t)
-    for (const Term& term : terms[t]) ctx.wall_force[term.w] -= P.m[term.i] * term.a;
+    for (const Term& term : terms[t])
+      if (ctx.halo.empty() || !ctx.halo[term.w]) ctx.wall_force[term.w] -= P.m[term.i] * term.a;
 }
 
 template <int D>
