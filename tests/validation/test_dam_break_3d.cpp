@@ -156,9 +156,9 @@ TEST_CASE("3D dam break against a box (SPHERIC Test 2): no particle in the walls
   // lattice (docs/dam_break_3d.md, *The first impact*). The experiment's 10.2 kPa is not the bound:
   // at these spacings the weakly compressible impact is a water hammer of order rho c0 U, whose
   // height moves by a third with the particles' arrangement. The arrival is not extrapolated in
-  // dx: with these walls it does not fall with dx (0.417, 0.427, 0.429 and 0.419 s at dx = 0.05,
-  // 0.04, 0.03 and 0.02 m in docs/validation.md, 0.02-0.035 s after the experiment's), and the
-  // 0.02 s of the experiment's clock is most of that lag.
+  // dx: with these walls it does not fall with dx, and the 0.02 s of the experiment's clock is
+  // most of its lag (docs/validation.md, *Convergence in dx*; docs/dam_break_3d.md, *The late
+  // collapse*).
   std::cerr << "[dam_break_3d] H3 wet at " << coarse.h3_wet << ", " << fine.h3_wet << " s (experiment " << exp_h3
             << "); P1 > 1 kPa at " << coarse.p1_arrival << ", " << fine.p1_arrival << " s (experiment " << exp_p1
             << ")\n";
