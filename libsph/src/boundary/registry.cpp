@@ -46,8 +46,8 @@ const TreatmentOption wall_contact_option =
     word_option("wall_contact", {"off", "on", "surface"}, "off",
                 "a contact push besides the pressure's, zero for fluid at rest on the wall: on, each wall particle "
                 "pushes fluid closer to it than dx with the contact form of the soft repulsive force (eq 15 less its "
-                "value at dx); surface, the same law on the distance to the solid's surface plus dx/2, along the "
-                "surface's normal, so that it reaches round convex edges and corners (needs the solid's signed "
+                "value at dx); surface, the same law on the distance to the solid's surface with dx/2 as its "
+                "spacing, along the surface's normal, so that it reaches round convex edges and corners (needs the solid's signed "
                 "distance; a body laid from your own particles keeps the particles' spring)");
 WallContact parse_wall_contact(const std::string& word) {
   return word == "on" ? WallContact::particles : word == "surface" ? WallContact::surface : WallContact::off;

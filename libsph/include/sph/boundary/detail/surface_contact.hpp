@@ -9,10 +9,11 @@
 /// At a convex edge the nearest wall particle lies dx/sqrt(2) from the edge (dx sqrt(3)/2 from a
 /// corner in 3D), so a particle that cuts across the edge enters the solid while still far from
 /// every wall particle: the flow round the 3D dam break's box, drawn round its edges by the
-/// fluid's tension, got in that way. Taken on the distance d to the surface, the same law is
-///   a = contact_factor(r) r n,   r = dx/2 + d,   d the distance outside the surface (< 0 inside),
-/// zero for d >= dx/2 (a particle at rest on any face, edge or corner), growing like 1/r as the
-/// particle comes to the surface and further in; n is the surface's outward normal at the
+/// fluid's tension, got in that way. Taken on the distance d outside the surface, with the gap
+/// dx/2 between a particle at rest and the surface as the law's spacing, it is
+///   a = contact_factor(r, c0, dx/2, h) r n,   r = max(d, dx/50),
+/// zero for d >= dx/2 (a particle at rest on any face, edge or corner), unbounded as the particle
+/// comes to the surface, and pushing out from inside; n is the surface's outward normal at the
 /// particle (minus the signed distance's gradient), which turns smoothly round a convex edge, so
 /// a particle sliding along a face feels nothing along it. On a flat face it is the spring of the
 /// wall particle straight below.
